@@ -1,0 +1,12 @@
+# ffharness: scene model, parser, contexts and backends, worker, comparators, verdicts, reporters.
+file(GLOB ffharness_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER ffharness_sources EXCLUDE REGEX "_(test|bench|fuzz)\\.cpp$")
+if(NOT FFCONFORM_WITH_GL)
+  list(FILTER ffharness_sources EXCLUDE REGEX "gl_.*\\.cpp$")
+endif()
+add_library(ffharness STATIC ${ffharness_sources})
+target_link_libraries(ffharness PUBLIC ffref PkgConfig::OIIO PRIVATE ff_warnings)
+if(FFCONFORM_WITH_GL)
+  target_link_libraries(ffharness PUBLIC PkgConfig::OSMESA PkgConfig::EGL)
+  target_compile_definitions(ffharness PUBLIC FFCONFORM_WITH_GL=1)
+endif()

@@ -1,0 +1,78 @@
+// The scene model: a case file parsed into GL-shaped calls plus suite directives.
+// Every numeric argument is a binary32 value (what the GL entry points receive); the parser
+// rounds decimals to nearest and takes hex floats exactly.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ref/glenum.h"
+
+namespace ff {
+
+struct SourceLoc {
+  std::string file;
+  int line = 0, column = 0;
+  std::string str() const { return file + ":" + std::to_string(line) + ":" + std::to_string(column); }
+};
+
+// GL 1.x entry points the suite supports, without the gl prefix and type suffix.
+enum class Op : std::uint8_t {
+  Enable, Disable, Light, LightModel, Material, ColorMaterial, FrontFace, CullFace, ShadeModel,
+  Normal, Color, SecondaryColor, Vertex, Begin, End,
+  MatrixMode, LoadIdentity, LoadMatrix, MultMatrix, Translate, Rotate, Scale, Ortho, Frustum,
+  LookAt, PushMatrix, PopMatrix,
+  Viewport, Scissor, DepthRange, ClipPlane, PointSize, LineWidth, ClearColor, Clear,
+};
+
+// One call. `e` holds enum arguments in order, `v` the numeric ones in order.
+// Examples: Light LIGHT0 POSITION 0 0 1 0 -> e={LIGHT0, POSITION}, v={0,0,1,0}
+//           Vertex 1 2 -> v={1,2} (z=0, w=1 are filled in by the player as GL does)
+struct Call {
+  Op op{};
+  std::vector<gl::Enum> e;
+  std::vector<float> v;
+  int line = 0, column = 0;  // where it came from in the case file (0 for generated calls)
+};
+
+// WPT-style fuzzy budget: max per-channel difference in [lo,hi] (units of 1/255) and
+// number of differing pixels in [lo,hi].
+struct FuzzyBudget {
+  double maxDiffLo = 0, maxDiffHi = 0;
+  long pixelsLo = 0, pixelsHi = 0;
+};
+
+struct Expectations {
+  bool vertices = false;               // @expect vertices
+  bool coverage = false;               // @expect coverage
+  bool color = false;                  // @expect color   (colour of covered pixels)
+  std::optional<FuzzyBudget> image;    // @expect image fuzzy maxDifference=a-b totalPixels=c-d
+  bool noCrash = false;                // @expect defined  (robustness: a defined verdict only)
+};
+
+// @tolerance NAME VALUE reason...   (NAME: color, position, depth; in the unit documented)
+struct ToleranceOverride {
+  std::string name;
+  double value = 0;
+  std::string reason;
+  int line = 0;
+};
+
+struct Scene {
+  std::string file;     // path as given (relative to the repo when run from it)
+  std::string name;     // readable id: folder/stem
+  std::string title;
+  std::vector<std::string> tags;
+  int width = 64, height = 64;
+  std::vector<Call> calls;
+  Expectations expect;
+  std::vector<ToleranceOverride> tolerances;
+  std::vector<std::string> requires_;   // "GL 2.1", "GL_ARB_xxx"
+  bool expectFail = false;              // *.expect_fail.case: must FAIL against the reference
+  std::string text;                     // the file's text, for reports
+};
+
+}  // namespace ff

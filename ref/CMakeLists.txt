@@ -1,0 +1,9 @@
+# ffref: the clean-room reference. Spec and textbooks only; never a GL, EGL or Mesa header.
+file(GLOB ffref_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER ffref_sources EXCLUDE REGEX "_(test|bench)\\.cpp$")
+add_library(ffref STATIC ${ffref_sources})
+target_include_directories(ffref PUBLIC ${PROJECT_SOURCE_DIR})
+# XYZW_ONLY: GLM without anonymous unions, so vec/mat can hold MPFR values; UNRESTRICTED: inverse()
+# and transpose() for __float128 and MPFR. Geometric functions go through ref/vecmath.h (tier traits).
+target_compile_definitions(ffref PUBLIC GLM_FORCE_UNRESTRICTED_GENTYPE GLM_FORCE_XYZW_ONLY GLM_FORCE_CXX17)
+target_link_libraries(ffref PUBLIC glm::glm PkgConfig::MPFR quadmath PRIVATE ff_warnings ff_strict_fp)

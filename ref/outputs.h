@@ -1,0 +1,43 @@
+// What a pipeline run produces, on either side (reference or real GL): plain data in double.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ff {
+
+// One post-clip vertex as feedback mode reports it (§5.3): window x, y, z; clip w; colours.
+struct OutVertex {
+  double x = 0, y = 0, z = 0, w = 1;   // window coordinates; w is clip w
+  double color[4] = {0, 0, 0, 1};      // primary (front or back, as chosen), clamped (§2.14.6)
+  double secondary[4] = {0, 0, 0, 0};  // secondary colour (SEPARATE_SPECULAR_COLOR); GL feedback lacks it
+};
+
+enum class PrimKind : std::uint8_t { Point, Line, LineReset, Polygon };
+
+struct OutPrimitive {
+  PrimKind kind = PrimKind::Point;
+  std::vector<OutVertex> v;   // 1 for points, 2 for lines, n for polygons
+  int drawIndex = 0;          // which Begin/End produced it
+};
+
+// RGBA float image, row 0 at the bottom (GL window convention).
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgba;    // width*height*4
+  float* at(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+  const float* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+};
+
+// Three-valued coverage (reference only): what a spec-legal rasterizer must, may, must not cover.
+enum class Coverage : std::uint8_t { MustNot = 0, May = 1, Must = 2 };
+
+struct Outputs {
+  std::vector<OutPrimitive> primitives;  // feedback order
+  Image image;
+  std::vector<Coverage> coverage;        // width*height, reference only (empty from GL)
+  std::vector<std::uint32_t> glErrors;   // GL errors in call order (glGetError after each call)
+  std::vector<std::pair<std::string, std::string>> info;  // GL_RENDERER, GL_VERSION, ...
+};
+
+}  // namespace ff

@@ -1,0 +1,1 @@
+int ff_placeholder_ref = 0;

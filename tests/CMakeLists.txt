@@ -1,0 +1,32 @@
+# Unit tests sit beside the code (ref/*_test.cpp, harness/*_test.cpp) and share one thin main.
+# One executable per test file, so a file's tests build and run on their own (`ninja lighting_test`).
+add_library(ff_test_main OBJECT test_main.cpp)
+target_link_libraries(ff_test_main PUBLIC GTest::gtest GTest::gmock)
+
+function(ff_add_unit_tests dir lib)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*_test.cpp)
+  foreach(src ${sources})
+    get_filename_component(target ${src} NAME_WE)
+    add_executable(${target} ${src} $<TARGET_OBJECTS:ff_test_main>)
+    target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gmock ff_warnings ff_strict_fp)
+    target_compile_definitions(${target} PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               FF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${dir}")
+  endforeach()
+endfunction()
+ff_add_unit_tests(ref ffref)
+ff_add_unit_tests(harness ffharness)
+
+# Conformance: every case file is one ctest test, discovered at configure time, labelled by folder.
+# Adding a file under cases/ adds a test the next time CMake runs; no C++ change.
+file(GLOB_RECURSE ff_case_files CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/cases ${PROJECT_SOURCE_DIR}/cases/*.case)
+set(FF_BACKENDS "osmesa,egl" CACHE STRING "Backends each case test runs against")
+foreach(case ${ff_case_files})
+  get_filename_component(folder ${case} DIRECTORY)
+  string(REGEX REPLACE "\\.case$" "" name ${case})
+  add_test(NAME case/${name}
+           COMMAND ffconform run cases/${case} --backend ${FF_BACKENDS}
+                   --out ${PROJECT_BINARY_DIR}/case-results/${name} --quiet
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(case/${name} PROPERTIES LABELS "case;${folder}" TIMEOUT 120)
+endforeach()
