@@ -43,6 +43,8 @@ inline constexpr Enum RENDER = 0x1C00, FEEDBACK = 0x1C01, FB_4D_COLOR_TEXTURE = 
                       PASS_THROUGH_TOKEN = 0x0700, POINT_TOKEN = 0x0701, LINE_TOKEN = 0x0702,
                       POLYGON_TOKEN = 0x0703, BITMAP_TOKEN = 0x0704, DRAW_PIXEL_TOKEN = 0x0705,
                       COPY_PIXEL_TOKEN = 0x0706, LINE_RESET_TOKEN = 0x0707;
+// Clear mask bits (glClear, §4.2.3): a bitfield, not an enumerant (COLOR_BUFFER_BIT shares 0x4000 with LIGHT0)
+inline constexpr Enum DEPTH_BUFFER_BIT = 0x00000100, COLOR_BUFFER_BIT = 0x00004000;
 // Queries
 inline constexpr Enum SUBPIXEL_BITS = 0x0D50, MAX_LIGHTS = 0x0D31, CLAMP_VERTEX_COLOR = 0x891A;
 
