@@ -53,15 +53,15 @@ template <> struct Traits<Quad> {
   static Quad abs(Quad x) { return fabsq(x); }
   static bool isnan(Quad x) { return isnanq(x); }
   static bool isfinite(Quad x) { return finiteq(x); }
-  static Quad epsilon() { return FLT128_EPSILON; }
+  static Quad epsilon() { return ldexpq(Quad(1), -112); }   // FLT128_EPSILON without the Q suffix
   static Quad from(double d) { return static_cast<Quad>(d); }
   static double to_double(Quad x) { return static_cast<double>(x); }
-  static Quad pi() { return M_PIq; }
+  static Quad pi() { static const Quad p = acosq(Quad(-1)); return p; }
   static Quad cos_deg(Quad deg) {
     if (deg == 90) return 0;
     if (deg == 0) return 1;
     if (deg == 180) return -1;
-    return cosq(deg * (M_PIq / 180));
+    return cosq(deg * (pi() / 180));
   }
 };
 

@@ -1,0 +1,414 @@
+// The reference GL machine: GL-shaped entry points over plain-data state, and the CPU pipeline a draw
+// runs through — vertex stage and lighting at Vertex time (§2.11–§2.14), primitive assembly (§2.6.1),
+// clamping (§2.14.6), flat shading (§2.14.7), clipping (§2.12, §2.14.8), window coordinates (§2.11.1),
+// facing and culling (§2.14.1, §3.5.1), rasterization (§3.3–§3.5), colour sum (§3.10), scissor (§4.1.2).
+// It records what feedback would report (§5.3), the image, and the coverage classes.
+#pragma once
+#include <algorithm>
+#include <vector>
+
+#include "ref/clip.h"
+#include "ref/coverage.h"
+#include "ref/features.h"
+#include "ref/lighting.h"
+#include "ref/outputs.h"
+#include "ref/raster_line.h"
+#include "ref/raster_point.h"
+#include "ref/raster_polygon.h"
+#include "ref/state.h"
+#include "ref/vertex_stage.h"
+#include "ref/window.h"
+
+namespace ff::ref {
+
+struct MachineOptions {
+  Variants variants;
+  bool specialised = true;   // specialised lighting kernel (false: the generic all-terms path)
+};
+
+template <class S> class Machine {
+ public:
+  Machine(int width, int height, MachineOptions opt = {})
+      : opt_(opt), modelview_(gl::kModelviewStackDepth), projection_(gl::kProjectionStackDepth) {
+    out_.image.width = width;
+    out_.image.height = height;
+    out_.image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
+    coverage_.width = width;
+    coverage_.height = height;
+    coverage_.cls.assign(static_cast<size_t>(width) * height, Coverage::MustNot);
+    viewport_ = {0, 0, width, height};   // GL's initial viewport is the window (§2.11.1)
+    scissorBox_ = {0, 0, width, height};
+  }
+
+  // ---- state ----
+  void enable(gl::Enum cap, bool on) {
+    if (cap >= gl::LIGHT0 && cap < gl::LIGHT0 + gl::kMaxLights) { lighting_.lights[cap - gl::LIGHT0].enabled = on; return; }
+    if (cap >= gl::CLIP_PLANE0 && cap < gl::CLIP_PLANE0 + gl::kMaxClipPlanes) { clipPlanes_.enabled[cap - gl::CLIP_PLANE0] = on; return; }
+    switch (cap) {
+      case gl::LIGHTING: lighting_.enabled = on; break;
+      case gl::NORMALIZE: lighting_.normalize = on; break;
+      case gl::RESCALE_NORMAL: lighting_.rescaleNormal = on; break;
+      case gl::COLOR_MATERIAL:
+        lighting_.colorMaterial.enabled = on;
+        if (on) track_color_material();
+        break;
+      case gl::CULL_FACE: cullEnabled_ = on; break;
+      case gl::SCISSOR_TEST: scissorEnabled_ = on; break;
+      case gl::COLOR_SUM: colorSum_ = on; break;
+      default: break;   // DITHER, smoothing, etc.: not modelled, pinned off by the harness
+    }
+  }
+
+  // glLight (§2.14.2): POSITION is transformed by the current modelview, SPOT_DIRECTION by its
+  // upper-left 3x3, both at the time of the call.
+  void light(gl::Enum which, gl::Enum pname, const float* v) {
+    LightState<S>& l = lighting_.lights[which - gl::LIGHT0];
+    const Mat4<S>& mv = modelview_.top().m;
+    switch (pname) {
+      case gl::AMBIENT: l.ambient = vec4_from<S>(v); break;
+      case gl::DIFFUSE: l.diffuse = vec4_from<S>(v); break;
+      case gl::SPECULAR: l.specular = vec4_from<S>(v); break;
+      case gl::POSITION: l.position = mv * vec4_from<S>(v); break;
+      case gl::SPOT_DIRECTION: l.spotDirection = upper3(mv) * Vec3<S>(S(v[0]), S(v[1]), S(v[2])); break;
+      case gl::SPOT_EXPONENT: l.spotExponent = S(v[0]); break;
+      case gl::SPOT_CUTOFF: l.spotCutoff = S(v[0]); break;
+      case gl::CONSTANT_ATTENUATION: l.constantAtt = S(v[0]); break;
+      case gl::LINEAR_ATTENUATION: l.linearAtt = S(v[0]); break;
+      case gl::QUADRATIC_ATTENUATION: l.quadraticAtt = S(v[0]); break;
+      default: break;
+    }
+  }
+
+  void light_model(gl::Enum pname, const float* v, gl::Enum e = 0) {
+    switch (pname) {
+      case gl::LIGHT_MODEL_AMBIENT: lighting_.model.ambient = vec4_from<S>(v); break;
+      case gl::LIGHT_MODEL_LOCAL_VIEWER: lighting_.model.localViewer = v[0] != 0.0f; break;
+      case gl::LIGHT_MODEL_TWO_SIDE: lighting_.model.twoSide = v[0] != 0.0f; break;
+      case gl::LIGHT_MODEL_COLOR_CONTROL: lighting_.model.separateSpecular = e == gl::SEPARATE_SPECULAR_COLOR; break;
+      default: break;
+    }
+  }
+
+  void material(gl::Enum face, gl::Enum pname, const float* v) {
+    for (int f = 0; f < 2; ++f) {
+      if (!face_selected(face, f)) continue;
+      MaterialState<S>& m = lighting_.material[f];
+      switch (pname) {
+        case gl::AMBIENT: m.ambient = vec4_from<S>(v); break;
+        case gl::DIFFUSE: m.diffuse = vec4_from<S>(v); break;
+        case gl::SPECULAR: m.specular = vec4_from<S>(v); break;
+        case gl::EMISSION: m.emission = vec4_from<S>(v); break;
+        case gl::AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = vec4_from<S>(v); break;
+        case gl::SHININESS: m.shininess = S(v[0]); break;
+        default: break;
+      }
+    }
+    features_ = derive_features(lighting_);
+  }
+
+  void color_material(gl::Enum face, gl::Enum mode) {
+    lighting_.colorMaterial.face = face;
+    lighting_.colorMaterial.mode = mode;
+    if (lighting_.colorMaterial.enabled) track_color_material();
+  }
+
+  void front_face(gl::Enum mode) { frontFaceCCW_ = mode == gl::CCW; }
+  void cull_face(gl::Enum mode) { cullMode_ = mode; }
+  void shade_model(gl::Enum mode) { flat_ = mode == gl::FLAT; }
+  void point_size(float s) { pointSize_ = S(s); }
+  void line_width(float w) { lineWidth_ = S(w); }
+  void viewport(int x, int y, int w, int h) { viewport_ = {x, y, w, h}; }
+  void scissor(int x, int y, int w, int h) { scissorBox_ = {x, y, w, h}; }
+  void depth_range(float n, float f) { depthRange_ = {S(n), S(f)}; }
+  void clear_color(const float* c) { std::copy(c, c + 4, clearColor_); }
+
+  // §4.2.3: Clear honours the scissor test.
+  void clear() {
+    for (int y = 0; y < out_.image.height; ++y)
+      for (int x = 0; x < out_.image.width; ++x)
+        if (scissor_passes(x, y)) std::copy(clearColor_, clearColor_ + 4, out_.image.at(x, y));
+  }
+
+  // §2.12: the plane equation is transformed by the inverse of the modelview current when it is given.
+  void clip_plane(gl::Enum which, const float* eq) {
+    Vec4<S> p = vec4_from<S>(eq);
+    const Mat4<S>& inv = modelview_.top().inv;
+    // (p1' p2' p3' p4') = (p1 p2 p3 p4) M⁻¹ : component j is p · (column j of M⁻¹).
+    clipPlanes_.eye[which - gl::CLIP_PLANE0] =
+        Vec4<S>(dot(p, inv[0]), dot(p, inv[1]), dot(p, inv[2]), dot(p, inv[3]));
+  }
+
+  // ---- matrices (§2.11.2) ----
+  void matrix_mode(gl::Enum mode) { matrixMode_ = mode; }
+  void load_identity() { stack().load(Transform<S>{}); }
+  void load_matrix(const float* v) { stack().load(Transform<S>::from_matrix(mat4_from_column_major<S>(v))); }
+  void mult_matrix(const float* v) { stack().mult(Transform<S>::from_matrix(mat4_from_column_major<S>(v))); }
+  void translate(float x, float y, float z) { stack().mult(ref::translate(S(x), S(y), S(z))); }
+  void scale(float x, float y, float z) { stack().mult(ref::scale(S(x), S(y), S(z))); }
+  void rotate(float a, float x, float y, float z) { stack().mult(ref::rotate(S(a), S(x), S(y), S(z))); }
+  void ortho(const float* v) { stack().mult(ref::ortho(S(v[0]), S(v[1]), S(v[2]), S(v[3]), S(v[4]), S(v[5]))); }
+  void frustum(const float* v) { stack().mult(ref::frustum(S(v[0]), S(v[1]), S(v[2]), S(v[3]), S(v[4]), S(v[5]))); }
+  void look_at(const float* v) {
+    stack().mult(ref::look_at(Vec3<S>(S(v[0]), S(v[1]), S(v[2])), Vec3<S>(S(v[3]), S(v[4]), S(v[5])),
+                              Vec3<S>(S(v[6]), S(v[7]), S(v[8]))));
+  }
+  void push_matrix() { record_error(stack().push()); }
+  void pop_matrix() { record_error(stack().pop()); }
+
+  // ---- vertices (§2.7) ----
+  void normal(float x, float y, float z) { current_.normal = Vec3<S>(S(x), S(y), S(z)); }
+  void color(float r, float g, float b, float a) {
+    current_.color = Vec4<S>(S(r), S(g), S(b), S(a));
+    if (lighting_.colorMaterial.enabled) track_color_material();
+  }
+  void secondary_color(float r, float g, float b) { current_.secondary = Vec4<S>(S(r), S(g), S(b), S(1)); }
+
+  void begin(gl::Enum mode) {
+    mode_ = mode;
+    verts_.clear();
+    features_ = derive_features(lighting_);
+    drawFeatures_.push_back(features_);
+  }
+
+  void vertex(float x, float y, float z, float w) { verts_.push_back(process_vertex(Vec4<S>(S(x), S(y), S(z), S(w)))); }
+
+  void end() {
+    assemble_and_draw();
+    verts_.clear();
+    ++drawIndex_;
+  }
+
+  Outputs finish() {
+    out_.coverage = coverage_.cls;
+    return std::move(out_);
+  }
+
+  const std::vector<Features>& draw_features() const { return drawFeatures_; }
+  const LightingState<S>& lighting() const { return lighting_; }
+
+  // Exposed for tests and the bench: the whole per-vertex stage for the current state.
+  PipeVertex<S> process_vertex(const Vec4<S>& obj) {
+    const Transform<S>& mv = modelview_.top();
+    PipeVertex<S> pv;
+    pv.eye = mv.m * obj;
+    pv.clip = projection_.top().m * pv.eye;
+    if (lighting_.enabled) {
+      LightingInput<S> in;
+      in.eyePos = eye_point(pv.eye);
+      in.normal = eye_normal(current_.normal, normal_matrix_inverse(mv), lighting_.rescaleNormal,
+                             lighting_.normalize, opt_.variants.mutant);
+      in.material[0] = &lighting_.material[0];
+      in.material[1] = &lighting_.material[1];
+      LightingOptions lo{opt_.variants.half, opt_.variants.mutant};
+      LightKernel<S> k = opt_.specialised ? specialised_kernel<S>(features_.kernel_key())
+                                          : generic_kernel<S>(features_.kernel_key());
+      LitColors<S> lit = k(lighting_, in, lo);
+      pv.front = clamp_color(lit.primary[0]);
+      pv.back = clamp_color(lit.primary[1]);
+      pv.frontSec = clamp_color(lit.secondary[0]);
+      pv.backSec = clamp_color(lit.secondary[1]);
+    } else {
+      pv.front = pv.back = clamp_color(current_.color);
+      Vec4<S> sec(current_.secondary.x, current_.secondary.y, current_.secondary.z, S(0));
+      pv.frontSec = pv.backSec = clamp_color(sec);
+    }
+    return pv;
+  }
+
+ private:
+  MatrixStack<S>& stack() { return matrixMode_ == gl::PROJECTION ? projection_ : modelview_; }
+  static bool face_selected(gl::Enum face, int f) {
+    return face == gl::FRONT_AND_BACK || (face == gl::FRONT && f == 0) || (face == gl::BACK && f == 1);
+  }
+  void record_error(gl::Enum e) { if (e != gl::NO_ERROR) out_.glErrors.push_back(e); }
+
+  // §2.14.3: while COLOR_MATERIAL is enabled the selected material parameters track the current colour.
+  void track_color_material() {
+    const ColorMaterialState& cm = lighting_.colorMaterial;
+    for (int f = 0; f < 2; ++f) {
+      if (!face_selected(cm.face, f)) continue;
+      MaterialState<S>& m = lighting_.material[f];
+      switch (cm.mode) {
+        case gl::EMISSION: m.emission = current_.color; break;
+        case gl::AMBIENT: m.ambient = current_.color; break;
+        case gl::DIFFUSE: m.diffuse = current_.color; break;
+        case gl::SPECULAR: m.specular = current_.color; break;
+        case gl::AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = current_.color; break;
+        default: break;
+      }
+    }
+  }
+
+  // §2.14.6: each colour component is clamped to [0,1] before flat shading and clipping.
+  // NaN is kept (a robustness case sees it). Mutant NoClampBeforeInterp skips this step.
+  Vec4<S> clamp_color(const Vec4<S>& c) const {
+    if (opt_.variants.mutant == Mutant::NoClampBeforeInterp) return c;
+    auto cl = [](S v) { return v < S(0) ? S(0) : (v > S(1) ? S(1) : v); };
+    return Vec4<S>(cl(c.x), cl(c.y), cl(c.z), cl(c.w));
+  }
+  static Vec4<S> clamp01(const Vec4<S>& c) {
+    auto cl = [](S v) { return v < S(0) ? S(0) : (v > S(1) ? S(1) : v); };
+    return Vec4<S>(cl(c.x), cl(c.y), cl(c.z), cl(c.w));
+  }
+
+  bool scissor_passes(int x, int y) const {
+    if (!scissorEnabled_) return true;
+    return x >= scissorBox_.x && x < scissorBox_.x + scissorBox_.w && y >= scissorBox_.y &&
+           y < scissorBox_.y + scissorBox_.h;
+  }
+
+  // §3.10 colour sum: primary + secondary RGB, clamped; in effect while lighting is on or COLOR_SUM is enabled.
+  Vec4<S> fragment_color(const Vec4<S>& pri, const Vec4<S>& sec) const {
+    if (!(lighting_.enabled || colorSum_)) return clamp01(pri);
+    return clamp01(Vec4<S>(pri.x + sec.x, pri.y + sec.y, pri.z + sec.z, pri.w));
+  }
+
+  void write_fragment(int x, int y, const Vec4<S>& c) {
+    if (x < 0 || y < 0 || x >= out_.image.width || y >= out_.image.height) return;
+    if (!scissor_passes(x, y)) return;
+    float* p = out_.image.at(x, y);
+    p[0] = static_cast<float>(Traits<S>::to_double(c.x));
+    p[1] = static_cast<float>(Traits<S>::to_double(c.y));
+    p[2] = static_cast<float>(Traits<S>::to_double(c.z));
+    p[3] = static_cast<float>(Traits<S>::to_double(c.w));
+  }
+
+  OutVertex to_out(const WindowVertex<S>& w) const {
+    OutVertex o;
+    o.x = Traits<S>::to_double(w.win.x); o.y = Traits<S>::to_double(w.win.y); o.z = Traits<S>::to_double(w.win.z);
+    o.w = Traits<S>::to_double(w.w);
+    const S* c[2] = {&w.color.x, &w.secondary.x};
+    for (int k = 0; k < 4; ++k) {
+      o.color[k] = Traits<S>::to_double(c[0][k]);
+      o.secondary[k] = Traits<S>::to_double(c[1][k]);
+    }
+    return o;
+  }
+
+  // §2.14.7 flat shading: every vertex takes the provoking vertex's colours.
+  static void apply_flat(PipeVertex<S>& v, const PipeVertex<S>& provoking) {
+    v.front = provoking.front; v.back = provoking.back;
+    v.frontSec = provoking.frontSec; v.backSec = provoking.backSec;
+  }
+
+  // §2.6.1 primitive assembly; the provoking vertex per Table 2.2 (last for points/lines/strips/fans,
+  // first for POLYGON).
+  void assemble_and_draw() {
+    const auto& v = verts_;
+    const size_t n = v.size();
+    auto line = [&](size_t a, size_t b) { draw_line(v[a], v[b]); };
+    auto tri = [&](size_t a, size_t b, size_t c, size_t prov) { draw_polygon({v[a], v[b], v[c]}, prov == a ? 0 : prov == b ? 1 : 2); };
+    switch (mode_) {
+      case gl::POINTS: for (size_t i = 0; i < n; ++i) draw_point(v[i]); break;
+      case gl::LINES: for (size_t i = 0; i + 1 < n; i += 2) line(i, i + 1); break;
+      case gl::LINE_STRIP: for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1); break;
+      case gl::LINE_LOOP:
+        for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1);
+        if (n >= 2) line(n - 1, 0);
+        break;
+      case gl::TRIANGLES: for (size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2, i + 2); break;
+      case gl::TRIANGLE_STRIP:
+        for (size_t i = 0; i + 2 < n; ++i) {
+          if (i % 2 == 0) tri(i, i + 1, i + 2, i + 2); else tri(i + 1, i, i + 2, i + 2);
+        }
+        break;
+      case gl::TRIANGLE_FAN: for (size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1, i + 1); break;
+      case gl::QUADS:
+        for (size_t i = 0; i + 3 < n; i += 4) draw_polygon({v[i], v[i + 1], v[i + 2], v[i + 3]}, 3);
+        break;
+      case gl::QUAD_STRIP:
+        for (size_t i = 0; i + 3 < n; i += 2) draw_polygon({v[i], v[i + 1], v[i + 3], v[i + 2]}, 2);
+        break;
+      case gl::POLYGON: if (n >= 3) draw_polygon(std::vector<PipeVertex<S>>(v.begin(), v.end()), 0); break;
+      default: break;
+    }
+  }
+
+  WindowVertex<S> window(const PipeVertex<S>& p, bool back) const { return to_window(p, viewport_, depthRange_, back); }
+
+  // §2.12 points are clipped by their centre; §3.3 rasterized whole.
+  void draw_point(const PipeVertex<S>& p) {
+    if (!clip_point(p, clipPlanes_)) return;
+    WindowVertex<S> w = window(p, false);
+    out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
+    Vec4<S> c = fragment_color(w.color, w.secondary);
+    for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point)) write_fragment(px.x, px.y, c);
+    classify_point(w.win, pointSize_, coverage_);
+  }
+
+  int line_width_int() const {
+    S w = lineWidth_ + S(0.5);   // §3.4.2: width rounded to the nearest integer, at least 1
+    double d = Traits<S>::to_double(w);
+    int iw = static_cast<int>(d >= 1.0 ? (d > 1e6 ? 1e6 : d) : 1.0);
+    return std::max(1, iw);
+  }
+
+  void draw_line(PipeVertex<S> a, PipeVertex<S> b) {
+    if (flat_) apply_flat(a, b);
+    if (!clip_line(a, b, clipPlanes_, opt_.variants.mutant == Mutant::ClipFromFarEndpoint)) return;
+    WindowVertex<S> wa = window(a, false), wb = window(b, false);
+    out_.primitives.push_back({PrimKind::Line, {to_out(wa), to_out(wb)}, drawIndex_});
+    const Mutant m = opt_.variants.mutant;
+    LineAlgo algo = m == Mutant::BresenhamTruncated ? LineAlgo::Bresenham : opt_.variants.line;
+    auto frags = rasterize_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, algo,
+                                m == Mutant::LastPixelDrawn, m == Mutant::BresenhamTruncated);
+    for (const auto& f : frags) {
+      // §3.4.1: attributes interpolated with t (already perspective-corrected by the rasterizer).
+      Vec4<S> pri = wa.color * (S(1) - f.t) + wb.color * f.t;
+      Vec4<S> sec = wa.secondary * (S(1) - f.t) + wb.secondary * f.t;
+      write_fragment(f.x, f.y, fragment_color(pri, sec));
+    }
+    classify_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, coverage_);
+  }
+
+  void draw_polygon(std::vector<PipeVertex<S>> poly, size_t provoking) {
+    if (flat_) for (auto& p : poly) apply_flat(p, poly[provoking]);
+    std::vector<PipeVertex<S>> clipped = clip_polygon(poly, clipPlanes_);
+    if (clipped.size() < 3) return;
+    // §2.14.1 facing from the window-space signed area of the clipped polygon.
+    std::vector<WindowVertex<S>> win;
+    for (const auto& p : clipped) win.push_back(window(p, false));
+    S area = signed_area(win);
+    bool front = frontFaceCCW_ ? area > S(0) : area < S(0);
+    if (cullEnabled_ && (cullMode_ == gl::FRONT_AND_BACK || (cullMode_ == gl::FRONT && front) ||
+                         (cullMode_ == gl::BACK && !front)))
+      return;
+    bool useBack = !front && lighting_.model.twoSide && lighting_.enabled &&
+                   opt_.variants.mutant != Mutant::FrontColorForBack;
+    if (useBack) for (size_t i = 0; i < clipped.size(); ++i) win[i] = window(clipped[i], true);
+    OutPrimitive prim{PrimKind::Polygon, {}, drawIndex_};
+    for (const auto& w : win) prim.v.push_back(to_out(w));
+    out_.primitives.push_back(std::move(prim));
+    for (size_t i = 1; i + 1 < win.size(); ++i) {   // convex after clipping: a fan
+      const WindowVertex<S>& a = win[0]; const WindowVertex<S>& b = win[i]; const WindowVertex<S>& c = win[i + 1];
+      for (const auto& f : rasterize_triangle(a, b, c)) {
+        Vec4<S> pri = a.color * f.b0 + b.color * f.b1 + c.color * f.b2;
+        Vec4<S> sec = a.secondary * f.b0 + b.secondary * f.b1 + c.secondary * f.b2;
+        write_fragment(f.x, f.y, fragment_color(pri, sec));
+      }
+      classify_triangle(a, b, c, opt_.variants.subpixelBits, coverage_);
+    }
+  }
+
+  MachineOptions opt_;
+  MatrixStack<S> modelview_, projection_;
+  gl::Enum matrixMode_ = gl::MODELVIEW;
+  LightingState<S> lighting_;
+  CurrentValues<S> current_;
+  Features features_;
+  std::vector<Features> drawFeatures_;
+  ClipPlanes<S> clipPlanes_;
+  ViewportBox viewport_, scissorBox_;
+  DepthRangeS<S> depthRange_;
+  bool scissorEnabled_ = false, cullEnabled_ = false, frontFaceCCW_ = true, flat_ = false, colorSum_ = false;
+  gl::Enum cullMode_ = gl::BACK;
+  S pointSize_ = S(1), lineWidth_ = S(1);
+  float clearColor_[4] = {0, 0, 0, 0};
+  gl::Enum mode_ = gl::POINTS;
+  std::vector<PipeVertex<S>> verts_;
+  int drawIndex_ = 0;
+  Outputs out_;
+  CoverageMap coverage_;
+};
+
+}  // namespace ff::ref

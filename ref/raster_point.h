@@ -1,0 +1,66 @@
+// Aliased point rasterization (GL 2.1 §3.3.1), and the slide's ROUND(x) placement as a variant.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "ref/exact.h"
+#include "ref/variant.h"
+#include "ref/vertex.h"
+
+namespace ff::ref {
+
+struct Pixel {
+  int x, y;
+  friend bool operator==(const Pixel&, const Pixel&) = default;
+  friend auto operator<=>(const Pixel&, const Pixel&) = default;
+};
+
+// Largest point size rasterized (GL clamps to ALIASED_POINT_SIZE_RANGE; this bounds the output).
+inline constexpr int kMaxPointSize = 2048;
+
+// §3.3.1: the size is rounded to the nearest integer (a .5 rounds up), and 0 becomes 1; NaN or
+// negative sizes (a GL error earlier) also give 1.
+template <class S> int rounded_point_size(const S& size) {
+  std::int64_t r = 0;
+  if (!floor_to_int(S(size + S(0.5)), r) || r < 1) return 1;
+  return r > kMaxPointSize ? kMaxPointSize : static_cast<int>(r);
+}
+
+// Lowest pixel index covered along one axis. §3.3.1: an odd size s is centred on floor(c) + 1/2, so
+// covers floor(c) - (s-1)/2 …; an even size is centred on the pixel corner floor(c + 1/2), so covers
+// floor(c + 1/2) - s/2 …. A coordinate exactly on a pixel edge belongs to the pixel above/right
+// (floor). Round (slide: ROUND(x) = (int)(x + 0.5), pixel centres taken at integers): the centre
+// pixel is (int)(c + 0.5), truncation toward zero as in C, and the square is placed as for odd sizes.
+template <class S> bool point_low_index(const S& c, int s, PointRule rule, std::int64_t& lo) {
+  std::int64_t f = 0;
+  if (rule == PointRule::Round) {
+    S v = S(c + S(0.5));
+    if (!floor_to_int(v, f)) return false;
+    if (v < S(0) && S(f) != v) f += 1;  // (int) truncates toward zero
+    lo = f - (s - 1) / 2;
+    return true;
+  }
+  if (s % 2 == 1) {
+    if (!floor_to_int(c, f)) return false;
+    lo = f - (s - 1) / 2;
+  } else {
+    if (!floor_to_int(S(c + S(0.5)), f)) return false;
+    lo = f - s / 2;
+  }
+  return true;
+}
+
+// The s×s square of fragments of a point at window position `win` (z is carried by the caller).
+// NaN/Inf or |coordinate| > 2^40: no fragments. Order: rows bottom to top, left to right.
+template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule) {
+  const int s = rounded_point_size(size);
+  std::int64_t lx = 0, ly = 0;
+  if (!point_low_index(win.x, s, rule, lx) || !point_low_index(win.y, s, rule, ly)) return {};
+  std::vector<Pixel> out;
+  out.reserve(static_cast<size_t>(s) * s);
+  for (int j = 0; j < s; ++j)
+    for (int i = 0; i < s; ++i) out.push_back({static_cast<int>(lx + i), static_cast<int>(ly + j)});
+  return out;
+}
+
+}  // namespace ff::ref
