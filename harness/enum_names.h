@@ -1,0 +1,40 @@
+// GL enum names <-> values over ref/glenum.h, and nearest-name suggestions for error hints.
+// Names are stored without the GL_ prefix ("LIGHT0"); lookups accept either spelling.
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ref/glenum.h"
+
+namespace ff {
+
+struct EnumName {
+  std::string_view name;  // canonical spelling, no GL_ prefix
+  gl::Enum value;
+};
+
+// Every enum the suite knows, in glenum.h order. Values are not unique (POINTS == NO_ERROR == 0,
+// LIGHT0 == COLOR_BUFFER_BIT == 0x4000): a value's name depends on the argument it fills.
+std::span<const EnumName> all_enum_names();
+
+// "GL_LIGHT0" or "LIGHT0" -> LIGHT0's value; exact (case-sensitive) match only.
+std::optional<gl::Enum> enum_value(std::string_view name);
+
+// The first name in table order with this value, or "0x%04X" when none has it.
+std::string enum_name(gl::Enum value);
+
+// "GL_LIGHT0" -> "LIGHT0"; other text unchanged.
+std::string_view strip_gl_prefix(std::string_view name);
+
+// Levenshtein distance (insert, delete, substitute each cost 1).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+// The candidate closest to `word`, compared case-insensitively; ties go to the earlier candidate.
+// Empty when no candidate is within max(2, |word|/2) edits (a suggestion that far off misleads).
+std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates);
+
+}  // namespace ff
