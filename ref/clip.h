@@ -149,7 +149,8 @@ std::vector<PipeVertex<S>> clip_polygon_plane(const std::vector<PipeVertex<S>>& 
     const PipeVertex<S>& nxt = in[(i + 1) % n];
     int sc = plane_side(cur, p, k), sn = plane_side(nxt, p, k);
     if (sc >= 0) out.push_back(cur);
-    if ((sc >= 0) != (sn >= 0)) {
+    // A new vertex only where the edge strictly crosses: an endpoint on the plane is already it.
+    if ((sc > 0 && sn < 0) || (sc < 0 && sn > 0)) {
       const PipeVertex<S>& inside = sc >= 0 ? cur : nxt;
       const PipeVertex<S>& outside = sc >= 0 ? nxt : cur;
       S di = plane_distance(inside, p, k), dout = plane_distance(outside, p, k);

@@ -20,9 +20,20 @@ inline constexpr int kMaxPointSize = 2048;
 
 // §3.3.1: the size is rounded to the nearest integer (a .5 rounds up), and 0 becomes 1; NaN or
 // negative sizes (a GL error earlier) also give 1.
+
+// floor(c + 1/2), exactly: c + 0.5 would round in the tier (0.49999997f + 0.5f is 1.0f).
+template <class S> bool floor_plus_half(const S& c, std::int64_t& out) {
+  std::int64_t f = 0;
+  if (!floor_to_int(c, f)) return false;
+  out = (c - tier_floor(c)) >= S(0.5) ? f + 1 : f;  // c - floor(c) is exact; a tie (.5) rounds up
+  return true;
+}
+
+// §3.3.1: the size is rounded to the nearest integer (a .5 rounds up), and 0 becomes 1; NaN or
+// negative sizes (a GL error earlier) also give 1.
 template <class S> int rounded_point_size(const S& size) {
   std::int64_t r = 0;
-  if (!floor_to_int(S(size + S(0.5)), r) || r < 1) return 1;
+  if (!floor_plus_half(size, r) || r < 1) return 1;
   return r > kMaxPointSize ? kMaxPointSize : static_cast<int>(r);
 }
 
@@ -34,9 +45,10 @@ template <class S> int rounded_point_size(const S& size) {
 template <class S> bool point_low_index(const S& c, int s, PointRule rule, std::int64_t& lo) {
   std::int64_t f = 0;
   if (rule == PointRule::Round) {
-    S v = S(c + S(0.5));
-    if (!floor_to_int(v, f)) return false;
-    if (v < S(0) && S(f) != v) f += 1;  // (int) truncates toward zero
+    if (!floor_plus_half(c, f)) return false;
+    S fl = tier_floor(c);
+    bool integral = (c - fl) == S(0.5);  // c + 0.5 is an integer: truncation and floor agree
+    if (c < S(-0.5) && !integral) f += 1;  // (int) truncates toward zero for negative c + 0.5
     lo = f - (s - 1) / 2;
     return true;
   }
@@ -44,7 +56,7 @@ template <class S> bool point_low_index(const S& c, int s, PointRule rule, std::
     if (!floor_to_int(c, f)) return false;
     lo = f - (s - 1) / 2;
   } else {
-    if (!floor_to_int(S(c + S(0.5)), f)) return false;
+    if (!floor_plus_half(c, f)) return false;
     lo = f - s / 2;
   }
   return true;

@@ -1,0 +1,259 @@
+// Three-valued coverage classes (ref/outputs.h Coverage): what a spec-legal rasterizer MUST, MAY
+// and MUST NOT cover, for points (§3.3.1), lines (§3.4.1's diamond exit and its allowed deviations)
+// and triangles (§3.5.1), with the implementation's snapping error as the ambiguity band. The
+// decisions are exact: the reference snaps to a grid 4× finer than the implementation's and widens
+// every band by its own snapping error too.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ref/diamond.h"
+#include "ref/outputs.h"
+#include "ref/raster_line.h"
+#include "ref/raster_point.h"
+#include "ref/raster_polygon.h"
+
+namespace ff::ref {
+
+struct CoverageMap {
+  int width = 0, height = 0;
+  std::vector<Coverage> cls;  // width*height, row 0 at the bottom, initially MustNot
+  CoverageMap() = default;
+  CoverageMap(int w, int h) : width(w), height(h), cls(static_cast<size_t>(w) * h, Coverage::MustNot) {}
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+  Coverage at(int x, int y) const { return inside(x, y) ? cls[static_cast<size_t>(y) * width + x] : Coverage::MustNot; }
+  // Max-combine (MustNot < May < Must); out-of-bounds pixels are ignored.
+  void raise(int x, int y, Coverage c) {
+    if (!inside(x, y)) return;
+    Coverage& d = cls[static_cast<size_t>(y) * width + x];
+    if (c > d) d = c;
+  }
+};
+
+// Extra bits of the reference's grid over the implementation's, and the resulting margins in
+// reference grid units: the implementation snaps each coordinate by up to half its unit (2 fine
+// units), the reference by half of its own (1/2): 2.5 per coordinate, so 5 in the L1 metric of the
+// diamond, and 5/2 per coordinate (times |dx|+|dy|, see triangle_margin2) for an edge.
+inline constexpr int kFineExtraBits = 2;
+inline constexpr std::int64_t kLineMarginL1 = 5;
+
+// ---- lines ----
+
+// Sparse classes of one line, before they are raised into a map.
+using SparseCoverage = std::map<Pixel, Coverage>;
+inline void raise_sparse(SparseCoverage& m, std::int64_t x, std::int64_t y, Coverage c) {
+  auto [it, fresh] = m.emplace(Pixel{int(x), int(y)}, c);
+  if (!fresh && c > it->second) it->second = c;
+}
+
+// One line of width 1 on the fine grid (bits = fine bits), in one major-axis frame (xm):
+// MUST = robust diamond-exit fragments except the first and last; MAY = ambiguous ones, the diamond
+// the segment ends in, the first/last fragments with their 3×3 neighbourhoods, and every pixel ±1 in
+// the minor direction of a (possible) diamond-exit fragment — §3.4.1's "no more than one unit" rule.
+inline void classify_line_unit(GridPoint a, GridPoint b, int bits, bool xm, int width, SparseCoverage& out) {
+  const std::int64_t H = (std::int64_t(1) << bits) / 2, m = kLineMarginL1;
+  std::vector<Pixel> ideal, robust, possible;
+  for_each_line_candidate(a, b, bits, m, [&](std::int64_t i, std::int64_t j) {
+    const GridPoint c = pixel_centre(i, j, bits);
+    const Pixel p{int(i), int(j)};
+    if (diamond_exit_produces(a, b, c, H)) ideal.push_back(p);
+    if (H > m && !ends_in_diamond(b, c, H + m) && segment_hits_diamond(a, b, c, H - m)) robust.push_back(p);
+    if (segment_hits_diamond(a, b, c, H + m)) possible.push_back(p);  // includes the end diamond
+  });
+  auto column = [&](const Pixel& p, Coverage c, int below, int above) {  // the width-replicated column
+    for (int k = -below; k < width + above; ++k)
+      raise_sparse(out, xm ? p.x : p.x + k, xm ? p.y + k : p.y, c);
+  };
+  for (const Pixel& p : possible) column(p, Coverage::May, 1, 1);
+  for (const Pixel& p : ideal) column(p, Coverage::May, 1, 1);
+  for (const Pixel* e : {ideal.empty() ? nullptr : &ideal.front(), ideal.empty() ? nullptr : &ideal.back()}) {
+    if (!e) continue;
+    for (int d = -1; d <= 1; ++d) column(xm ? Pixel{e->x + d, e->y} : Pixel{e->x, e->y + d}, Coverage::May, 1, 1);
+  }
+  for (const Pixel& p : robust) {
+    if (p == ideal.front() || p == ideal.back()) continue;
+    column(p, Coverage::Must, 0, 0);
+  }
+}
+
+// Snaps a window vertex to the reference's fine grid (implementation bits + kFineExtraBits).
+template <class S> bool snap_fine(const WindowVertex<S>& v, int subpixelBits, int& fineBits, GridPoint& g) {
+  fineBits = std::clamp(subpixelBits, 1, kMaxSubpixelBits) + kFineExtraBits;
+  return snap_point(v.win, fineBits, g);
+}
+
+// Classes of a line into a sparse map. §3.4.2 wide lines: the segment shifted by -(width-1)/2 in the
+// minor direction, each fragment replicated `width` times. When the implementation's snapping could
+// flip the major axis (|Δx| and |Δy| within its error), both frames are classified: MUST where both
+// say MUST, MAY where either allows.
+template <class S>
+SparseCoverage classify_line_sparse(const WindowVertex<S>& a, const WindowVertex<S>& b, int width, int subpixelBits) {
+  SparseCoverage out;
+  int bits = 0;
+  GridPoint ga{}, gb{};
+  if (!snap_fine(a, subpixelBits, bits, ga) || !snap_fine(b, subpixelBits, bits, gb)) return out;
+  if (width < 1) width = 1;
+  const std::int64_t U = std::int64_t(1) << bits;
+  const i128 adx = ga.x > gb.x ? i128(ga.x) - gb.x : i128(gb.x) - ga.x, ady = ga.y > gb.y ? i128(ga.y) - gb.y : i128(gb.y) - ga.y;
+  if (std::max(adx, ady) > i128(kMaxLinePixels) * U) return out;
+  const bool xm = adx >= ady;
+  const bool ambiguousAxis = width > 1 && (adx - ady <= 2 * kLineMarginL1 && ady - adx <= 2 * kLineMarginL1);
+  auto frame = [&](bool major) {
+    SparseCoverage f;
+    GridPoint sa = ga, sb = gb;
+    const std::int64_t shift = std::int64_t(width - 1) * (U / 2);
+    if (major) { sa.y -= shift; sb.y -= shift; } else { sa.x -= shift; sb.x -= shift; }
+    classify_line_unit(sa, sb, bits, major, width, f);
+    return f;
+  };
+  out = frame(xm);
+  if (!ambiguousAxis) return out;
+  SparseCoverage other = frame(!xm);
+  for (auto& [p, c] : out) {
+    auto it = other.find(p);
+    if (c == Coverage::Must && (it == other.end() || it->second != Coverage::Must)) c = Coverage::May;
+  }
+  for (auto& [p, c] : other) raise_sparse(out, p.x, p.y, Coverage::May);
+  return out;
+}
+
+template <class S>
+void classify_line(const WindowVertex<S>& a, const WindowVertex<S>& b, int width, int subpixelBits, CoverageMap& m) {
+  for (const auto& [p, c] : classify_line_sparse(a, b, width, subpixelBits)) m.raise(p.x, p.y, c);
+}
+
+// The per-line rules of §3.4.1 that are not per pixel, for an implementation's fragments of one line:
+// count within ±width of the diamond-exit count (times width), at most `width` per major-axis column.
+struct LineRuleReport {
+  bool ok = true;
+  int reference = 0;     // diamond-exit fragments on the implementation's grid, times width
+  int produced = 0;
+  int maxPerColumn = 0;  // most fragments in one major-axis column (row, y-major)
+  std::string why;       // empty when ok
+};
+
+template <class S>
+LineRuleReport check_line_rules(const WindowVertex<S>& a, const WindowVertex<S>& b, int width, int subpixelBits,
+                                const std::vector<Pixel>& produced) {
+  LineRuleReport r;
+  if (width < 1) width = 1;
+  r.reference = static_cast<int>(rasterize_line(a, b, width, subpixelBits, LineAlgo::DiamondExit).size());
+  r.produced = static_cast<int>(produced.size());
+  if (r.produced > r.reference + width || r.produced < r.reference - width) {
+    r.ok = false;
+    r.why = "fragment count " + std::to_string(r.produced) + " not within ±" + std::to_string(width) + " of " +
+            std::to_string(r.reference);
+  }
+  // Major axis from the implementation's grid; near the diagonal either reading is accepted.
+  auto worst = [&](bool xm) {
+    std::map<int, int> n;
+    int w = 0;
+    for (const Pixel& p : produced) w = std::max(w, ++n[xm ? p.x : p.y]);
+    return w;
+  };
+  using T = Traits<S>;
+  const S gap = T::abs(S(T::abs(b.win.x - a.win.x) - T::abs(b.win.y - a.win.y)));
+  const bool xm = grid_is_x_major(a, b), ambiguousAxis = gap <= S(std::ldexp(1.0, 1 - subpixelBits));
+  r.maxPerColumn = ambiguousAxis ? std::min(worst(xm), worst(!xm)) : worst(xm);
+  if (r.maxPerColumn > width) {
+    r.ok = false;
+    if (!r.why.empty()) r.why += "; ";
+    r.why += std::to_string(r.maxPerColumn) + " fragments in one major-axis column (at most " + std::to_string(width) + ")";
+  }
+  return r;
+}
+
+// Per-pixel judgement of an implementation's fragments against a map.
+struct CoverageCheck {
+  std::vector<Pixel> extra;    // produced where MUST-NOT
+  std::vector<Pixel> missing;  // MUST but not produced
+  bool ok() const { return extra.empty() && missing.empty(); }
+};
+inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixel>& produced) {
+  CoverageCheck r;
+  std::vector<char> hit(m.cls.size(), 0);
+  for (const Pixel& p : produced) {
+    if (!m.inside(p.x, p.y)) continue;  // outside the window: not judged here
+    hit[static_cast<size_t>(p.y) * m.width + p.x] = 1;
+    if (m.at(p.x, p.y) == Coverage::MustNot) r.extra.push_back(p);
+  }
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (m.at(x, y) == Coverage::Must && !hit[static_cast<size_t>(y) * m.width + x]) r.missing.push_back({x, y});
+  return r;
+}
+
+// ---- points ----
+
+// §3.3.1 with the implementation's snap: the centre may move by half a grid unit (2^-(bits+1)) in
+// x and y, and a size ending in exactly .5 may round either way. MUST = pixels every such point
+// covers, MAY = pixels some cover.
+template <class S> void classify_point(const Vec3<S>& win, S size, int subpixelBits, CoverageMap& m) {
+  const S d = S(std::ldexp(1.0, -(std::clamp(subpixelBits, 1, kMaxSubpixelBits) + 1)));
+  std::vector<int> sizes{rounded_point_size(size)};
+  if (Traits<S>::isfinite(size) && size - tier_floor(size) == S(0.5)) sizes.push_back(rounded_point_size(S(size - S(0.5))));
+  std::map<Pixel, int> count;
+  int variants = 0;
+  for (int s : sizes)
+    for (S dx : {S(-d), S(0), d})
+      for (S dy : {S(-d), S(0), d}) {
+        ++variants;
+        for (const Pixel& p : rasterize_point(Vec3<S>(S(win.x + dx), S(win.y + dy), win.z), S(s), PointRule::GL))
+          ++count[p];
+      }
+  for (const auto& [p, n] : count) m.raise(p.x, p.y, n == variants ? Coverage::Must : Coverage::May);
+}
+
+// The contract's form: GL's minimum SUBPIXEL_BITS (4), the largest snapping error a conformant
+// implementation may have.
+template <class S> void classify_point(const Vec3<S>& win, S size, CoverageMap& m) { classify_point(win, size, 4, m); }
+
+// ---- triangles ----
+
+// 2·(edge function) against 5·(|dx| + |dy|): the edge line moves by at most 2.5 fine units in x and y
+// when its ends do, which changes E = (q - p) × (X - p) by at most 2.5·(|dx| + |dy|).
+inline int edge_class(GridPoint p, GridPoint q, GridPoint X) {  // +1 robustly inside, -1 robustly outside, 0 band
+  const i128 e2 = 2 * orient2(p, q, X);
+  const i128 dx = i128(q.x) - p.x, dy = i128(q.y) - p.y;
+  const i128 band = kLineMarginL1 * ((dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy));
+  return e2 > band ? 1 : (e2 < -band ? -1 : 0);
+}
+
+// MUST where the pixel centre is robustly inside all three edges, MUST-NOT where robustly outside
+// one, MAY in the snapping band of an edge (whatever the tie rule). A triangle that snaps to zero
+// area on the fine grid gets MAY wherever it is not robustly outside in either orientation.
+template <class S> void classify_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b, const WindowVertex<S>& c,
+                                          int subpixelBits, CoverageMap& m) {
+  int bits = 0;
+  std::array<GridPoint, 3> g{};
+  if (!snap_fine(a, subpixelBits, bits, g[0]) || !snap_fine(b, subpixelBits, bits, g[1]) ||
+      !snap_fine(c, subpixelBits, bits, g[2]))
+    return;
+  const i128 o = orient2(g[0], g[1], g[2]);
+  if (o < 0) std::swap(g[1], g[2]);
+  const std::int64_t U = std::int64_t(1) << bits;
+  const i128 x0 = floor_div(std::min({g[0].x, g[1].x, g[2].x}), U) - 1, x1 = floor_div(std::max({g[0].x, g[1].x, g[2].x}), U) + 1;
+  const i128 y0 = floor_div(std::min({g[0].y, g[1].y, g[2].y}), U) - 1, y1 = floor_div(std::max({g[0].y, g[1].y, g[2].y}), U) + 1;
+  // Only the part inside the map matters.
+  const i128 cx0 = std::max<i128>(x0, 0), cx1 = std::min<i128>(x1, m.width - 1);
+  const i128 cy0 = std::max<i128>(y0, 0), cy1 = std::min<i128>(y1, m.height - 1);
+  for (i128 j = cy0; j <= cy1; ++j)
+    for (i128 i = cx0; i <= cx1; ++i) {
+      const GridPoint X = pixel_centre(static_cast<std::int64_t>(i), static_cast<std::int64_t>(j), bits);
+      auto classOf = [&](const std::array<GridPoint, 3>& t) {
+        int worst = 1;
+        for (int e = 0; e < 3; ++e) worst = std::min(worst, edge_class(t[e], t[(e + 1) % 3], X));
+        return worst;
+      };
+      int k = classOf(g);
+      if (o == 0) k = std::max(classOf(g), classOf({g[0], g[2], g[1]})) >= 0 ? 0 : -1;
+      if (k > 0) m.raise(int(i), int(j), Coverage::Must);
+      else if (k == 0) m.raise(int(i), int(j), Coverage::May);
+    }
+}
+
+}  // namespace ff::ref
