@@ -9,6 +9,7 @@
 
 #include "ref/clip.h"
 #include "ref/coverage.h"
+#include "ref/error_model.h"
 #include "ref/features.h"
 #include "ref/lighting.h"
 #include "ref/outputs.h"
@@ -168,6 +169,7 @@ template <class S> class Machine {
     verts_.clear();
     features_ = derive_features(lighting_);
     drawFeatures_.push_back(features_);
+    bounds_.merge(lighting_bounds(lighting_, features_));
   }
 
   void vertex(float x, float y, float z, float w) { verts_.push_back(process_vertex(Vec4<S>(S(x), S(y), S(z), S(w)))); }
@@ -184,6 +186,12 @@ template <class S> class Machine {
   }
 
   const std::vector<Features>& draw_features() const { return drawFeatures_; }
+  // The error model's bounds for everything drawn so far (ref/error_model.h).
+  ErrorBounds bounds() const {
+    ErrorBounds b = bounds_;
+    b.merge(position_bounds(maxNdc_, viewport_.w, viewport_.h, opt_.variants.subpixelBits));
+    return b;
+  }
   const LightingState<S>& lighting() const { return lighting_; }
 
   // Exposed for tests and the bench: the whole per-vertex stage for the current state.
@@ -192,6 +200,7 @@ template <class S> class Machine {
     PipeVertex<S> pv;
     pv.eye = mv.m * obj;
     pv.clip = projection_.top().m * pv.eye;
+    track_ndc(pv.clip);
     if (lighting_.enabled) {
       LightingInput<S> in;
       in.eyePos = eye_point(pv.eye);
@@ -200,8 +209,11 @@ template <class S> class Machine {
       in.material[0] = &lighting_.material[0];
       in.material[1] = &lighting_.material[1];
       LightingOptions lo{opt_.variants.half, opt_.variants.mutant};
-      LightKernel<S> k = opt_.specialised ? specialised_kernel<S>(features_.kernel_key())
-                                          : generic_kernel<S>(features_.kernel_key());
+      LightKernel<S> k = generic_kernel<S>(features_.kernel_key());
+      // The 128 specialisations are instantiated for the hardware tiers; __float128 and MPFR (the
+      // oracle) always take the generic all-terms path.
+      if constexpr (std::is_floating_point_v<S>)
+        if (opt_.specialised) k = specialised_kernel<S>(features_.kernel_key());
       LitColors<S> lit = k(lighting_, in, lo);
       pv.front = clamp_color(lit.primary[0]);
       pv.back = clamp_color(lit.primary[1]);
@@ -249,6 +261,26 @@ template <class S> class Machine {
   static Vec4<S> clamp01(const Vec4<S>& c) {
     auto cl = [](S v) { return v < S(0) ? S(0) : (v > S(1) ? S(1) : v); };
     return Vec4<S>(cl(c.x), cl(c.y), cl(c.z), cl(c.w));
+  }
+
+  void track_ndc(const Vec4<S>& c) {
+    double w = Traits<S>::to_double(c.w);
+    if (!(w > 0)) return;
+    double m = std::max({std::fabs(Traits<S>::to_double(c.x)), std::fabs(Traits<S>::to_double(c.y)),
+                         std::fabs(Traits<S>::to_double(c.z))}) / w;
+    if (std::isfinite(m)) maxNdc_ = std::max(maxNdc_, std::min(m, 1.0));  // clipped vertices lie within |ndc| ≤ 1
+  }
+
+  // Largest per-pixel colour change between two window vertices (the pixel layer's slack for the
+  // spec's ±1 pixel freedom of placement, §3.4.1).
+  void track_gradient(const WindowVertex<S>& a, const WindowVertex<S>& b) {
+    double dx = Traits<S>::to_double(a.win.x - b.win.x), dy = Traits<S>::to_double(a.win.y - b.win.y);
+    double len = std::max(std::fabs(dx), std::fabs(dy));
+    const S* ca = &a.color.x; const S* cb = &b.color.x;
+    double dc = 0;
+    for (int k = 0; k < 4; ++k) dc = std::max(dc, std::fabs(Traits<S>::to_double(ca[k] - cb[k])));
+    if (len < 1) len = 1;
+    if (std::isfinite(dc)) bounds_.gradient = std::max(bounds_.gradient, dc / len);
   }
 
   bool scissor_passes(int x, int y) const {
@@ -348,6 +380,7 @@ template <class S> class Machine {
     if (!clip_line(a, b, clipPlanes_, opt_.variants.mutant == Mutant::ClipFromFarEndpoint)) return;
     WindowVertex<S> wa = window(a, false), wb = window(b, false);
     out_.primitives.push_back({PrimKind::Line, {to_out(wa), to_out(wb)}, drawIndex_});
+    track_gradient(wa, wb);
     const Mutant m = opt_.variants.mutant;
     LineAlgo algo = m == Mutant::BresenhamTruncated ? LineAlgo::Bresenham : opt_.variants.line;
     auto frags = rasterize_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, algo,
@@ -376,6 +409,7 @@ template <class S> class Machine {
     bool useBack = !front && lighting_.model.twoSide && lighting_.enabled &&
                    opt_.variants.mutant != Mutant::FrontColorForBack;
     if (useBack) for (size_t i = 0; i < clipped.size(); ++i) win[i] = window(clipped[i], true);
+    for (size_t i = 0; i < win.size(); ++i) track_gradient(win[i], win[(i + 1) % win.size()]);
     OutPrimitive prim{PrimKind::Polygon, {}, drawIndex_};
     for (const auto& w : win) prim.v.push_back(to_out(w));
     out_.primitives.push_back(std::move(prim));
@@ -409,6 +443,8 @@ template <class S> class Machine {
   int drawIndex_ = 0;
   Outputs out_;
   CoverageMap coverage_;
+  ErrorBounds bounds_;
+  double maxNdc_ = 0;
 };
 
 }  // namespace ff::ref

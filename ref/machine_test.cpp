@@ -1,0 +1,131 @@
+// Tests of the reference machine's state handling and its end-to-end pipeline. Expected values are
+// hand calculations (shown beside each).
+#include "ref/machine.h"
+
+#include <gtest/gtest.h>
+
+namespace ff::ref {
+namespace {
+
+const float kOrtho[6] = {-1, 1, -1, 1, -1, 1};
+
+double red(const PipeVertex<double>& v) { return v.front.x; }
+
+TEST(Machine, LightPositionedBeforeAndAfterLookAt) {
+  // LookAt eye (5,0,0) → origin, up +y: s = (0,0,-1), u = (0,1,0), -f = (1,0,0) as rows, so the world
+  // direction +x maps to eye +z and the object normal +x to eye +z (hand calc of gluLookAt).
+  // A light (1,0,0,0) given BEFORE LookAt stays eye-space +x: n·L = 0 -> only 0.04 ambient.
+  // Given AFTER LookAt it becomes eye +z: n·L = 1 -> 0.04 + 0.8 = 0.84 (§2.14.2: transformed when set).
+  const float lookAt[9] = {5, 0, 0, 0, 0, 0, 0, 1, 0};
+  const float dir[4] = {1, 0, 0, 0};
+  for (bool after : {false, true}) {
+    Machine<double> m(8, 8);
+    m.enable(gl::LIGHTING, true);
+    m.enable(gl::LIGHT0, true);
+    if (!after) m.light(gl::LIGHT0, gl::POSITION, dir);
+    m.look_at(lookAt);
+    if (after) m.light(gl::LIGHT0, gl::POSITION, dir);
+    m.normal(1, 0, 0);
+    m.begin(gl::POINTS);
+    double expect = double(0.2f) * double(0.2f) + (after ? double(0.8f) : 0.0);
+    EXPECT_NEAR(red(m.process_vertex(Vec4<double>(0, 0, 0, 1))), expect, 1e-12) << "after=" << after;
+  }
+}
+
+TEST(Machine, HeadlampFollowsTheEye) {
+  // Headlamp: light (0,0,0,1) under an identity modelview sits at the eye. Vertex at eye (0,0,-2),
+  // normal +z faces it: n·VP̂ = 1 -> 0.84 regardless of the modelview applied afterwards (hand calc).
+  Machine<double> m(8, 8);
+  m.enable(gl::LIGHTING, true);
+  m.enable(gl::LIGHT0, true);
+  const float pos[4] = {0, 0, 0, 1};
+  m.light(gl::LIGHT0, gl::POSITION, pos);
+  m.translate(0, 0, -2);
+  m.begin(gl::POINTS);
+  EXPECT_NEAR(red(m.process_vertex(Vec4<double>(0, 0, 0, 1))), double(0.2f) * double(0.2f) + double(0.8f), 1e-12);
+}
+
+TEST(Machine, ColoursClampedToZeroOneBeforeInterpolation) {
+  // Emission 2 and a light with negative ambient: §2.14.6 clamps each component to [0,1].
+  // Red: 2 + 0.04 + (-1·0.2) -> clamp 1; green: 0 + 0.04 - 0.2 -> clamp 0 (hand calc).
+  Machine<double> m(8, 8);
+  m.enable(gl::LIGHTING, true);
+  m.enable(gl::LIGHT0, true);
+  const float em[4] = {2, 0, 0, 1}, amb[4] = {-1, -1, -1, 1}, zero[4] = {0, 0, 0, 1};
+  m.material(gl::FRONT, gl::EMISSION, em);
+  m.light(gl::LIGHT0, gl::AMBIENT, amb);
+  m.light(gl::LIGHT0, gl::DIFFUSE, zero);
+  m.begin(gl::POINTS);
+  auto v = m.process_vertex(Vec4<double>(0, 0, 0, 1));
+  EXPECT_EQ(v.front.x, 1.0);
+  EXPECT_EQ(v.front.y, 0.0);
+  Machine<double> mut(8, 8, MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec,
+                                                    Mutant::NoClampBeforeInterp, 8}, true});
+  mut.enable(gl::LIGHTING, true);
+  mut.enable(gl::LIGHT0, true);
+  mut.material(gl::FRONT, gl::EMISSION, em);
+  mut.light(gl::LIGHT0, gl::AMBIENT, amb);
+  mut.light(gl::LIGHT0, gl::DIFFUSE, zero);
+  mut.begin(gl::POINTS);
+  EXPECT_GT(mut.process_vertex(Vec4<double>(0, 0, 0, 1)).front.x, 1.0);
+}
+
+TEST(Machine, PointLandsOnFloorOfWindowCoordinates) {
+  // Ortho [-1,1]², viewport 64×64: x_w = (0.1 + 1)·32 = 35.2 -> pixel (35, 35) (§2.11.1, §3.3.1).
+  Machine<double> m(64, 64);
+  m.matrix_mode(gl::PROJECTION);
+  m.ortho(kOrtho);
+  m.matrix_mode(gl::MODELVIEW);
+  m.color(0.25f, 0.5f, 0.75f, 1);
+  m.begin(gl::POINTS);
+  m.vertex(0.1f, 0.1f, 0, 1);
+  m.end();
+  Outputs o = m.finish();
+  ASSERT_EQ(o.primitives.size(), 1u);
+  EXPECT_NEAR(o.primitives[0].v[0].x, 35.2, 1e-5);
+  EXPECT_FLOAT_EQ(o.image.at(35, 35)[1], 0.5f);
+  EXPECT_EQ(o.image.at(34, 35)[3], 0.0f);
+  EXPECT_EQ(o.coverage[35 * 64 + 35], Coverage::Must);
+}
+
+TEST(Machine, StackOverflowAndUnderflowAreReportedAsGLDoes) {
+  // §2.11.2/§6.2: the projection stack holds at least 2 entries; a third push is STACK_OVERFLOW and
+  // a pop of the last entry STACK_UNDERFLOW (the reference models the minimum depths).
+  Machine<double> m(8, 8);
+  m.matrix_mode(gl::PROJECTION);
+  m.push_matrix();
+  m.push_matrix();
+  m.pop_matrix();
+  m.pop_matrix();
+  Outputs o = m.finish();
+  ASSERT_EQ(o.glErrors.size(), 2u);
+  EXPECT_EQ(o.glErrors[0], gl::STACK_OVERFLOW);
+  EXPECT_EQ(o.glErrors[1], gl::STACK_UNDERFLOW);
+}
+
+TEST(Machine, TwoSidedBackFacingTriangleTakesBackColour) {
+  // A clockwise triangle (back-facing under CCW) with two-sided lighting, light from +z, n = +z:
+  // the back colour uses −n: only ambient 0.04 (hand calc); the mutant FrontColorForBack gives 0.84.
+  for (Mutant mu : {Mutant::None, Mutant::FrontColorForBack}) {
+    Machine<double> m(16, 16, MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, mu, 8}, true});
+    m.matrix_mode(gl::PROJECTION);
+    m.ortho(kOrtho);
+    m.matrix_mode(gl::MODELVIEW);
+    m.enable(gl::LIGHTING, true);
+    m.enable(gl::LIGHT0, true);
+    const float one[1] = {1};
+    m.light_model(gl::LIGHT_MODEL_TWO_SIDE, one);
+    m.begin(gl::TRIANGLES);
+    m.vertex(-0.9f, -0.9f, 0, 1);
+    m.vertex(-0.9f, 0.9f, 0, 1);
+    m.vertex(0.9f, -0.9f, 0, 1);
+    m.end();
+    Outputs o = m.finish();
+    ASSERT_EQ(o.primitives.size(), 1u);
+    double want = mu == Mutant::None ? double(0.2f) * double(0.2f) : double(0.2f) * double(0.2f) + double(0.8f);
+    EXPECT_NEAR(o.primitives[0].v[0].color[0], want, 1e-7);
+  }
+}
+
+}  // namespace
+}  // namespace ff::ref
