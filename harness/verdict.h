@@ -7,6 +7,7 @@
 #include "harness/compare.h"
 #include "harness/deviations.h"
 #include "harness/scene.h"
+#include "harness/worker.h"
 
 namespace ff {
 
@@ -20,7 +21,7 @@ std::optional<Verdict> verdict_from_name(std::string_view);
 bool verdict_is_failure(Verdict);
 
 // How the worker process ended (the caller knows; decide() cannot tell a crash from a timeout).
-enum class WorkerStatus { Ok, Crash, Timeout, Unsupported, BadOutput };
+// WorkerStatus comes from the worker (harness/worker.h).
 
 // The rules, in order:
 //   1. worker not Ok: Crash / Timeout / Unsupported / BadOutput as reported (a deviation entry
