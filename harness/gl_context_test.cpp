@@ -9,6 +9,7 @@
 
 #include "harness/worker.h"
 
+#ifdef FFCONFORM_WITH_GL
 namespace ff {
 namespace {
 
@@ -227,3 +228,6 @@ TEST(LookAt, RotationByHand) {
 
 }  // namespace
 }  // namespace ff
+#else
+TEST(GLContext, NeedsGL) { GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF"; }
+#endif
