@@ -159,6 +159,32 @@ TEST(GLContext, EglSoftpipeGivesDefinedStatus) {
   check_tiny(run_in_worker(tiny_scene(), parse_backend("osmesa"), 30));  // the parent goes on
 }
 
+// Measured on Debian 12 (Mesa 22.3.6, LLVM 15): with LIGHTING and LIGHT0 on, softpipe's feedback pass
+// dies with SIGSEGV inside LLVM's SROA pass while the draw module JITs the vertex program; with
+// DRAW_USE_LLVM=0 the draw module interprets it instead and the scene runs. The suite must report
+// the first as a Crash and go on, and the second must give the hand-calculated point.
+TEST(GLContext, EglSoftpipeLitSceneCrashesOrRunsAndDrawUseLlvm0Runs) {
+  Scene s = tiny_scene();
+  s.calls.resize(9);  // projection + the point only
+  s.calls.insert(s.calls.begin() + 5, {op(Op::Enable, {gl::LIGHTING}), op(Op::Enable, {gl::LIGHT0})});
+  const WorkerResult lit = run_in_worker(s, parse_backend("egl:softpipe"), 30);
+  std::cout << "[egl-softpipe lit] " << to_string(lit.status) << ": " << lit.message << "\n";
+  EXPECT_TRUE(lit.status == WorkerStatus::Ok || lit.status == WorkerStatus::Crash) << lit.message;
+  setenv("DRAW_USE_LLVM", "0", 1);
+  const WorkerResult interp = run_in_worker(s, parse_backend("egl:softpipe"), 30);
+  unsetenv("DRAW_USE_LLVM");
+  ASSERT_EQ(interp.status, WorkerStatus::Ok) << interp.message << "\n" << interp.stderrTail;
+  ASSERT_EQ(interp.out.primitives.size(), 1u);
+  EXPECT_NEAR(interp.out.primitives[0].v[0].x, 10.25, 1e-4);
+  EXPECT_EQ(info_of(interp.out, "env.DRAW_USE_LLVM"), "0");
+  // §2.14.1 with every other value at its default (Table 2.11/2.12): scene colour = emission 0 +
+  // light-model ambient 0.2 * material ambient 0.2 = 0.04; LIGHT0 ambient 0, diffuse 1 times material
+  // diffuse 0.8 times n.L = 1 (n = (0,0,1), L = (0,0,1)); specular material 0. Red = 0.84; alpha =
+  // material diffuse alpha = 1.
+  EXPECT_NEAR(interp.out.primitives[0].v[0].color[0], 0.84, 1e-6);
+  EXPECT_NEAR(interp.out.primitives[0].v[0].color[3], 1.0, 1e-6);
+}
+
 TEST(GLContext, OSMesaSoftpipeGivesDefinedStatus) {
   const WorkerResult r = run_in_worker(tiny_scene(), parse_backend("osmesa:softpipe"), 30);
   print_info("osmesa-softpipe", r);
