@@ -50,11 +50,8 @@ template <class S> unsigned cs_lowest_bit(unsigned c) { return c & (~c + 1u); }
 // on x = xmin is on it, whatever rounding did to y). At most 4 moves per endpoint; if rounding near a
 // corner still leaves codes, the result is clamped into the rectangle. NaN/Inf or an empty
 // rectangle: rejected. Returns false when rejected, else writes the clipped segment.
-template <class S> bool cohen_sutherland(Segment2<S> in, S xmin, S ymin, S xmax, S ymax, Segment2<S>& out) {
+template <class S> bool cohen_sutherland_ordered(Segment2<S> in, S xmin, S ymin, S xmax, S ymax, Segment2<S>& out) {
   using T = Traits<S>;
-  for (S v : {in.x0, in.y0, in.x1, in.y1, xmin, ymin, xmax, ymax})
-    if (!T::isfinite(v)) return false;
-  if (!(xmin <= xmax && ymin <= ymax)) return false;
   Segment2<S> cur = in;
   unsigned done0 = 0, done1 = 0;  // boundaries each endpoint has been moved onto
   for (int step = 0; step < 8; ++step) {
@@ -81,6 +78,21 @@ template <class S> bool cohen_sutherland(Segment2<S> in, S xmin, S ymin, S xmax,
   auto clampv = [](S v, S lo, S hi) { return v < lo ? lo : (v > hi ? hi : v); };
   out = {clampv(cur.x0, xmin, xmax), clampv(cur.y0, ymin, ymax), clampv(cur.x1, xmin, xmax),
          clampv(cur.y1, ymin, ymax)};
+  return true;
+}
+
+// The endpoints are processed in a canonical order (lexicographically smaller original first), so
+// swapping them gives the same segment reversed, bit for bit, even where rounding decides.
+template <class S> bool cohen_sutherland(Segment2<S> in, S xmin, S ymin, S xmax, S ymax, Segment2<S>& out) {
+  using T = Traits<S>;
+  for (S v : {in.x0, in.y0, in.x1, in.y1, xmin, ymin, xmax, ymax})
+    if (!T::isfinite(v)) return false;
+  if (!(xmin <= xmax && ymin <= ymax)) return false;
+  const bool swap = in.x1 < in.x0 || (in.x1 == in.x0 && in.y1 < in.y0);
+  if (!swap) return cohen_sutherland_ordered(in, xmin, ymin, xmax, ymax, out);
+  Segment2<S> r{};
+  if (!cohen_sutherland_ordered(Segment2<S>{in.x1, in.y1, in.x0, in.y0}, xmin, ymin, xmax, ymax, r)) return false;
+  out = {r.x1, r.y1, r.x0, r.y0};
   return true;
 }
 
