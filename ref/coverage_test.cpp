@@ -1,0 +1,172 @@
+// Coverage classes: a legal Bresenham line and a parallelogram rasterizer pass; a line with one middle
+// pixel moved off by one fails; points and triangles near pixel edges get MAY.
+#include "ref/coverage.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace ff::ref {
+namespace {
+
+template <class S> WindowVertex<S> wv(double x, double y) {
+  WindowVertex<S> v;
+  v.win = Vec3<S>(S(x), S(y), S(0));
+  return v;
+}
+
+std::vector<Pixel> pixels_of(const std::vector<LineFragment<double>>& f) {
+  std::vector<Pixel> p;
+  for (const auto& x : f) p.push_back({x.x, x.y});
+  return p;
+}
+
+bool line_passes(const WindowVertex<double>& a, const WindowVertex<double>& b, int width, int bits,
+                 const std::vector<Pixel>& produced, std::string* why = nullptr) {
+  CoverageMap m(64, 64);
+  classify_line(a, b, width, bits, m);
+  auto c = check_coverage(m, produced);
+  auto r = check_line_rules(a, b, width, bits, produced);
+  if (why) *why = r.why + " extra " + std::to_string(c.extra.size()) + " missing " + std::to_string(c.missing.size());
+  return c.ok() && r.ok;
+}
+
+// A Bresenham line between pixel centres (the slide's algorithm on its own terms) is legal, and so is
+// the reference's own diamond exit. Moving one middle pixel off by one (hand-picked: column 5 of
+// (0.5,0.5)-(20.5,7.5) has y = 2.25, robustly row 2) leaves a MUST pixel uncovered; moving it by two
+// also lands on MUST-NOT.
+TEST(LineCoverage, BresenhamPassesOffByOneFails) {
+  auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 7.5);
+  auto bres = pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham));
+  std::string why;
+  EXPECT_TRUE(line_passes(a, b, 1, 8, bres, &why)) << why;
+  EXPECT_TRUE(line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::DiamondExit)), &why)) << why;
+  auto moved = bres;
+  ASSERT_EQ(moved[5], (Pixel{5, 2}));
+  moved[5].y = 3;
+  CoverageMap m(64, 64);
+  classify_line(a, b, 1, 8, m);
+  EXPECT_EQ(m.at(5, 2), Coverage::Must);
+  EXPECT_EQ(m.at(5, 3), Coverage::May);  // within one unit: allowed there, but (5,2) is now missing
+  auto c = check_coverage(m, moved);
+  ASSERT_EQ(c.missing.size(), 1u);
+  EXPECT_EQ(c.missing[0], (Pixel{5, 2}));
+  moved[5].y = 4;
+  EXPECT_EQ(check_coverage(m, moved).extra.size(), 1u);
+}
+
+// A parallelogram rasterizer in the style of llvmpipe (x-major: columns whose centre lies in
+// [xa, xb), the row whose centre is nearest the line at the column centre) on random lines with
+// generic endpoints: legal everywhere. The reference's diamond exit passes its own classes too, at 4
+// and 8 subpixel bits, in every direction.
+std::vector<Pixel> parallelogram(double xa, double ya, double xb, double yb) {
+  std::vector<Pixel> out;
+  const bool xm = std::abs(xb - xa) >= std::abs(yb - ya);
+  if (!xm) {
+    for (auto p : parallelogram(ya, xa, yb, xb)) out.push_back({p.y, p.x});
+    return out;
+  }
+  const double lo = std::min(xa, xb), hi = std::max(xa, xb), m = (yb - ya) / (xb - xa);
+  for (int i = int(std::floor(lo - 0.5)); i <= int(std::ceil(hi)); ++i) {
+    const double cx = i + 0.5;
+    const bool in = xa < xb ? (cx >= xa && cx < xb) : (cx <= xa && cx > xb);
+    if (in) out.push_back({i, int(std::floor(ya + (cx - xa) * m))});
+  }
+  return out;
+}
+
+TEST(LineCoverage, ParallelogramAndDiamondExitPassRandomLines) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(2, 60);
+  int pass = 0;
+  for (int k = 0; k < 2000; ++k) {
+    auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng));
+    std::string why;
+    for (int bits : {4, 8}) {
+      EXPECT_TRUE(line_passes(a, b, 1, bits, pixels_of(rasterize_line(a, b, 1, bits, LineAlgo::DiamondExit)), &why)) << why;
+      for (int w : {2, 3})
+        EXPECT_TRUE(line_passes(a, b, w, bits, pixels_of(rasterize_line(a, b, w, bits, LineAlgo::DiamondExit)), &why))
+            << "width " << w << why;
+    }
+    const bool ok = line_passes(a, b, 1, 8, parallelogram(a.win.x, a.win.y, b.win.x, b.win.y), &why);
+    EXPECT_TRUE(ok) << a.win.x << "," << a.win.y << " " << b.win.x << "," << b.win.y << why;
+    pass += ok;
+  }
+  EXPECT_EQ(pass, 2000);
+}
+
+// Mutant BresenhamTruncated: endpoints (int)(x - 1/2) move the line by a pixel; on an off-centre
+// line it must fail somewhere (any of 200 random lines), while the reference passes all of them.
+TEST(LineCoverage, TruncatedBresenhamIsCaught) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(2, 60);
+  int caught = 0;
+  for (int k = 0; k < 200; ++k) {
+    auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng));
+    caught += !line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, true)));
+  }
+  EXPECT_GT(caught, 100);
+}
+
+// Count and column rules by hand: the 20-column line has 20 diamond-exit fragments; 22 fragments
+// (+2) fail the count rule, two fragments in one column fail the column rule.
+TEST(LineCoverage, NonPerPixelRules) {
+  auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 7.5);
+  auto de = pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::DiamondExit));
+  ASSERT_EQ(de.size(), 20u);
+  auto more = de;
+  more.push_back({20, 7});
+  EXPECT_TRUE(check_line_rules(a, b, 1, 8, more).ok);  // +1: allowed
+  more.push_back({21, 7});
+  EXPECT_FALSE(check_line_rules(a, b, 1, 8, more).ok);
+  auto twice = de;
+  twice[3] = {2, 0};  // column 2 (hand: y = 1.2 there, row 1) now also holds row 0
+  auto r = check_line_rules(a, b, 1, 8, twice);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.maxPerColumn, 2);
+}
+
+// Points: centre (2.5, 2.5) is robust (MUST (2,2), neighbours MUST-NOT); 1e-4 below the edge x = 3 at
+// 4 subpixel bits (snap error 1/32) pixels 2 and 3 are both MAY.
+TEST(PointCoverage, NearEdgeIsMay) {
+  CoverageMap m(8, 8);
+  classify_point(Vec3<double>(2.5, 2.5, 0), 1.0, m);
+  EXPECT_EQ(m.at(2, 2), Coverage::Must);
+  EXPECT_EQ(m.at(3, 2), Coverage::MustNot);
+  CoverageMap n(8, 8);
+  classify_point(Vec3<double>(3 - 1e-4, 2.5, 0), 1.0, n);
+  EXPECT_EQ(n.at(2, 2), Coverage::May);
+  EXPECT_EQ(n.at(3, 2), Coverage::May);
+  EXPECT_EQ(n.at(4, 2), Coverage::MustNot);
+  // Size 2.5 may round to 2 or 3: size-3 square at floor = 2 (1..3) vs size-2 at corner 3 (2..3).
+  CoverageMap s(8, 8);
+  classify_point(Vec3<double>(2.7, 2.7, 0), 2.5, s);
+  EXPECT_EQ(s.at(2, 2), Coverage::Must);
+  EXPECT_EQ(s.at(1, 1), Coverage::May);
+}
+
+// Triangles: rasterize_triangle (exact spans, top-left ties) always passes classify_triangle (edge
+// bands); a centre exactly on an edge is MAY, deep inside MUST.
+TEST(TriangleCoverage, RasterizerPassesAndEdgesAreMay) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(0, 32);
+  for (int k = 0; k < 500; ++k) {
+    auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng)), c = wv<double>(u(rng), u(rng));
+    CoverageMap m(32, 32);
+    classify_triangle(a, b, c, 8, m);
+    std::vector<Pixel> got;
+    for (const auto& f : rasterize_triangle(a, b, c, 8)) got.push_back({f.x, f.y});
+    EXPECT_TRUE(check_coverage(m, got).ok()) << k;
+  }
+  CoverageMap m(16, 16);
+  classify_triangle(wv<double>(0.5, 0.5), wv<double>(10.5, 0.5), wv<double>(0.5, 10.5), 8, m);
+  EXPECT_EQ(m.at(0, 0), Coverage::May);   // the centre is the vertex
+  EXPECT_EQ(m.at(3, 0), Coverage::May);   // on the bottom edge
+  EXPECT_EQ(m.at(3, 3), Coverage::Must);
+  EXPECT_EQ(m.at(9, 9), Coverage::MustNot);
+}
+
+}  // namespace
+}  // namespace ff::ref
