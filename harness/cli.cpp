@@ -14,10 +14,15 @@
 #include "harness/results.h"
 #include "harness/runner.h"
 
-namespace ff {
-int bless_main(const std::vector<std::string>& args);
-int bench_main(const std::vector<std::string>& args);
+#if __has_include("harness/golden.h") && __has_include("harness/bench.h")
+#include "harness/bench.h"
+#include "harness/golden.h"
+#else
+namespace ff {   // until the oracle/bench module is in the tree
+inline int bless_main(const std::vector<std::string>&) { std::fprintf(stderr, "ffconform: bless not built\n"); return 2; }
+inline int bench_main(const std::vector<std::string>&) { std::fprintf(stderr, "ffconform: bench not built\n"); return 2; }
 }
+#endif
 
 namespace {
 using namespace ff;
