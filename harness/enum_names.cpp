@@ -95,7 +95,9 @@ std::string nearest_name(std::string_view word, std::span<const std::string_view
   std::string best;
   std::size_t bestDist = limit + 1;
   for (std::string_view c : candidates) {
-    std::size_t d = edit_distance(w, upper(c));
+    const std::string u = upper(c);
+    std::size_t d = edit_distance(w, u);
+    if (w.size() >= 3 && u.starts_with(w)) d = std::min<std::size_t>(d, 1);  // an abbreviation
     if (d < bestDist) bestDist = d, best = std::string(c);
   }
   return best;
