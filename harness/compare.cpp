@@ -156,7 +156,9 @@ void compare_draw(VertexLayerState& st, int draw, const PrimList& R, const PrimL
     const OutPrimitive& r = *R[i];
     const OutPrimitive& a = *A[j];
     std::string where = "draw " + std::to_string(draw) + " primitive " + std::to_string(i);
-    if (r.kind != a.kind) {
+    // LINE and LINE_RESET differ only in the stipple counter (§5.3): the same primitive.
+    auto lineish = [](PrimKind k) { return k == PrimKind::Line || k == PrimKind::LineReset; };
+    if (r.kind != a.kind && !(lineish(r.kind) && lineish(a.kind))) {
       st.problems.push_back(where + ": reference " + kind_name(r.kind) + ", GL " + kind_name(a.kind));
       ++i, ++j, ++st.primCounter;
       continue;

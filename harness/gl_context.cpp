@@ -55,7 +55,7 @@ namespace {
   X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)         \
   X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)            \
   X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough)
-#define FF_GL_OPTIONAL(X) X(glSecondaryColor3f)
+#define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor)
 
 struct GLFns {
 #define FF_GL_MEMBER(name) decltype(&::name) name = nullptr;
@@ -191,6 +191,9 @@ void drain_errors(const GLFns& gl, std::vector<std::uint32_t>* errors, std::vect
 // multisampling and smoothing off unless a case asks), then a clear to (0,0,0,0).
 void pin_state(const GLFns& gl, int width, int height) {
   for (GLenum cap : {GL_DITHER, GL_MULTISAMPLE, GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH}) gl.glDisable(cap);
+  // GL 2.1 §3.10/§4.1: fragment colours are clamped to [0,1]. A float colour buffer would leave them
+  // unclamped (ARB_color_buffer_float's FIXED_ONLY default), so ask for GL 2.1's behaviour explicitly.
+  if (gl.glClampColor) gl.glClampColor(GL_CLAMP_FRAGMENT_COLOR, GL_TRUE);
   gl.glViewport(0, 0, width, height);
   gl.glScissor(0, 0, width, height);
   gl.glClearColor(0, 0, 0, 0);
