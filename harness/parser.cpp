@@ -209,7 +209,7 @@ constexpr std::string_view kClipPlaneNames[] = {"CLIP_PLANE0", "CLIP_PLANE1", "C
                                                 "CLIP_PLANE3", "CLIP_PLANE4", "CLIP_PLANE5"};
 constexpr std::string_view kClearBitNames[] = {"COLOR_BUFFER_BIT", "DEPTH_BUFFER_BIT"};
 
-const EnumClass kCap{"capability for Enable/Disable", kCapNames};
+const EnumClass kCap{"capability", kCapNames};
 const EnumClass kLight{"light", kLightNames};
 const EnumClass kLightParam{"Light parameter", kLightParamNames};
 const EnumClass kLightModel{"LightModel parameter", kLightModelNames};
