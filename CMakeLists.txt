@@ -37,3 +37,25 @@ add_subdirectory(harness)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)
+
+# --- fuzzing ---
+# FFCONFORM_FUZZ=ON (Clang only; tools/fuzz.sh configures build/fuzz): every library is instrumented
+# with -fsanitize=fuzzer-no-link,address,undefined and harness/parser_fuzz.cpp becomes the libFuzzer
+# executable `parser_fuzz` (-fsanitize=fuzzer,address,undefined). Off by default: no effect on other builds.
+option(FFCONFORM_FUZZ "Build the libFuzzer targets (Clang only)" OFF)
+if(FFCONFORM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FFCONFORM_FUZZ needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(ff_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                    -fno-omit-frame-pointer)
+  foreach(lib ffref ffharness)
+    target_compile_options(${lib} PRIVATE ${ff_fuzz_flags})
+  endforeach()
+  add_executable(parser_fuzz harness/parser_fuzz.cpp)
+  target_compile_options(parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer)
+  target_link_options(parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(parser_fuzz PRIVATE ffharness ff_warnings)
+endif()
+# --- end fuzzing ---
