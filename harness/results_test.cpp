@@ -12,7 +12,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include "harness/atomic_file.h"
@@ -159,15 +158,24 @@ TEST(ResultsJson, RoundTripsEveryField) {
   EXPECT_EQ(results_to_json(back), results_to_json(read_results_json(path)));
 }
 
+// Removes the value of every "seconds" key (up to the next ',' or newline).
+std::string strip_seconds(std::string s) {
+  const std::string key = "\"seconds\": ";
+  for (size_t p = s.find(key); p != std::string::npos; p = s.find(key, p + key.size())) {
+    size_t e = s.find_first_of(",\n", p + key.size());
+    s.erase(p + key.size(), e - p - key.size());
+  }
+  return s;
+}
+
 // Stripping every "seconds" field leaves runs that differ only in timing byte-identical.
 TEST(ResultsJson, DeterministicApartFromSeconds) {
   RunResults a = sample_run(), b = sample_run();
   b.seconds = 9;
   b.cases[0].seconds = 7;
   EXPECT_EQ(results_to_json(a), results_to_json(sample_run()));
-  const std::regex secs("\"seconds\": [^,\\n]*");
   EXPECT_NE(results_to_json(a), results_to_json(b));
-  EXPECT_EQ(std::regex_replace(results_to_json(a), secs, ""), std::regex_replace(results_to_json(b), secs, ""));
+  EXPECT_EQ(strip_seconds(results_to_json(a)), strip_seconds(results_to_json(b)));
 }
 
 TEST(ResultsJson, CountsPerVerdict) {
