@@ -196,16 +196,27 @@ template <class S> void classify_point(const Vec3<S>& win, S size, int subpixelB
   const S d = S(std::ldexp(1.0, -(std::clamp(subpixelBits, 1, kMaxSubpixelBits) + 1)));
   std::vector<int> sizes{rounded_point_size(size)};
   if (Traits<S>::isfinite(size) && size - tier_floor(size) == S(0.5)) sizes.push_back(rounded_point_size(S(size - S(0.5))));
-  std::map<Pixel, int> count;
-  int variants = 0;
+  // Each variant's square, clamped to the map: MAY on the union, MUST on the intersection (a pixel
+  // every variant covers). A variant with no pixel in the map empties the intersection.
+  const PixelBox box{0, 0, m.width, m.height};
+  PixelBox all{0, 0, m.width, m.height};
+  bool any = false;
   for (int s : sizes)
     for (S dx : {S(-d), S(0), d})
       for (S dy : {S(-d), S(0), d}) {
-        ++variants;
-        for (const Pixel& p : rasterize_point(Vec3<S>(S(win.x + dx), S(win.y + dy), win.z), S(s), PointRule::GL))
-          ++count[p];
+        PixelBox sq;
+        if (!point_square(Vec3<S>(S(win.x + dx), S(win.y + dy), win.z), s, PointRule::GL, box, sq)) {
+          all = {0, 0, 0, 0};
+          continue;
+        }
+        any = true;
+        all = {std::max(all.x0, sq.x0), std::max(all.y0, sq.y0), std::min(all.x1, sq.x1), std::min(all.y1, sq.y1)};
+        for (std::int64_t j = sq.y0; j < sq.y1; ++j)
+          for (std::int64_t i = sq.x0; i < sq.x1; ++i) m.raise(int(i), int(j), Coverage::May);
       }
-  for (const auto& [p, n] : count) m.raise(p.x, p.y, n == variants ? Coverage::Must : Coverage::May);
+  if (!any) return;
+  for (std::int64_t j = all.y0; j < all.y1; ++j)
+    for (std::int64_t i = all.x0; i < all.x1; ++i) m.raise(int(i), int(j), Coverage::Must);
 }
 
 // The contract's form: GL's minimum SUBPIXEL_BITS (4), the largest snapping error a conformant

@@ -116,10 +116,13 @@ template <class S> class Machine {
   void front_face(gl::Enum mode) { frontFaceCCW_ = mode == gl::CCW; }
   void cull_face(gl::Enum mode) { cullMode_ = mode; }
   void shade_model(gl::Enum mode) { flat_ = mode == gl::FLAT; }
-  void point_size(float s) { pointSize_ = S(s); }
-  void line_width(float w) { lineWidth_ = S(w); }
-  void viewport(int x, int y, int w, int h) { viewport_ = {x, y, w, h}; }
-  void scissor(int x, int y, int w, int h) { scissorBox_ = {x, y, w, h}; }
+  // §3.3 / §3.4.2: a size or width <= 0 is INVALID_VALUE and leaves the state as it was (NaN is
+  // not <= 0: it is stored, and rasterizes as size 1).
+  void point_size(float s) { if (s <= 0.0f) record_error(gl::INVALID_VALUE); else pointSize_ = S(s); }
+  void line_width(float w) { if (w <= 0.0f) record_error(gl::INVALID_VALUE); else lineWidth_ = S(w); }
+  // §2.11.1 / §4.1.2: a negative width or height is INVALID_VALUE; the call is then ignored.
+  void viewport(int x, int y, int w, int h) { if (w < 0 || h < 0) record_error(gl::INVALID_VALUE); else viewport_ = {x, y, w, h}; }
+  void scissor(int x, int y, int w, int h) { if (w < 0 || h < 0) record_error(gl::INVALID_VALUE); else scissorBox_ = {x, y, w, h}; }
   void depth_range(float n, float f) { depthRange_ = {S(n), S(f)}; }
   void clear_color(const float* c) { std::copy(c, c + 4, clearColor_); }
 
@@ -364,14 +367,15 @@ template <class S> class Machine {
     WindowVertex<S> w = window(p, false);
     out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
-    for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point)) write_fragment(px.x, px.y, c);
+    const PixelBox fb{0, 0, out_.image.width, out_.image.height};   // loops clamped to the framebuffer
+    for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
     classify_point(w.win, pointSize_, coverage_);
   }
 
   int line_width_int() const {
     S w = lineWidth_ + S(0.5);   // §3.4.2: width rounded to the nearest integer, at least 1
-    double d = Traits<S>::to_double(w);
-    int iw = static_cast<int>(d >= 1.0 ? (d > 1e6 ? 1e6 : d) : 1.0);
+    double d = Traits<S>::to_double(w);   // NaN: 1. Above kMaxLineWidth: clamped, as GL clamps to its range
+    int iw = static_cast<int>(d >= 1.0 ? (d > kMaxLineWidth ? kMaxLineWidth : d) : 1.0);
     return std::max(1, iw);
   }
 

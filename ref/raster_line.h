@@ -21,6 +21,9 @@ template <class S> struct LineFragment {
 
 // Longest line rasterized, in pixels along the major axis (a clipped line is at most the viewport).
 inline constexpr std::int64_t kMaxLinePixels = std::int64_t(1) << 24;
+// Widest line rasterized (GL clamps to ALIASED_LINE_WIDTH_RANGE; like kMaxPointSize, this bounds
+// the work: a line replicates each fragment `width` times).
+inline constexpr int kMaxLineWidth = 2048;
 inline constexpr int kMaxSubpixelBits = 16;
 
 // §3.4.1: t = (pr - pa)·(pb - pa) / |pb - pa|^2 at the pixel centre pr, in the tier, from the

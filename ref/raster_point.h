@@ -1,5 +1,6 @@
 // Aliased point rasterization (GL 2.1 §3.3.1), and the slide's ROUND(x) placement as a variant.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -62,17 +63,36 @@ template <class S> bool point_low_index(const S& c, int s, PointRule rule, std::
   return true;
 }
 
-// The s×s square of fragments of a point at window position `win` (z is carried by the caller).
-// NaN/Inf or |coordinate| > 2^40: no fragments. Order: rows bottom to top, left to right.
-template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule) {
-  const int s = rounded_point_size(size);
+// A half-open pixel rectangle [x0, x1) × [y0, y1): the framebuffer a rasterizer's loops are clamped
+// to. The default holds every pixel index an int can name.
+struct PixelBox {
+  std::int64_t x0 = INT32_MIN, y0 = INT32_MIN, x1 = INT32_MAX, y1 = INT32_MAX;
+};
+
+// The point's s×s square [lx, lx+s) × [ly, ly+s) intersected with `box`; false when NaN/Inf or
+// |coordinate| > 2^40 (no fragments) or the intersection is empty.
+template <class S> bool point_square(const Vec3<S>& win, int s, PointRule rule, const PixelBox& box, PixelBox& sq) {
   std::int64_t lx = 0, ly = 0;
-  if (!point_low_index(win.x, s, rule, lx) || !point_low_index(win.y, s, rule, ly)) return {};
+  if (!point_low_index(win.x, s, rule, lx) || !point_low_index(win.y, s, rule, ly)) return false;
+  sq = {std::max(lx, box.x0), std::max(ly, box.y0), std::min(lx + s, box.x1), std::min(ly + s, box.y1)};
+  return sq.x0 < sq.x1 && sq.y0 < sq.y1;
+}
+
+// The s×s square of fragments of a point at window position `win` (z is carried by the caller),
+// only those inside `box` (so a 2048-pixel point costs at most the framebuffer's area).
+// NaN/Inf or |coordinate| > 2^40: no fragments. Order: rows bottom to top, left to right.
+template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule, const PixelBox& box) {
+  PixelBox sq;
+  if (!point_square(win, rounded_point_size(size), rule, box, sq)) return {};
   std::vector<Pixel> out;
-  out.reserve(static_cast<size_t>(s) * s);
-  for (int j = 0; j < s; ++j)
-    for (int i = 0; i < s; ++i) out.push_back({static_cast<int>(lx + i), static_cast<int>(ly + j)});
+  out.reserve(static_cast<size_t>((sq.x1 - sq.x0) * (sq.y1 - sq.y0)));
+  for (std::int64_t j = sq.y0; j < sq.y1; ++j)
+    for (std::int64_t i = sq.x0; i < sq.x1; ++i) out.push_back({static_cast<int>(i), static_cast<int>(j)});
   return out;
+}
+
+template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule) {
+  return rasterize_point(win, size, rule, PixelBox{});
 }
 
 }  // namespace ff::ref
