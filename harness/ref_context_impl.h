@@ -49,8 +49,8 @@ template <class S> class RefContextT final : public RefContext {
       case Op::LookAt: m.look_at(v); break;
       case Op::PushMatrix: m.push_matrix(); break;
       case Op::PopMatrix: m.pop_matrix(); break;
-      case Op::Viewport: m.viewport(int(f(0, 0)), int(f(1, 0)), int(f(2, 0)), int(f(3, 0))); break;
-      case Op::Scissor: m.scissor(int(f(0, 0)), int(f(1, 0)), int(f(2, 0)), int(f(3, 0))); break;
+      case Op::Viewport: m.viewport(gl_int(f(0, 0)), gl_int(f(1, 0)), gl_int(f(2, 0)), gl_int(f(3, 0))); break;
+      case Op::Scissor: m.scissor(gl_int(f(0, 0)), gl_int(f(1, 0)), gl_int(f(2, 0)), gl_int(f(3, 0))); break;
       case Op::DepthRange: m.depth_range(f(0, 0), f(1, 1)); break;
       case Op::ClipPlane: m.clip_plane(e(0), padded(c, pad)); break;
       case Op::PointSize: m.point_size(f(0, 1)); break;
@@ -69,6 +69,14 @@ template <class S> class RefContextT final : public RefContext {
   std::vector<ref::Features> draw_features() const override { return features_; }
 
  private:
+  // A GLint argument held as float: truncated toward zero, saturated to the int range, NaN -> 0
+  // (int(NaN) or int(1e38) would be undefined behaviour; the parser only admits |n| <= 2^24).
+  static int gl_int(float v) {
+    if (!(v == v)) return 0;
+    if (v >= 2147483520.0f) return 2147483520;   // largest float below 2^31
+    if (v <= -2147483648.0f) return -2147483647 - 1;
+    return static_cast<int>(v);
+  }
   static const float* padded(const Call& c, float* pad) {
     for (size_t i = 0; i < c.v.size() && i < 16; ++i) pad[i] = c.v[i];
     return pad;
