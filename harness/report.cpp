@@ -449,10 +449,10 @@ void Page::case_detail(size_t i, const CaseResult& c) {
   h_ << "<div class=\"cols\"><div>";
   case_layers(c);
   case_stats(c);
+  case_vertices(c);
   h_ << "</div><div>";
   case_text(c);
   h_ << "</div></div>\n";
-  case_vertices(c);
   h_ << "</div></details>\n";
 }
 

@@ -11,7 +11,8 @@
 //     layers that ran; "-Infinity" for CRASH/TIMEOUT/BAD-OUTPUT without a comparison);
 //     filters #filter-verdict, #filter-folder, #filter-tag, #filter-text also read from and write to
 //     the URL hash ("report.html#verdict=FAIL&folder=clip&tag=spot"); hidden rows get `hidden`;
-//     #count-visible says how many rows show; the margin column header #sort-margin sorts;
+//     #count-visible says how many rows show; the margin column header #sort-margin sorts (also
+//     "#sort=margin" or "#sort=-margin" in the hash); "#focus=case-N" opens case N and scrolls to it;
 //   - one <details class="case-detail" id="case-N"> per case (open unless PASS): message, layers,
 //     bounds, known deviation (section, reason), crash (signal, worker's last output), images
 //     (reference / actual / difference heatmap + scale bar / coverage mask + legend, zoomed with

@@ -61,7 +61,7 @@ pre.stderr{margin:4px 0 0;background:#fff;border:1px solid #ffcecb;padding:6px;m
 .images{display:flex;gap:16px;flex-wrap:wrap;align-items:flex-start;margin:8px 0}
 figure{margin:0}
 figure img{display:block;image-rendering:pixelated;image-rendering:crisp-edges;border:1px solid var(--line);
-background:repeating-conic-gradient(#eee 0% 25%,#fff 0% 50%) 0 0/16px 16px}
+background:repeating-conic-gradient(#2b2b2b 0% 25%,#383838 0% 50%) 0 0/16px 16px}
 figure img[data-broken]{outline:3px solid var(--fail)}
 figcaption{font-size:12px;margin-top:2px}
 .image-missing{width:256px;height:256px;display:flex;flex-direction:column;align-items:center;justify-content:center;
@@ -145,9 +145,16 @@ inline constexpr const char* kReportScript = R"JS(
     const d = document.getElementById(a.dataset.target);
     if (d) { d.hidden = false; d.open = true; d.scrollIntoView({ block: 'start' }); }
   }));
-  window.addEventListener('hashchange', () => { readHash(); apply(); });
+  // #focus=case-N opens that case and scrolls to it (links from CI, the docs' screenshot).
+  function focus() {
+    const id = new URLSearchParams(location.hash.slice(1)).get('focus');
+    const d = id && document.getElementById(id);
+    if (d) { d.hidden = false; d.open = true; d.scrollIntoView({ block: 'start' }); }
+  }
+  window.addEventListener('hashchange', () => { readHash(); apply(); focus(); });
   readHash();
   apply();
+  focus();
   document.body.dataset.ready = '1';
 })();
 )JS";

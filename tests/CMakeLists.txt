@@ -30,3 +30,12 @@ foreach(case ${ff_case_files})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(case/${name} PROPERTIES LABELS "case;${folder}" TIMEOUT 120)
 endforeach()
+
+# --- report browser test ---
+# report.html in headless Chromium (tests/report_browser_test.sh): DOM counts against results.json,
+# images decoded, URL-hash filter and sort, a screenshot. Exit 77 (skipped) where Chromium is absent.
+add_test(NAME report/browser
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh $<TARGET_FILE:report_fixture_test>
+                 ${PROJECT_BINARY_DIR}/report-browser)
+set_tests_properties(report/browser PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 90)
+# --- end report browser test ---

@@ -8,7 +8,7 @@ pkgs=(build-essential cmake ninja-build pkg-config git
       libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
       libopenimageio-dev openimageio-tools
       clang libclang-rt-14-dev)
-[[ " $* " == *" --with-browser "* ]] && pkgs+=(chromium)
+[[ " $* " == *" --with-browser "* ]] && pkgs+=(chromium python3)  # python3: the DOM checks
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed' || missing+=("$p")
