@@ -12,10 +12,11 @@ runs=${2:-0}
 jobs=${FUZZ_JOBS:-1}
 build=build/fuzz
 if [[ ! -f $build/build.ninja ]]; then
-  # Clang does not search GCC's private include folder, where quadmath.h (ref/scalar.h) lives.
+  # Clang does not search GCC's private include folder, where quadmath.h (ref/scalar.h) lives, and its
+  # libstdc++ lacks numeric_limits<__float128> (fuzz/clang_float128_limits.h; see docs/hardening.md).
   quadmath_dir=$(dirname "$(gcc -print-file-name=include/quadmath.h)")
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DFFCONFORM_FUZZ=ON -DFFCONFORM_WITH_GL=ON -DCMAKE_CXX_FLAGS="-idirafter $quadmath_dir" >/dev/null
+    -DFFCONFORM_FUZZ=ON -DFFCONFORM_WITH_GL=ON -DCMAKE_CXX_FLAGS="-idirafter $quadmath_dir -include $PWD/fuzz/clang_float128_limits.h" >/dev/null
 fi
 ninja -C "$build" parser_fuzz
 corpus=$build/corpus

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Sanitizer lane: builds the `asan` preset (GCC, -fsanitize=address,undefined, no recovery), runs the
+# unit tests, then the whole catalogue against the reference at two tiers:
+#   ffconform run cases --backend ref:double,ref:float --no-report
+# Exits non-zero on any sanitizer report (or a failing unit test). FFCONFORM_ASAN_UNIT_ONLY=1 stops
+# after the unit tests (the CI lane). Extra arguments go to ctest (e.g. -R hostile).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset=asan
+build=build/$preset
+log=$build/sanitizer-logs
+[[ -f $build/build.ninja ]] || cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"
+rm -rf "$log" && mkdir -p "$log"
+# log_path: every report lands in a file, so a report inside a forked worker is not lost either.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:log_path=$PWD/$log/asan}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:log_path=$PWD/$log/ubsan}
+status=0
+start=$(date +%s)
+ctest --preset "$preset" -L unit "$@" || status=1
+echo "asan.sh: unit tests took $(( $(date +%s) - start )) s"
+if [[ ${FFCONFORM_ASAN_UNIT_ONLY:-0} != 1 ]]; then
+  start=$(date +%s)
+  # The verdicts are not this lane's business (the reference against itself at another tier may
+  # FAIL); only a sanitizer report or a crash of ffconform is.
+  set +e
+  "./$build/tools/ffconform" run cases --backend ref:double,ref:float --no-report --quiet \
+    --out "$build/asan-catalogue" -j "$(nproc)"
+  rc=$?
+  set -e
+  echo "asan.sh: catalogue took $(( $(date +%s) - start )) s (ffconform exit $rc)"
+  (( rc > 1 )) && { echo "asan.sh: ffconform ended abnormally ($rc)"; status=1; }
+fi
+if compgen -G "$log/*" >/dev/null; then
+  echo "asan.sh: sanitizer reports:"; cat "$log"/* | head -200
+  status=1
+fi
+exit $status
