@@ -463,11 +463,16 @@ void parse_light_model(Parser&, Args& a, Call& c) {
   a.usage("LightModel PNAME values...");
   const gl::Enum pname = a.enum_arg(kLightModel);
   c.e.push_back(pname);
-  if (pname == gl::LIGHT_MODEL_AMBIENT) a.usage("LightModel LIGHT_MODEL_AMBIENT r g b a"), c.v = a.numbers(4);
-  else if (pname == gl::LIGHT_MODEL_COLOR_CONTROL)
-    a.usage("LightModel LIGHT_MODEL_COLOR_CONTROL SINGLE_COLOR|SEPARATE_SPECULAR_COLOR"),
-        c.e.push_back(a.enum_arg(kColorControl));
-  else a.usage("LightModel " + a.last().text + " value"), c.v = a.numbers(1);
+  if (pname == gl::LIGHT_MODEL_AMBIENT) {
+    a.usage("LightModel LIGHT_MODEL_AMBIENT r g b a");
+    c.v = a.numbers(4);
+  } else if (pname == gl::LIGHT_MODEL_COLOR_CONTROL) {
+    a.usage("LightModel LIGHT_MODEL_COLOR_CONTROL SINGLE_COLOR|SEPARATE_SPECULAR_COLOR");
+    c.e.push_back(a.enum_arg(kColorControl));
+  } else {  // LOCAL_VIEWER, TWO_SIDE: one number, non-zero means true
+    a.usage("LightModel " + a.last().text + " value");
+    c.v = a.numbers(1);
+  }
 }
 
 void parse_material(Parser& p, Args& a, Call& c) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <random>
 #include <cmath>
 #include <cstdint>
 
@@ -574,6 +575,52 @@ TEST(Parser, MeshExpandsIntoCallsAtTheDirectivesLocation) {
   EXPECT_EQ(s.calls[3].op, Op::Vertex);
   EXPECT_EQ(s.calls[50].op, Op::End);
   EXPECT_EQ(s.calls[51].op, Op::Disable);
+}
+
+
+// ---------------------------------------------------------------- robustness of the parser itself
+
+// Deterministic mutation fuzzing of a valid case: every mutant either parses or raises a UserError
+// whose location lies inside the text (line 1..lines, column 1..line length + 1). Any other
+// exception, or a location outside the text, fails.
+TEST(ParserFuzz, MutantsParseOrReportALocatedUserError) {
+  const std::string base =
+      "@title fuzz\n@size 16 16\nMatrixMode PROJECTION\nOrtho -1 1 -1 1 -1 1\nMatrixMode MODELVIEW\n"
+      "Enable LIGHTING\nLight LIGHT0 POSITION 0 0 1 0\nMaterial FRONT SHININESS 0x1p3\n"
+      "Clear COLOR_BUFFER_BIT|DEPTH_BUFFER_BIT\nBegin TRIANGLES\n  Normal 0 0 1\n  Vertex 0 0\n"
+      "  Vertex 1 0\n  Vertex 0 1\nEnd\n@expect image fuzzy maxDifference=0-1 totalPixels=0-3\n"
+      "@tolerance color 1 because\n@mesh sphere slices=3 stacks=2 normals=average\n";
+  const std::string alphabet = " \t\n#@=|-.0123456789xpeEAZaz_GL";
+  std::mt19937 rng(12345);
+  int errors = 0;
+  for (int round = 0; round < 4000; ++round) {
+    std::string t = base;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int k = 0; k < edits; ++k) {
+      const std::size_t at = rng() % t.size();
+      switch (rng() % 3) {
+        case 0: t.erase(at, 1 + rng() % 6); break;
+        case 1: t.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+        default: t[at] = alphabet[rng() % alphabet.size()];
+      }
+    }
+    try {
+      parse_case_text(t, "f.case");
+    } catch (const UserError& e) {
+      ++errors;
+      std::vector<std::size_t> lengths;
+      std::size_t start = 0;
+      for (std::size_t nl; (nl = t.find('\n', start)) != std::string::npos; start = nl + 1) lengths.push_back(nl - start);
+      if (start < t.size()) lengths.push_back(t.size() - start);
+      ASSERT_GE(e.loc.line, 1) << t;
+      ASSERT_LE(static_cast<std::size_t>(e.loc.line), lengths.size()) << t;
+      ASSERT_GE(e.loc.column, 1) << t;
+      ASSERT_LE(static_cast<std::size_t>(e.loc.column), lengths[e.loc.line - 1] + 1) << e.what() << "\n" << t;
+    } catch (const std::exception& e) {
+      FAIL() << "non-user error: " << e.what() << "\n" << t;
+    }
+  }
+  EXPECT_GT(errors, 1000);  // the mutations do reach the error paths
 }
 
 }  // namespace
