@@ -2,6 +2,7 @@
 #include "harness/worker.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <csignal>
 #include <cstdlib>
@@ -164,6 +165,13 @@ TEST(Worker, CapturesTheChildsStderrTail) {
   EXPECT_LE(r.stderrTail.size(), 4096u);
 }
 
+// User + system CPU of all reaped children: a figure that a loaded machine inflates less than wall time.
+double children_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 // Per-case overhead (fork, context creation, two passes, pipe) for a one-point scene; printed for
 // the report, checked only against a loose ceiling so a broken backend shows up as a hang here.
 TEST(Worker, PerCaseOverhead) {
@@ -173,13 +181,14 @@ TEST(Worker, PerCaseOverhead) {
     double total = 0;
     const int n = spec.driver == "softpipe" ? 2 : 5;
     int ok = 0;
+    const double cpu0 = children_cpu_seconds();
     for (int i = 0; i < n; ++i) {
       const WorkerResult r = run_in_worker(point_scene("worker_test/overhead"), spec, 30);
       total += r.seconds;
       ok += r.status == WorkerStatus::Ok;
     }
-    std::cout << "[overhead] " << spec.label() << ": " << total / n * 1e3 << " ms per case (" << ok << "/" << n
-              << " OK)\n";
+    std::cout << "[overhead] " << spec.label() << ": " << total / n * 1e3 << " ms wall, "
+              << (children_cpu_seconds() - cpu0) / n * 1e3 << " ms child CPU per case (" << ok << "/" << n << " OK)\n";
     EXPECT_LT(total / n, 10.0);
   }
 }
