@@ -379,7 +379,9 @@ float Args::number() {
 }
 
 // GLint arguments (Viewport, Scissor): decimal integers, exact in binary32 (|n| <= 2^24).
+// Under @robustness any number is taken (nan, 1e38, 1.5): the player converts it to GLint.
 float Args::integer() {
+  if (p_.robust()) return number();
   const Token& t = next();
   std::size_t i = (t.text[0] == '+' || t.text[0] == '-') ? 1 : 0;
   const bool digits = i < t.text.size() && t.text.find_first_not_of("0123456789", i) == std::string::npos;

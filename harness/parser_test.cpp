@@ -260,11 +260,21 @@ TEST(Parser, CutoffAt180And90AreInRange) {
   EXPECT_NO_THROW(parse_case_text("Light LIGHT0 SPOT_CUTOFF 180\nLight LIGHT0 SPOT_CUTOFF 90\n", "t.case"));
 }
 
-TEST(ParserError, ViewportTakesIntegersEvenUnderRobustness) {
-  // glViewport takes GLint: 1.5 cannot reach GL. "Viewport 0 0 " = 13 columns.
-  const UserError e = error_of("@robustness\nViewport 0 0 1.5 64\n");
-  EXPECT_ERROR_AT(e, 2, 14);
+TEST(ParserError, ViewportTakesIntegers) {
+  // glViewport takes GLint. "Viewport 0 0 " = 13 columns.
+  const UserError e = error_of("Viewport 0 0 1.5 64\n");
+  EXPECT_ERROR_AT(e, 1, 14);
   EXPECT_THAT(e.hint, HasSubstr("GLint"));
+}
+
+TEST(Parser, ViewportTakesAnyNumberUnderRobustness) {
+  // The player converts to GLint (saturating); the parser passes the floats through unchanged.
+  const Scene s = parse_case_text("@robustness\nViewport nan 1e38 1.5 -inf\n", "t.case");
+  ASSERT_EQ(s.calls.size(), 1u);
+  EXPECT_TRUE(std::isnan(s.calls[0].v[0]));
+  EXPECT_EQ(s.calls[0].v[1], 1e38f);
+  EXPECT_EQ(s.calls[0].v[2], 1.5f);
+  EXPECT_EQ(s.calls[0].v[3], -INFINITY);
 }
 
 TEST(ParserError, ProjectionStackOverflow) {
