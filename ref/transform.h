@@ -79,12 +79,14 @@ template <class S> Transform<S> frustum(S l, S r, S b, S t, S n, S f) {
   return Transform<S>::from_matrix(m);
 }
 
-// gluLookAt (GLU 1.3 refpage): f = normalize(centre − eye), s = f × normalize(up), u = normalize(s) × f,
-// M = [s; u; −f] as rows, then translate(−eye).
+// gluLookAt (GLU 1.3): f = normalize(centre − eye), s = normalize(f × normalize(up)), u = s × f,
+// M = [s; u; −f] as rows, then translate(−eye). The refpage's text leaves s unnormalised, which would
+// scale x by sin∠(f, up) whenever up is not perpendicular to f; M is meant to be a rotation (the
+// viewing transform the seed lecture uses), so s is normalised — as every GLU does.
 template <class S> Transform<S> look_at(const Vec3<S>& eye, const Vec3<S>& centre, const Vec3<S>& up) {
   Vec3<S> f = normalize(centre - eye);
-  Vec3<S> s = cross(f, normalize(up));
-  Vec3<S> u = cross(normalize(s), f);
+  Vec3<S> s = normalize(cross(f, normalize(up)));
+  Vec3<S> u = cross(s, f);
   Mat4<S> m(S(1));
   m[0][0] = s.x; m[1][0] = s.y; m[2][0] = s.z;
   m[0][1] = u.x; m[1][1] = u.y; m[2][1] = u.z;
