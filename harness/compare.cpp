@@ -280,6 +280,7 @@ std::vector<VertexRow> failing_first(const std::vector<VertexRow>& rows) {
 // matched as one stream. A reference polygon with n > 3 vertices against GL 3-vertex polygons
 // (Mesa's feedback emits each triangle as its own POLYGON token) is compared as a fan
 // triangulation — the best apex wins — and each polygon's vertex order may be rotated cyclically.
+// Kinds must match, except that LINE and LINE_RESET count as one kind.
 void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBounds& b, CompareResult& out) {
   out.vertices = LayerResult{};
   out.vertices.ran = true;

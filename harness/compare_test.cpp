@@ -166,11 +166,19 @@ TEST(VertexLayer, GLWithoutDrawIndicesIsMatchedAsOneStream) {
 
 TEST(VertexLayer, KindMustMatch) {
   Outputs r, a;
-  r.primitives = {P(PrimKind::Line, {V(1, 1), V(5, 1)})};
-  a.primitives = {P(PrimKind::LineReset, {V(1, 1), V(5, 1)})};
+  r.primitives = {P(PrimKind::Point, {V(1, 1)})};
+  a.primitives = {P(PrimKind::Line, {V(1, 1), V(5, 1)})};
   CompareResult c = compare_outputs(scene_expecting(true), r, a, bounds());
   EXPECT_FALSE(c.vertices.pass);
-  EXPECT_NE(c.vertices.summary.find("reference LINE, GL LINE_RESET"), std::string::npos) << c.vertices.summary;
+  EXPECT_NE(c.vertices.summary.find("reference POINT, GL LINE"), std::string::npos) << c.vertices.summary;
+}
+
+// LINE and LINE_RESET tokens differ only in the stipple counter (§5.3): the same primitive.
+TEST(VertexLayer, LineAndLineResetAreTheSameKind) {
+  Outputs r, a;
+  r.primitives = {P(PrimKind::Line, {V(1, 1), V(5, 1)})};
+  a.primitives = {P(PrimKind::LineReset, {V(1, 1), V(5, 1)})};
+  EXPECT_TRUE(compare_outputs(scene_expecting(true), r, a, bounds()).vertices.pass);
 }
 
 // A line's endpoints are ordered: the reversed segment is not the same primitive in feedback.
