@@ -61,16 +61,19 @@ LayerResult layer_of(const json& j) {
   return l;
 }
 
+// A row is a compact array in the order of kRowColumns (results.json holds tens of thousands).
+const std::vector<std::string> kRowColumns{"prim", "vert", "field", "ref", "actual", "diff", "bound", "margin", "pass"};
+
 json row_json(const VertexRow& r) {
-  return {{"prim", r.prim}, {"vert", r.vert},     {"field", r.field}, {"ref", num(r.ref)},
-          {"actual", num(r.actual)}, {"diff", num(r.diff)}, {"bound", num(r.bound)}, {"margin", num(r.margin)},
-          {"pass", r.pass}};
+  return json::array({r.prim, r.vert, r.field, num(r.ref), num(r.actual), num(r.diff), num(r.bound), num(r.margin),
+                      r.pass});
 }
 
 VertexRow row_of(const json& j) {
-  return VertexRow{j.at("prim").get<int>(), j.at("vert").get<int>(), j.at("field").get<std::string>(),
-                   num_of(j.at("ref")),     num_of(j.at("actual")),  num_of(j.at("diff")),
-                   num_of(j.at("bound")),   num_of(j.at("margin")),  j.at("pass").get<bool>()};
+  if (!j.is_array() || j.size() != kRowColumns.size())
+    throw std::runtime_error("results.json: a vertex row must be an array of " + std::to_string(kRowColumns.size()));
+  return VertexRow{j[0].get<int>(), j[1].get<int>(), j[2].get<std::string>(), num_of(j[3]), num_of(j[4]),
+                   num_of(j[5]),    num_of(j[6]),    num_of(j[7]),            j[8].get<bool>()};
 }
 
 json compare_json(const CompareResult& c) {
@@ -85,6 +88,7 @@ json compare_json(const CompareResult& c) {
            {{"haveImageStats", c.haveImageStats}, {"maxError", num(c.maxError)}, {"meanError", num(c.meanError)},
             {"rmsError", num(c.rmsError)}, {"psnr", num(c.psnr)}, {"maxX", c.maxX}, {"maxY", c.maxY},
             {"failingPixels", c.failingPixels}, {"nanPixels", c.nanPixels}}},
+          {"rowColumns", kRowColumns},
           {"rows", rows},
           {"notes", c.notes}};
 }
@@ -359,15 +363,18 @@ void testcase(std::ostringstream& x, const CaseResult& c) {
 
 }  // namespace
 
+// Compact JSON, one case per line (greppable, diffable, a tenth of the indented size); keys sorted
+// ("cases" sorts first, so splicing it in front keeps the order).
 std::string results_to_json(const RunResults& r) {
-  json cases = json::array();
-  for (const CaseResult& c : r.cases) cases.push_back(case_json(c));
   std::map<std::string, long> counts;
   for (const CaseResult& c : r.cases) ++counts[std::string(verdict_name(c.verdict))];
-  json j = {{"schema", "ffconform-results/1"}, {"command", r.command}, {"environment", r.environment},
-            {"seconds", num(r.seconds)},         {"counts", counts},    {"cases", cases}};
+  json rest = {{"schema", "ffconform-results/1"}, {"command", r.command}, {"environment", r.environment},
+               {"seconds", num(r.seconds)},         {"counts", counts}};
   // Invalid UTF-8 (a driver's stderr) is replaced, not thrown on.
-  return j.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
+  auto dump = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
+  std::string out = "{\"cases\":[";
+  for (size_t i = 0; i < r.cases.size(); ++i) out += (i ? ",\n" : "\n") + dump(case_json(r.cases[i]));
+  return out + "\n]," + dump(rest).substr(1) + "\n";
 }
 
 RunResults results_from_json(const std::string& text) {

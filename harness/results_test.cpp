@@ -160,7 +160,7 @@ TEST(ResultsJson, RoundTripsEveryField) {
 
 // Removes the value of every "seconds" key (up to the next ',' or newline).
 std::string strip_seconds(std::string s) {
-  const std::string key = "\"seconds\": ";
+  const std::string key = "\"seconds\":";
   for (size_t p = s.find(key); p != std::string::npos; p = s.find(key, p + key.size())) {
     size_t e = s.find_first_of(",\n", p + key.size());
     s.erase(p + key.size(), e - p - key.size());
@@ -180,8 +180,9 @@ TEST(ResultsJson, DeterministicApartFromSeconds) {
 
 TEST(ResultsJson, CountsPerVerdict) {
   const std::string j = results_to_json(sample_run());
-  EXPECT_NE(j.find("\"FAIL\": 1"), std::string::npos) << j.substr(0, 400);
-  EXPECT_NE(j.find("\"CRASH\": 1"), std::string::npos);
+  EXPECT_NE(j.find("\"FAIL\":1"), std::string::npos) << j.substr(0, 400);
+  EXPECT_NE(j.find("\"CRASH\":1"), std::string::npos);
+  EXPECT_EQ(std::count(j.begin(), j.end(), '\n'), 6);  // "{cases:[", 4 case lines, "],...}"
 }
 
 TEST(ResultsJson, BadInputIsAnErrorNamingThePath) {
@@ -196,6 +197,14 @@ TEST(ResultsJson, BadInputIsAnErrorNamingThePath) {
   }
   EXPECT_THROW(results_from_json(R"({"cases":[{"case":"a","backend":"b","verdict":"MAYBE"}]})"), std::runtime_error);
   EXPECT_THROW(read_results_json((d.path / "missing.json").string()), std::runtime_error);
+}
+
+TEST(ResultsJson, EmptyRunRoundTrips) {
+  RunResults e;
+  e.command = "x";
+  RunResults back = results_from_json(results_to_json(e));
+  EXPECT_TRUE(back.cases.empty());
+  EXPECT_EQ(back.command, "x");
 }
 
 TEST(ResultsJson, MergeOrdersByCaseThenBackend) {
