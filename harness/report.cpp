@@ -229,7 +229,8 @@ std::string Page::build() {
   bench();
   filters();
   case_table();
-  h_ << "<section id=\"details\"><h2>Cases</h2>\n";
+  h_ << "<section id=\"details\"><h2>Cases</h2>\n<p id=\"focus-note\" class=\"muted\">One case shown. "
+     << "<a class=\"goto\" id=\"focus-all\">Show the whole report</a></p>\n";
   for (size_t i = 0; i < r_.cases.size(); ++i) case_detail(i, r_.cases[i]);
   h_ << "</section>\n</main>\n<script>\n" << kReportScript << "</script>\n</body>\n</html>\n";
   return h_.str();
@@ -514,12 +515,19 @@ void Page::case_images(const CaseResult& c) {
 void Page::case_layers(const CaseResult& c) {
   const std::pair<const char*, const LayerResult*> layers[] = {
       {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"colour", &c.cmp.color}, {"image", &c.cmp.image}};
-  h_ << "<h4>Comparison</h4><table class=\"grid layers\"><thead><tr><th>layer</th><th>result</th><th>failures</th>"
+  h_ << "<h4>Comparison</h4>";
+  if (std::none_of(std::begin(layers), std::end(layers), [](auto& l) { return l.second->ran; })) {
+    h_ << "<p class=\"muted\">no comparison ran" << (crash_like(c.verdict) ? " (the worker gave no output)" : "")
+       << "</p>\n";
+    return;
+  }
+  h_ << "<table class=\"grid layers\"><thead><tr><th>layer</th><th>result</th><th>failures</th>"
      << "<th>worst margin</th><th>summary</th></tr></thead><tbody>\n";
   for (auto& [name, l] : layers) {
     if (!l->ran) continue;
     h_ << "<tr><th>" << name << "</th><td class=\"" << (l->pass ? "ok\">pass" : "bad\">FAIL") << "</td><td class=\"num\">"
-       << l->failures << "</td><td class=\"num\">" << num(l->worstMargin, 4) << "</td><td>" << esc(l->summary)
+       << l->failures << "</td><td class=\"num\">" << (std::isinf(l->worstMargin) ? "—" : num(l->worstMargin, 4))
+       << "</td><td>" << esc(l->summary)
        << "</td></tr>\n";
   }
   h_ << "</tbody></table>\n<p class=\"bounds\">bounds: colour " << num(c.bounds.color) << ", position "

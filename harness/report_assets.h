@@ -77,6 +77,9 @@ pre.src .ln{display:inline-block;width:3.5em;padding-right:10px;text-align:right
 pre.src .dir{color:#8250df}
 table.vertices tr.bad td{background:#fff5f5}
 .plot svg{max-width:100%;height:auto}
+#focus-note{display:none}
+body[data-focus] #focus-note{display:block;margin:8px 0}
+body[data-focus] main>section:not(#details),body[data-focus] details.case-detail:not(.focused){display:none}
 [hidden]{display:none!important}
 )CSS";
 
@@ -145,12 +148,15 @@ inline constexpr const char* kReportScript = R"JS(
     const d = document.getElementById(a.dataset.target);
     if (d) { d.hidden = false; d.open = true; d.scrollIntoView({ block: 'start' }); }
   }));
-  // #focus=case-N opens that case and scrolls to it (links from CI, the docs' screenshot).
+  // #focus=case-N shows that case alone, open (a permalink for CI; the docs' screenshot).
   function focus() {
     const id = new URLSearchParams(location.hash.slice(1)).get('focus');
     const d = id && document.getElementById(id);
-    if (d) { d.hidden = false; d.open = true; d.scrollIntoView({ block: 'start' }); }
+    $$('details.case-detail.focused').forEach((e) => e.classList.remove('focused'));
+    if (d) { d.hidden = false; d.open = true; d.classList.add('focused'); document.body.dataset.focus = id; }
+    else delete document.body.dataset.focus;
   }
+  $('#focus-all').addEventListener('click', () => { location.hash = ''; });
   window.addEventListener('hashchange', () => { readHash(); apply(); focus(); });
   readHash();
   apply();

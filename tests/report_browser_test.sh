@@ -25,25 +25,31 @@ command -v "$python" >/dev/null 2>&1 || { echo "FAIL: $python is needed to check
 
 out=${2:-$(mktemp -d)}
 mkdir -p "$out"
-profile=$(mktemp -d)
-trap 'rm -rf "$profile"' EXIT
+profiles=$(mktemp -d)
+trap 'rm -rf "$profiles"' EXIT
 
 FF_REPORT_FIXTURE_DIR="$out/run" "$fixture" --gtest_filter='ReportFixture.*' >"$out/fixture.log" 2>&1 ||
   { cat "$out/fixture.log"; echo "FAIL: the fixture generator failed"; exit 1; }
 page="file://$out/run/report.html"
 
-# One headless Chromium run; its own chatter (D-Bus, GPU) goes to chromium.log.
+# One headless Chromium run with its own profile (so runs can go side by side); its chatter
+# (D-Bus, GPU) goes to chromium-<name>.log.
 browse() {
+  local name=$1
+  shift
   timeout 25 "$chromium" --headless --no-sandbox --disable-gpu --disable-background-networking \
-    --disable-component-update --disable-sync --no-first-run --user-data-dir="$profile" \
-    --hide-scrollbars --virtual-time-budget=2000 "$@" 2>>"$out/chromium.log"
+    --disable-component-update --disable-sync --no-first-run --user-data-dir="$profiles/$name" \
+    --hide-scrollbars --virtual-time-budget=2000 "$@" 2>"$out/chromium-$name.log"
 }
 
-browse --dump-dom "$page" >"$out/dom_all.html"
-browse --dump-dom "$page#verdict=FAIL" >"$out/dom_fail.html"
-browse --dump-dom "$page#verdict=failures&sort=margin" >"$out/dom_sorted.html"
-browse --window-size=1400,1000 --screenshot="$out/report.png" "$page" >/dev/null
-browse --window-size=1400,1000 --screenshot="$out/report-case.png" "$page#focus=case-3" >/dev/null
+browse all --dump-dom "$page" >"$out/dom_all.html" &
+browse fail --dump-dom "$page#verdict=FAIL" >"$out/dom_fail.html" &
+browse sorted --dump-dom "$page#verdict=failures&sort=margin" >"$out/dom_sorted.html" &
+browse shot --window-size=1400,1000 --screenshot="$out/report.png" "$page" >/dev/null &
+browse shotcase --window-size=1400,1000 --screenshot="$out/report-case.png" "$page#focus=case-3" >/dev/null &
+status=0
+for job in $(jobs -p); do wait "$job" || status=$?; done
+((status == 0)) || { echo "FAIL: a Chromium run failed (exit $status; logs in $out)"; exit 1; }
 
 "$python" "$here/report/check_dom.py" "$out/run/results.json" "$out/run" \
   "$out/dom_all.html" "$out/dom_fail.html" "$out/dom_sorted.html"
