@@ -555,7 +555,8 @@ void Page::case_stats(const CaseResult& c) {
 void Page::case_vertices(const CaseResult& c) {
   if (c.cmp.rows.empty()) return;
   const std::vector<VertexRow> rows = failing_first(c.cmp.rows);
-  const size_t shown = std::min(rows.size(), static_cast<size_t>(std::max(o_.maxVertexRows, 0)));
+  const int limit = c.verdict == Verdict::Pass ? o_.maxPassVertexRows : o_.maxVertexRows;
+  const size_t shown = std::min(rows.size(), static_cast<size_t>(std::max(limit, 0)));
   h_ << "<h4>Vertices <span class=\"muted\">(failing rows first; " << shown << " of " << rows.size()
      << " values)</span></h4><div class=\"scroll\"><table class=\"grid vertices\"><thead><tr><th>prim</th>"
      << "<th>vert</th><th>field</th><th>reference</th><th>actual</th><th>difference</th><th>bound</th>"
@@ -671,6 +672,14 @@ void write_report_html(const RunResults& r, const std::string& path, const Repor
   ReportOptions o = opt;
   if (o.baseDir.empty()) o.baseDir = fs::absolute(path).parent_path().string();
   write_file_atomic(path, report_html(r, o));
+}
+
+void resolve_image_paths(RunResults& r, const std::string& resultsDir) {
+  std::error_code ec;
+  for (CaseResult& c : r.cases)
+    for (std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath})
+      if (!p->empty() && fs::path(*p).is_relative() && !fs::exists(*p, ec) && fs::exists(fs::path(resultsDir) / *p, ec))
+        *p = (fs::path(resultsDir) / *p).string();
 }
 
 RunResults merge_shards(const std::vector<RunResults>& shards) {

@@ -35,7 +35,8 @@ struct ReportOptions {
   // Where relative paths in the results (images, case files) are looked up, after the current
   // directory: "" means the folder of the report being written (results.json's folder, usually).
   std::string baseDir;
-  int maxVertexRows = 200;    // per case; the rest is counted, not shown (failing rows come first)
+  int maxVertexRows = 200;     // per case; the rest is counted, not shown (failing rows come first)
+  int maxPassVertexRows = 20;  // the same for PASS cases (they are collapsed; keeps big runs small)
 };
 
 // The page as a string, and written atomically to `path`.
@@ -47,6 +48,11 @@ void write_report_html(const RunResults& r, const std::string& path, const Repor
 // split was wrong. Otherwise merge_results (results.h): cases ordered by (case name, backend),
 // environments united (first shard wins a clash), seconds the largest (shards run side by side).
 RunResults merge_shards(const std::vector<RunResults>& shards);
+
+// For shards read from several folders: each relative image path of `r` that is not found from
+// the current directory but is found under `resultsDir` (the folder of the results.json it was
+// read from) becomes resultsDir/path, so a merged report finds every shard's images.
+void resolve_image_paths(RunResults& r, const std::string& resultsDir);
 
 // ---- building blocks, exposed for tests -------------------------------------------------------
 

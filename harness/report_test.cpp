@@ -276,6 +276,19 @@ TEST(ReportHtml, WritesTheFile) {
   EXPECT_EQ(slurp(d / "report.html").rfind("<!DOCTYPE html>", 0), 0u);
 }
 
+TEST(ResolveImagePaths, RelativeToTheShardFolderWhenNotFoundFromHere) {
+  const fs::path d = temp_dir("resolve");
+  fs::create_directories(d / "images");
+  write_png(tiny_image(), (d / "images" / "a.png").string());
+  RunResults r;
+  r.cases.push_back(make_case("raster/p", "osmesa", Verdict::Fail));
+  r.cases[0].refImagePath = "images/a.png";         // exists under d only
+  r.cases[0].actualImagePath = "images/absent.png";  // exists nowhere: left as it was
+  resolve_image_paths(r, d.string());
+  EXPECT_EQ(r.cases[0].refImagePath, (d / "images" / "a.png").string());
+  EXPECT_EQ(r.cases[0].actualImagePath, "images/absent.png");
+}
+
 TEST(MergeShards, OrdersByCaseThenBackendAndUnitesEnvironments) {
   RunResults a, b;
   a.cases = {make_case("raster/z", "osmesa", Verdict::Pass), make_case("clip/a", "osmesa", Verdict::Fail)};
