@@ -111,4 +111,22 @@ inline ErrorBounds position_bounds(double ndcMagnitude, int viewportW, int viewp
   return b;
 }
 
+// The same bounds for an implementation whose every operation has relative error at most `opEps`
+// instead of §2.1.1's 1e-5, and whose outputs are neither converted to 8 bits nor snapped: the bound
+// of a reference tier against the oracle (opEps = kTierEpsMultiple · that tier's epsilon). Every term
+// of the model is first order, k·ε·M, so removing the constant terms (½ LSB, 2^-subpixel, 2^-24 depth
+// quantum) and scaling by opEps/1e-5 gives it exactly. The gradient is a property of the scene: kept.
+inline constexpr double kTierEpsMultiple = 4.0;   // docs/error-model.md §5: 2 for u = ε/2 per op, ×2 for second order and the magnitude estimates
+inline ErrorBounds tier_bounds(const ErrorBounds& gl, double opEps, int subpixelBits) {
+  using namespace errmodel;
+  const double k = opEps / kEps;
+  ErrorBounds b;
+  b.color = std::max(0.0, gl.color - kHalfLsb) * k;
+  b.position = std::max(0.0, gl.position - std::ldexp(1.0, -subpixelBits)) * k;
+  b.depth = std::max(0.0, gl.depth - std::ldexp(1.0, -24)) * k;
+  b.gradient = gl.gradient;
+  b.derivation = "tier: (" + gl.derivation + ") with 1e-5 -> " + std::to_string(opEps) + ", no conversion, no snapping";
+  return b;
+}
+
 }  // namespace ff::ref
