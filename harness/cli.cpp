@@ -158,12 +158,24 @@ int cmd_mutants(int argc, char** argv) {
   auto files = discover_cases(o.inputs);
   std::string table = "| mutant | cases that kill it | count |\n|---|---|---|\n";
   int survivors = 0;
+  // Eligible cases: conformance cases (no @robustness, no expect_fail) that the clean float-tier
+  // reference passes — a mutant runs at float, as a GL implementation would, so a kill is its error
+  // and never float's own imprecision.
+  std::vector<std::string> eligible;
+  for (const std::string& f : files) {
+    try {
+      Scene sc = parse_case_file(f);
+      if (sc.expectFail || sc.expect.noCrash) continue;
+    } catch (const UserError&) { continue; }
+    if (run_one(f, "ref:float", o, false).verdict == Verdict::Pass) eligible.push_back(f);
+  }
+  std::fprintf(stderr, "%zu of %zu cases eligible (conformance cases the float reference passes)\n", eligible.size(),
+               files.size());
   for (ref::Mutant m : ref::kAllMutants) {
     std::vector<std::string> killers;
-    for (const std::string& f : files) {
-      if (f.find(".expect_fail.") != std::string::npos) continue;   // self-tests invert the verdict
+    for (const std::string& f : eligible) {
       CaseResult c = run_one(f, "mutant:" + std::string(ref::mutant_name(m)), o, false);
-      if (c.verdict == Verdict::Fail && c.message.rfind("bad case", 0) != 0) killers.push_back(c.caseName);
+      if (c.verdict == Verdict::Fail) killers.push_back(c.caseName);
     }
     std::string list;
     for (size_t k = 0; k < killers.size() && k < 6; ++k) list += (k ? ", " : "") + ("`" + killers[k] + "`");

@@ -113,7 +113,10 @@ WorkerResult run_backend(const Scene& s, const std::string& backend, const RunOp
     RefOptions ro;
     ro.tier = Tier::Double;
     if (backend.rfind("ref:", 0) == 0) ro.tier = parse_tier(backend.substr(4));
-    if (backend.rfind("mutant:", 0) == 0) ro.variants.mutant = parse_mutant(backend.substr(7));
+    if (backend.rfind("mutant:", 0) == 0) {   // a mutant plays a float32 implementation
+      ro.tier = Tier::Float;
+      ro.variants.mutant = parse_mutant(backend.substr(7));
+    }
     w.out = run_reference(s, ro).out;
     w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
     w.status = WorkerStatus::Ok;

@@ -214,9 +214,10 @@ template <class S> class Machine {
       LightingOptions lo{opt_.variants.half, opt_.variants.mutant};
       LightKernel<S> k = generic_kernel<S>(features_.kernel_key());
       // The 128 specialisations are instantiated for the hardware tiers; __float128 and MPFR (the
-      // oracle) always take the generic all-terms path.
+      // oracle) always take the generic all-terms path, and so do mutants (their wrong terms may sit
+      // in branches a specialisation prunes).
       if constexpr (std::is_floating_point_v<S>)
-        if (opt_.specialised) k = specialised_kernel<S>(features_.kernel_key());
+        if (opt_.specialised && opt_.variants.mutant == Mutant::None) k = specialised_kernel<S>(features_.kernel_key());
       LitColors<S> lit = k(lighting_, in, lo);
       pv.front = clamp_color(lit.primary[0]);
       pv.back = clamp_color(lit.primary[1]);
