@@ -129,10 +129,13 @@ int cmd_report(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--out") out = need(i, argc, argv);
-    else shards.push_back(read_results_json(a));
+    else {
+      shards.push_back(read_results_json(a));
+      resolve_image_paths(shards.back(), std::filesystem::path(a).parent_path().string());
+    }
   }
   if (shards.empty()) usage_error("report needs at least one results.json");
-  RunResults merged = merge_results(shards);
+  RunResults merged = merge_shards(shards);   // a (case, backend) in two shards is an error
   write_report_html(merged, out);
   std::filesystem::path dir = std::filesystem::path(out).parent_path();
   if (shards.size() > 1) {
