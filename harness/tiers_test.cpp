@@ -82,6 +82,12 @@ double diff(double a, double b) {
   return std::fabs(a - b);
 }
 
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
 struct Mismatch {
   std::vector<std::string> lines;
   void add(const std::string& s) { if (lines.size() < 40) lines.push_back(s); }
@@ -109,9 +115,9 @@ void compare(const Scene& s, const Outputs& got, const Oracle& o, const ref::Err
       double dc = 0;
       for (int k = 0; k < 4; ++k) dc = std::max({dc, diff(u.color[k], w.color[k]), diff(u.secondary[k], w.secondary[k])});
       auto where = at + "primitive " + std::to_string(i) + " vertex " + std::to_string(j) + ": ";
-      if (!(dp <= b.position)) mm.add(where + "window x/y off by " + std::to_string(dp) + " > " + std::to_string(b.position));
-      if (!(dz <= b.depth)) mm.add(where + "depth off by " + std::to_string(dz) + " > " + std::to_string(b.depth));
-      if (!(dc <= b.color)) mm.add(where + "colour off by " + std::to_string(dc) + " > " + std::to_string(b.color));
+      if (!(dp <= b.position)) mm.add(where + "window x/y off by " + g3(dp) + " > " + g3(b.position));
+      if (!(dz <= b.depth)) mm.add(where + "depth off by " + g3(dz) + " > " + g3(b.depth));
+      if (!(dc <= b.color)) mm.add(where + "colour off by " + g3(dc) + " > " + g3(b.color));
     }
   }
   if (got.glErrors != o.out.glErrors) mm.add(at + "GL errors differ");
@@ -139,7 +145,7 @@ void compare(const Scene& s, const Outputs& got, const Oracle& o, const ref::Err
     }
   }
   if (exactCoverage && setDiff) mm.add(at + std::to_string(setDiff) + " pixels written on one side only");
-  if (bad) mm.add(at + std::to_string(bad) + " pixels off by up to " + std::to_string(worst) + " > " + std::to_string(pixTol));
+  if (bad) mm.add(at + std::to_string(bad) + " pixels off by up to " + g3(worst) + " > " + g3(pixTol));
 }
 
 class TierVsOracle : public ::testing::TestWithParam<Tier> {};

@@ -47,6 +47,11 @@ inline constexpr int kOpsDot = 5;
 inline constexpr int kOpsHalf = 10;        // VP̂ + VP̂_e and its normalisation
 inline constexpr int kOpsAtt = 8;          // d, d², the polynomial and its reciprocal
 inline constexpr int kOpsProduct = 2;      // material × light, × factor
+// A clip-generated vertex's colour a + s·(b − a) (§2.14.8) with s = d_a/(d_a − d_b): 2 distances, the
+// difference, the quotient, the lerp's subtract-multiply-add. Colours are clamped to [0,1] before
+// clipping (§2.14.6), so |b − a| <= 1 and the term is absolute. Whether a draw clips is not known when
+// its bounds are derived, so every colour bound carries it (+6e-5 = 0.015 LSB for float32 GL).
+inline constexpr int kOpsClip = 6;
 
 template <class S> double mag3(const Vec4<S>& c) {
   return std::max({std::fabs(Traits<S>::to_double(c.x)), std::fabs(Traits<S>::to_double(c.y)),
@@ -59,8 +64,8 @@ template <class S> ErrorBounds lighting_bounds(const LightingState<S>& st, const
   using namespace errmodel;
   ErrorBounds b;
   if (!(f.bits & kLighting)) {
-    b.color = kHalfLsb;   // unlit: the colour passes through, conversion only
-    b.derivation = "unlit: ½ LSB";
+    b.color = kOpsClip * kEps + kHalfLsb;   // unlit: the colour passes through, clip lerp and conversion only
+    b.derivation = "unlit: clip lerp 6 ops·1e-5 + ½ LSB";
     return b;
   }
   double worst = 0;
@@ -95,8 +100,8 @@ template <class S> ErrorBounds lighting_bounds(const LightingState<S>& st, const
     }
     worst = std::max(worst, e);
   }
-  b.color = worst + kHalfLsb;
-  b.derivation = "lighting[" + f.describe() + "]: Σ terms·ops·1e-5 (§2.1.1) + ½ LSB";
+  b.color = worst + kOpsClip * kEps + kHalfLsb;
+  b.derivation = "lighting[" + f.describe() + "]: Σ terms·ops·1e-5 (§2.1.1) + clip lerp 6 ops·1e-5 + ½ LSB";
   return b;
 }
 
