@@ -15,15 +15,8 @@
 #include "harness/results.h"
 #include "harness/runner.h"
 
-#if __has_include("harness/golden.h") && __has_include("harness/bench.h")
 #include "harness/bench.h"
 #include "harness/golden.h"
-#else
-namespace ff {   // until the oracle/bench module is in the tree
-inline int bless_main(const std::vector<std::string>&) { std::fprintf(stderr, "ffconform: bless not built\n"); return 2; }
-inline int bench_main(const std::vector<std::string>&) { std::fprintf(stderr, "ffconform: bench not built\n"); return 2; }
-}
-#endif
 
 namespace {
 using namespace ff;
@@ -41,6 +34,9 @@ commands:
       --no-golden       always compare against the live reference tier
       --shard I/N       run shard I of N (also GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS)
       --root DIR        repository root holding golden/ (default: .)
+      --require-agreement  fail the run when the real-GL backends disagree on a case's verdict
+                        (PASS and KNOWN-DEVIATION only count as agreeing when the deviation is
+                        listed for every backend that shows it)
       --quiet           only failures and the summary
   check FILES...        parse case files and report errors (file:line:column)
   bless [CASES|DIRS]    regenerate goldens from the MPFR oracle
@@ -93,6 +89,7 @@ int cmd_run(int argc, char** argv) {
     else if (a == "--root") o.root = need(i, argc, argv);
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--no-report") o.writeReport = false;
+    else if (a == "--require-agreement") o.requireAgreement = true;
     else if (a == "--shard") {
       std::string v = need(i, argc, argv);
       if (std::sscanf(v.c_str(), "%d/%d", &o.shardIndex, &o.shardCount) != 2 || o.shardCount < 1 ||

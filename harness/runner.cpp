@@ -17,10 +17,7 @@
 #include "harness/compare.h"
 #include "harness/deviations.h"
 #include "harness/error.h"
-#if __has_include("harness/golden.h")
 #include "harness/golden.h"
-#define FF_HAVE_GOLDEN 1
-#endif
 #include "harness/parser.h"
 #include "harness/report.h"
 #include "harness/worker.h"
@@ -84,7 +81,6 @@ bool requirement_met(const std::string& req, const Outputs& gl) {
 // The reference the backend is judged against: the oracle's golden when present and fresh, else the
 // live reference at the chosen tier.
 RefRun reference_for(const Scene& s, const RunOptions& opt, std::string& source) {
-#ifdef FF_HAVE_GOLDEN
   if (opt.useGolden) {
     if (auto g = load_golden(opt.root, s); g && !golden_is_stale(*g, s)) {
       source = "golden (mpfr oracle)";
@@ -92,7 +88,6 @@ RefRun reference_for(const Scene& s, const RunOptions& opt, std::string& source)
       return r;
     }
   }
-#endif
   source = std::string("live reference, ") + std::string(tier_name(opt.tier));
   return run_reference(s, RefOptions{opt.tier, {}, true});
 }
@@ -259,6 +254,25 @@ RunResults run_shard(const std::vector<std::string>& files, const RunOptions& op
 
 }  // namespace
 
+std::vector<std::string> backend_disagreements(const RunResults& r) {
+  // Two Mesa paths run the same driver code for vertices; their verdicts on a case must match.
+  // A verdict that is the same on every real-GL backend agrees; ref:/mutant: backends are not GL.
+  std::map<std::string, std::vector<const CaseResult*>> byCase;
+  for (const CaseResult& c : r.cases)
+    if (c.backend.rfind("ref", 0) != 0 && c.backend.rfind("mutant:", 0) != 0) byCase[c.caseName].push_back(&c);
+  std::vector<std::string> out;
+  for (auto& [name, rs] : byCase) {
+    for (const CaseResult* c : rs)
+      if (c->verdict != rs.front()->verdict) {
+        std::string d = name + ":";
+        for (const CaseResult* x : rs) d += " " + x->backend + "=" + std::string(verdict_name(x->verdict));
+        out.push_back(d);
+        break;
+      }
+  }
+  return out;
+}
+
 int run_cases(const RunOptions& optIn) {
   RunOptions opt = optIn;
   if (opt.inputs.empty()) opt.inputs = {"cases"};
@@ -333,6 +347,11 @@ int run_cases(const RunOptions& optIn) {
   if (opt.writeReport) write_report_html(results, (fs::path(opt.outDir) / "report.html").string());
 
   bool ok = true;
+  if (opt.requireAgreement) {
+    std::vector<std::string> disagreements = backend_disagreements(results);
+    for (const std::string& d : disagreements) std::fprintf(stderr, "ffconform: backends disagree: %s\n", d.c_str());
+    if (!disagreements.empty()) ok = false;
+  }
   std::string line;
   for (auto& [v, n] : counts) {
     line += " " + std::string(verdict_name(v)) + "=" + std::to_string(n);

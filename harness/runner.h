@@ -20,6 +20,7 @@ struct RunOptions {
   bool useGolden = true;                    // compare against the oracle's golden when present and fresh
   bool quiet = false;
   bool writeReport = true;
+  bool requireAgreement = false;            // the real-GL backends must give every case the same verdict
   int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
   std::string command;                      // the command line, for the record
 };
@@ -30,6 +31,9 @@ std::vector<std::string> discover_cases(const std::vector<std::string>& inputs);
 // Runs everything; returns the process exit status (0 only when every result is PASS,
 // KNOWN-DEVIATION or UNSUPPORTED). Never throws for a bad case: it becomes that case's result.
 int run_cases(const RunOptions& opt);
+
+// "case: backend=VERDICT ..." for each case whose real-GL backends gave different verdicts.
+std::vector<std::string> backend_disagreements(const RunResults& r);
 
 // Judges one case on one backend (exposed for tests and the mutant table).
 CaseResult run_one(const std::string& caseFile, const std::string& backend, const RunOptions& opt,

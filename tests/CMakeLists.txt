@@ -26,7 +26,7 @@ foreach(case ${ff_case_files})
   string(REGEX REPLACE "\\.case$" "" name ${case})
   add_test(NAME case/${name}
            COMMAND ffconform run cases/${case} --backend ${FF_BACKENDS}
-                   --out ${PROJECT_BINARY_DIR}/case-results/${name} --quiet
+                   --out ${PROJECT_BINARY_DIR}/case-results/${name} --quiet --require-agreement
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(case/${name} PROPERTIES LABELS "case;${folder}" TIMEOUT 120)
 endforeach()

@@ -10,7 +10,7 @@ preset=${FFCONFORM_PRESET:-default}
 cmake --build --preset "$preset" --target ffconform
 out=${FFCONFORM_OUT:-out/latest}
 set +e
-./build/"$preset"/tools/ffconform run --backend osmesa,egl -j "$(nproc)" --out "$out" "$@"
+./build/"$preset"/tools/ffconform run --backend osmesa,egl --require-agreement -j "$(nproc)" --out "$out" "$@"
 status=$?
 set -e
 echo "report: $out/report.html"
