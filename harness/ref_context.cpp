@@ -7,8 +7,19 @@ namespace ff {
 std::unique_ptr<RefContext> make_ref_context_float(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_double(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_long_double(const RefOptions&);
+#ifndef FF_NO_EXTENDED_TIERS
 std::unique_ptr<RefContext> make_ref_context_float128(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&);
+#else
+// A build without the extended tiers (the Clang fuzz build: ref/scalar.h FF_NO_EXTENDED_TIERS) has
+// no float128 or MPFR machine; asking for one is a caller's error, not a silent downgrade.
+std::unique_ptr<RefContext> make_ref_context_float128(const RefOptions&) {
+  throw std::invalid_argument("tier 'float128' is not built (FF_NO_EXTENDED_TIERS)");
+}
+std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&) {
+  throw std::invalid_argument("tier 'mpfr' is not built (FF_NO_EXTENDED_TIERS)");
+}
+#endif
 
 std::string_view tier_name(Tier t) {
   switch (t) {

@@ -21,8 +21,10 @@ __extension__ typedef __int128 i128;  // exact products of snapped coordinates (
 inline float tier_floor(float x) { return std::floor(x); }
 inline double tier_floor(double x) { return std::floor(x); }
 inline long double tier_floor(long double x) { return std::floor(x); }
+#ifndef FF_NO_EXTENDED_TIERS
 inline Quad tier_floor(Quad x) { return floorq(x); }
 inline Mpfr tier_floor(const Mpfr& x) { return boost::multiprecision::floor(x); }
+#endif
 
 // ---- exact conversion of a tier value to a GMP rational (finite inputs only) ----
 inline mpq_class to_rational(float x) { return mpq_class(static_cast<double>(x)); }
@@ -40,6 +42,7 @@ inline mpq_class to_rational(long double x) {
   else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(64 - e));
   return neg ? mpq_class(-q) : q;
 }
+#ifndef FF_NO_EXTENDED_TIERS
 // 113-bit mantissa split into two 64-bit halves.
 inline mpq_class to_rational(Quad x) {
   int e = 0;
@@ -65,6 +68,7 @@ inline mpq_class to_rational(const Mpfr& x) {
   else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(-e));
   return q;
 }
+#endif  // FF_NO_EXTENDED_TIERS
 
 inline int sign_of(const mpq_class& q) { return sgn(q); }
 template <class S> int sign_of(const S& x) { return x > S(0) ? 1 : (x < S(0) ? -1 : 0); }

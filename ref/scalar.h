@@ -6,16 +6,22 @@
 #include <limits>
 #include <string_view>
 
+// FF_NO_EXTENDED_TIERS (the Clang libFuzzer build, CMakeLists.txt "fuzzing"): no __float128 and no
+// MPFR tier. Clang's libstdc++ lacks numeric_limits<__float128>, which Boost.Multiprecision needs.
+#ifndef FF_NO_EXTENDED_TIERS
 #include <quadmath.h>
 #include <boost/multiprecision/mpfr.hpp>
+#endif
 
 namespace ff::ref {
 
+#ifndef FF_NO_EXTENDED_TIERS
 // The oracle tier: MPFR at 200 bits (Boost.Multiprecision over MPFR), expression templates off
 // so that `auto` and GLM's operators see plain values.
 using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<61>,
                                            boost::multiprecision::et_off>;  // 61 digits ≥ 200 bits
 using Quad = __float128;
+#endif
 
 template <class S> struct Traits;
 
@@ -45,6 +51,7 @@ template <> struct Traits<long double> : IeeeTraits<long double> {
   static constexpr std::string_view name = "long-double";
 };
 
+#ifndef FF_NO_EXTENDED_TIERS
 template <> struct Traits<Quad> {
   static constexpr std::string_view name = "float128";
   static Quad sqrt(Quad x) { return sqrtq(x); }
@@ -84,6 +91,7 @@ template <> struct Traits<Mpfr> {
     return r;
   }
 };
+#endif  // FF_NO_EXTENDED_TIERS
 
 // pow with the spec's 0^0 = 1 (§2.1.1), whatever the tier's library does.
 template <class S> S spec_pow(const S& x, const S& y) {

@@ -12,11 +12,10 @@ runs=${2:-0}
 jobs=${FUZZ_JOBS:-1}
 build=build/fuzz
 if [[ ! -f $build/build.ninja ]]; then
-  # Clang does not search GCC's private include folder, where quadmath.h (ref/scalar.h) lives, and its
-  # libstdc++ lacks numeric_limits<__float128> (fuzz/clang_float128_limits.h; see docs/hardening.md).
-  quadmath_dir=$(dirname "$(gcc -print-file-name=include/quadmath.h)")
+  # parser_fuzz is built on its own with FF_NO_EXTENDED_TIERS (CMakeLists.txt "fuzzing"): no __float128
+  # or MPFR tier, so neither quadmath.h nor Boost.Multiprecision meets Clang.
   CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DFFCONFORM_FUZZ=ON -DFFCONFORM_WITH_GL=ON -DCMAKE_CXX_FLAGS="-idirafter $quadmath_dir -include $PWD/fuzz/clang_float128_limits.h" >/dev/null
+    -DFFCONFORM_FUZZ=ON -DFFCONFORM_WITH_GL=OFF >/dev/null
 fi
 ninja -C "$build" parser_fuzz
 corpus=$build/corpus
