@@ -40,6 +40,7 @@ FF_SAME_ENUM(STACK_OVERFLOW) FF_SAME_ENUM(STACK_UNDERFLOW)
 FF_SAME_ENUM(RENDER) FF_SAME_ENUM(FEEDBACK) FF_SAME_ENUM(PASS_THROUGH_TOKEN) FF_SAME_ENUM(POINT_TOKEN)
 FF_SAME_ENUM(LINE_TOKEN) FF_SAME_ENUM(POLYGON_TOKEN) FF_SAME_ENUM(BITMAP_TOKEN) FF_SAME_ENUM(DRAW_PIXEL_TOKEN)
 FF_SAME_ENUM(COPY_PIXEL_TOKEN) FF_SAME_ENUM(LINE_RESET_TOKEN)
+FF_SAME_ENUM(ZERO) FF_SAME_ENUM(ONE) FF_SAME_ENUM(SRC_ALPHA) FF_SAME_ENUM(ONE_MINUS_SRC_ALPHA) FF_SAME_ENUM(FUNC_ADD)
 FF_SAME_ENUM(SUBPIXEL_BITS) FF_SAME_ENUM(MAX_LIGHTS) FF_SAME_ENUM(CLAMP_VERTEX_COLOR)
 #undef FF_SAME_ENUM
 static_assert(gl::FB_4D_COLOR_TEXTURE == GL_4D_COLOR_TEXTURE, "ref/glenum.h: FB_4D_COLOR_TEXTURE");
@@ -54,7 +55,7 @@ namespace {
   X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum)               \
   X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)         \
   X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)            \
-  X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough)
+  X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor)
 
 struct GLFns {
@@ -153,6 +154,7 @@ void state_call(const GLFns& gl, const Call& c) {
     case Op::LineWidth: gl.glLineWidth(arg(c, 0, 1)); break;
     case Op::ClearColor: gl.glClearColor(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 0)); break;
     case Op::Clear: gl.glClear(clear_mask(c)); break;
+    case Op::BlendFunc: gl.glBlendFunc(en(c, 0), en(c, 1)); break;   // §4.1.8; the equation stays FUNC_ADD
     default: transform_call(gl, c); break;
   }
 }

@@ -208,6 +208,7 @@ constexpr std::string_view kMatrixModeNames[] = {"MODELVIEW", "PROJECTION"};
 constexpr std::string_view kClipPlaneNames[] = {"CLIP_PLANE0", "CLIP_PLANE1", "CLIP_PLANE2",
                                                 "CLIP_PLANE3", "CLIP_PLANE4", "CLIP_PLANE5"};
 constexpr std::string_view kClearBitNames[] = {"COLOR_BUFFER_BIT", "DEPTH_BUFFER_BIT"};
+constexpr std::string_view kBlendFactorNames[] = {"ZERO", "ONE", "SRC_ALPHA", "ONE_MINUS_SRC_ALPHA"};
 
 const EnumClass kCap{"capability", kCapNames};
 const EnumClass kLight{"light", kLightNames};
@@ -223,6 +224,7 @@ const EnumClass kBeginMode{"Begin mode", kBeginModeNames};
 const EnumClass kMatrixMode{"matrix mode", kMatrixModeNames};
 const EnumClass kClipPlane{"clip plane", kClipPlaneNames};
 const EnumClass kClearBit{"Clear mask bit", kClearBitNames};
+const EnumClass kBlendFactor{"blend factor", kBlendFactorNames};
 
 // ---------------------------------------------------------------------------------------------
 // The parser
@@ -659,6 +661,12 @@ void parse_clear(Parser& p, Args& a, Call& c) {
   c.e = {mask};
 }
 
+// BlendFunc SFACTOR DFACTOR (§4.1.8): the factors the reference models; equation FUNC_ADD.
+void parse_blend_func(Parser&, Args& a, Call& c) {
+  a.usage("BlendFunc SFACTOR DFACTOR   (ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA)");
+  c.e = {a.enum_arg(kBlendFactor), a.enum_arg(kBlendFactor)};
+}
+
 constexpr CommandDef kCommands[] = {
     {"Enable", Op::Enable, false, parse_enable},
     {"Disable", Op::Disable, false, parse_enable},
@@ -695,6 +703,7 @@ constexpr CommandDef kCommands[] = {
     {"LineWidth", Op::LineWidth, false, parse_size},
     {"ClearColor", Op::ClearColor, false, parse_clear_color},
     {"Clear", Op::Clear, false, parse_clear},
+    {"BlendFunc", Op::BlendFunc, false, parse_blend_func},
 };
 
 std::vector<std::string_view> command_names() {

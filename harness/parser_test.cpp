@@ -284,6 +284,27 @@ TEST(ParserError, ProjectionStackOverflow) {
   EXPECT_THAT(e.what(), HasSubstr("overflow"));
 }
 
+TEST(Parser, BlendFuncTakesTwoFactorsAndKeepsItsLocation) {
+  // §4.1.8: BlendFunc SFACTOR DFACTOR -> e = {sfactor, dfactor}; the call sits at line 2, column 3.
+  const Scene s = parse_case_text("Enable BLEND\n  BlendFunc ONE ONE_MINUS_SRC_ALPHA\n", "t.case");
+  ASSERT_EQ(s.calls.size(), 2u);
+  EXPECT_EQ(s.calls[1].op, Op::BlendFunc);
+  EXPECT_EQ(s.calls[1].e, (std::vector<gl::Enum>{gl::ONE, gl::ONE_MINUS_SRC_ALPHA}));
+  EXPECT_EQ(s.calls[1].line, 2);
+  EXPECT_EQ(s.calls[1].column, 3);
+  EXPECT_EQ(parse_case_text("BlendFunc GL_SRC_ALPHA ZERO\n", "t.case").calls[0].e[0], gl::SRC_ALPHA);
+}
+
+TEST(ParserError, BlendFuncRejectsUnmodelledFactorsWithTheirColumn) {
+  // "BlendFunc ONE " = 14 columns: SRC_COLOR (not modelled) is at column 15; nearest is SRC_ALPHA.
+  const UserError e = error_of("BlendFunc ONE SRC_COLOR\n");
+  EXPECT_ERROR_AT(e, 1, 15);
+  EXPECT_THAT(e.hint, HasSubstr("SRC_ALPHA"));
+  // A GL enum of another class (LIGHTING) at column 11; a missing DFACTOR goes after "BlendFunc ONE" (col 14).
+  EXPECT_ERROR_AT(error_of("BlendFunc LIGHTING ONE\n"), 1, 11);
+  EXPECT_ERROR_AT(error_of("BlendFunc ONE\n"), 1, 14);
+}
+
 // ---------------------------------------------------------------- Begin/End structure
 
 TEST(ParserError, FileEndingInsideBeginPointsAtTheBegin) {

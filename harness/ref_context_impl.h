@@ -57,6 +57,7 @@ template <class S> class RefContextT final : public RefContext {
       case Op::LineWidth: m.line_width(f(0, 1)); break;
       case Op::ClearColor: m.clear_color(padded(c, pad)); break;
       case Op::Clear: m.clear(); break;
+      case Op::BlendFunc: m.blend_func(e(0), e(1)); break;
     }
   }
 

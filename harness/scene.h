@@ -26,6 +26,7 @@ enum class Op : std::uint8_t {
   MatrixMode, LoadIdentity, LoadMatrix, MultMatrix, Translate, Rotate, Scale, Ortho, Frustum,
   LookAt, PushMatrix, PopMatrix,
   Viewport, Scissor, DepthRange, ClipPlane, PointSize, LineWidth, ClearColor, Clear,
+  BlendFunc,
 };
 
 // One call. `e` holds enum arguments in order, `v` the numeric ones in order.

@@ -45,6 +45,8 @@ inline constexpr Enum RENDER = 0x1C00, FEEDBACK = 0x1C01, FB_4D_COLOR_TEXTURE = 
                       COPY_PIXEL_TOKEN = 0x0706, LINE_RESET_TOKEN = 0x0707;
 // Clear mask bits (glClear, §4.2.3): a bitfield, not an enumerant (COLOR_BUFFER_BIT shares 0x4000 with LIGHT0)
 inline constexpr Enum DEPTH_BUFFER_BIT = 0x00000100, COLOR_BUFFER_BIT = 0x00004000;
+// Blending (§4.1.8): the factors the suite models, and the only equation GL 2.1 has without ARB_imaging
+inline constexpr Enum ZERO = 0, ONE = 1, SRC_ALPHA = 0x0302, ONE_MINUS_SRC_ALPHA = 0x0303, FUNC_ADD = 0x8006;
 // Queries
 inline constexpr Enum SUBPIXEL_BITS = 0x0D50, MAX_LIGHTS = 0x0D31, CLAMP_VERTEX_COLOR = 0x891A;
 

@@ -1,7 +1,8 @@
 // The reference GL machine: GL-shaped entry points over plain-data state, and the CPU pipeline a draw
 // runs through — vertex stage and lighting at Vertex time (§2.11–§2.14), primitive assembly (§2.6.1),
 // clamping (§2.14.6), flat shading (§2.14.7), clipping (§2.12, §2.14.8), window coordinates (§2.11.1),
-// facing and culling (§2.14.1, §3.5.1), rasterization (§3.3–§3.5), colour sum (§3.10), scissor (§4.1.2).
+// facing and culling (§2.14.1, §3.5.1), rasterization (§3.3–§3.5), colour sum (§3.10), scissor (§4.1.2),
+// blending (§4.1.8: FUNC_ADD with ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
 // It records what feedback would report (§5.3), the image, and the coverage classes.
 #pragma once
 #include <algorithm>
@@ -56,6 +57,7 @@ template <class S> class Machine {
       case gl::CULL_FACE: cullEnabled_ = on; break;
       case gl::SCISSOR_TEST: scissorEnabled_ = on; break;
       case gl::COLOR_SUM: colorSum_ = on; break;
+      case gl::BLEND: blendEnabled_ = on; break;
       default: break;   // DITHER, smoothing, etc.: not modelled, pinned off by the harness
     }
   }
@@ -125,6 +127,13 @@ template <class S> class Machine {
   void scissor(int x, int y, int w, int h) { if (w < 0 || h < 0) record_error(gl::INVALID_VALUE); else scissorBox_ = {x, y, w, h}; }
   void depth_range(float n, float f) { depthRange_ = {S(n), S(f)}; }
   void clear_color(const float* c) { std::copy(c, c + 4, clearColor_); }
+  // glBlendFunc (§4.1.8): the source and destination factors; an unmodelled factor is
+  // INVALID_ENUM and leaves the state as it was (the parser admits only the modelled four).
+  void blend_func(gl::Enum sfactor, gl::Enum dfactor) {
+    if (!is_modelled_factor(sfactor) || !is_modelled_factor(dfactor)) { record_error(gl::INVALID_ENUM); return; }
+    blendSrc_ = sfactor;
+    blendDst_ = dfactor;
+  }
 
   // §4.2.3: Clear honours the scissor test.
   void clear() {
@@ -299,10 +308,36 @@ template <class S> class Machine {
     return clamp01(Vec4<S>(pri.x + sec.x, pri.y + sec.y, pri.z + sec.z, pri.w));
   }
 
-  void write_fragment(int x, int y, const Vec4<S>& c) {
+  static bool is_modelled_factor(gl::Enum f) {
+    return f == gl::ZERO || f == gl::ONE || f == gl::SRC_ALPHA || f == gl::ONE_MINUS_SRC_ALPHA;
+  }
+
+  // §4.1.8 Table 4.2: the weight a factor gives, from the source alpha As (the four modelled factors).
+  static S blend_weight(gl::Enum factor, S srcAlpha) {
+    switch (factor) {
+      case gl::ZERO: return S(0);
+      case gl::SRC_ALPHA: return srcAlpha;
+      case gl::ONE_MINUS_SRC_ALPHA: return S(1) - srcAlpha;
+      default: return S(1);   // ONE
+    }
+  }
+
+  // §4.1.8 equation FUNC_ADD: C = Cs·S + Cd·D per channel, alpha included, clamped to [0,1] as GL 2.1
+  // does for a fixed-point buffer (§4.1.8 "the result is clamped"). The reference's buffer holds
+  // floats, so the destination is read back unrounded; cases keep sums below 1 so a float buffer
+  // (which skips the clamp) agrees. NaN in a source propagates (NaN·w is NaN; the clamp keeps it).
+  Vec4<S> blend(const Vec4<S>& src, const float* dst) const {
+    const S sw = blend_weight(blendSrc_, src.w), dw = blend_weight(blendDst_, src.w);
+    const Vec4<S> d = vec4_from<S>(dst);
+    return clamp01(Vec4<S>(src.x * sw + d.x * dw, src.y * sw + d.y * dw, src.z * sw + d.z * dw, src.w * sw + d.w * dw));
+  }
+
+  // §4.1: scissor (§4.1.2), then blending (§4.1.8) when enabled, then the write.
+  void write_fragment(int x, int y, const Vec4<S>& fragment) {
     if (x < 0 || y < 0 || x >= out_.image.width || y >= out_.image.height) return;
     if (!scissor_passes(x, y)) return;
     float* p = out_.image.at(x, y);
+    const Vec4<S> c = blendEnabled_ ? blend(fragment, p) : fragment;
     p[0] = static_cast<float>(Traits<S>::to_double(c.x));
     p[1] = static_cast<float>(Traits<S>::to_double(c.y));
     p[2] = static_cast<float>(Traits<S>::to_double(c.z));
@@ -440,6 +475,8 @@ template <class S> class Machine {
   ViewportBox viewport_, scissorBox_;
   DepthRangeS<S> depthRange_;
   bool scissorEnabled_ = false, cullEnabled_ = false, frontFaceCCW_ = true, flat_ = false, colorSum_ = false;
+  bool blendEnabled_ = false;
+  gl::Enum blendSrc_ = gl::ONE, blendDst_ = gl::ZERO;   // GL's initial BLEND_SRC / BLEND_DST (Table 6.21)
   gl::Enum cullMode_ = gl::BACK;
   S pointSize_ = S(1), lineWidth_ = S(1);
   float clearColor_[4] = {0, 0, 0, 0};

@@ -127,5 +127,83 @@ TEST(Machine, TwoSidedBackFacingTriangleTakesBackColour) {
   }
 }
 
+// Two points on one pixel: the first drawn with blending off, the second blended (§4.1.8, FUNC_ADD).
+Outputs two_points_blended(gl::Enum sfactor, gl::Enum dfactor) {
+  Machine<double> m(64, 64);
+  m.matrix_mode(gl::PROJECTION);
+  m.ortho(kOrtho);
+  m.matrix_mode(gl::MODELVIEW);
+  m.color(0.25f, 0.5f, 0.75f, 1);
+  m.begin(gl::POINTS);
+  m.vertex(0.1f, 0.1f, 0, 1);   // pixel (35, 35), see PointLandsOnFloorOfWindowCoordinates
+  m.end();
+  m.enable(gl::BLEND, true);
+  m.blend_func(sfactor, dfactor);
+  m.color(0.5f, 0.25f, 0.125f, 0.25f);
+  m.begin(gl::POINTS);
+  m.vertex(0.1f, 0.1f, 0, 1);
+  m.end();
+  return m.finish();
+}
+
+TEST(Machine, BlendSrcAlphaOneMinusSrcAlphaMixesByTheSourceAlpha) {
+  // dst (0.25, 0.5, 0.75, 1), src (0.5, 0.25, 0.125, 0.25), As = 0.25 (hand calc, all exact in binary):
+  // C = Cs·As + Cd·(1-As): r 0.125 + 0.1875 = 0.3125; g 0.0625 + 0.375 = 0.4375;
+  // b 0.03125 + 0.5625 = 0.59375; a 0.0625 + 0.75 = 0.8125.
+  Outputs o = two_points_blended(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+  const float* p = o.image.at(35, 35);
+  EXPECT_EQ(p[0], 0.3125f);
+  EXPECT_EQ(p[1], 0.4375f);
+  EXPECT_EQ(p[2], 0.59375f);
+  EXPECT_EQ(p[3], 0.8125f);
+}
+
+TEST(Machine, BlendOneOneAddsAndClampsToOne) {
+  // C = Cs + Cd (hand calc): r 0.75, g 0.75, b 0.875, a 1.25 -> clamped to 1 (§4.1.8, fixed-point buffer).
+  Outputs o = two_points_blended(gl::ONE, gl::ONE);
+  const float* p = o.image.at(35, 35);
+  EXPECT_EQ(p[0], 0.75f);
+  EXPECT_EQ(p[1], 0.75f);
+  EXPECT_EQ(p[2], 0.875f);
+  EXPECT_EQ(p[3], 1.0f);
+}
+
+TEST(Machine, BlendZeroOneKeepsTheDestinationAndBadFactorIsInvalidEnum) {
+  // S = ZERO, D = ONE: C = Cd, the first point's colour stays (hand calc). An unmodelled factor
+  // (0x0300 SRC_COLOR) is INVALID_ENUM and leaves the function as it was (glBlendFunc refpage).
+  Outputs o = two_points_blended(gl::ZERO, gl::ONE);
+  EXPECT_EQ(o.image.at(35, 35)[0], 0.25f);
+  EXPECT_EQ(o.image.at(35, 35)[3], 1.0f);
+  Machine<double> m(8, 8);
+  m.blend_func(0x0300, gl::ONE);
+  Outputs e = m.finish();
+  ASSERT_EQ(e.glErrors.size(), 1u);
+  EXPECT_EQ(e.glErrors[0], gl::INVALID_ENUM);
+}
+
+TEST(Machine, StripSharedEndpointWrittenOnceUnlessLastPixelMutant) {
+  // LINE_STRIP (2.3,4.6) -> (8.6,6.3) -> (14.3,4.6), Ortho 0..16, BlendFunc ONE ONE, colour 0.25.
+  // The shared vertex (8.6,6.3) lies inside the diamond of pixel (8,6): |8.6-8.5| + |6.3-6.5| = 0.3 < 1/2.
+  // §3.4.1: segment 1 ends in that diamond (not produced), segment 2 starts in it and exits (produced):
+  // one fragment, 0.25 (hand calc). Mutant LastPixelDrawn produces it for both: 0.5.
+  for (Mutant mu : {Mutant::None, Mutant::LastPixelDrawn}) {
+    Machine<double> m(16, 16, MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, mu, 8}, true});
+    const float box[6] = {0, 16, 0, 16, -1, 1};
+    m.matrix_mode(gl::PROJECTION);
+    m.ortho(box);
+    m.matrix_mode(gl::MODELVIEW);
+    m.enable(gl::BLEND, true);
+    m.blend_func(gl::ONE, gl::ONE);
+    m.color(0.25f, 0.25f, 0.25f, 0.25f);
+    m.begin(gl::LINE_STRIP);
+    m.vertex(2.3f, 4.6f, 0, 1);
+    m.vertex(8.6f, 6.3f, 0, 1);
+    m.vertex(14.3f, 4.6f, 0, 1);
+    m.end();
+    Outputs o = m.finish();
+    EXPECT_NEAR(o.image.at(8, 6)[0], mu == Mutant::None ? 0.25 : 0.5, 1e-6) << mutant_name(mu);
+  }
+}
+
 }  // namespace
 }  // namespace ff::ref
