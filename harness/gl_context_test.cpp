@@ -204,6 +204,30 @@ TEST(GLContext, RecordsGlErrorsInCallOrder) {
   EXPECT_NE(info_of(r.out, "glError.0").find("call 20"), std::string::npos) << info_of(r.out, "glError.0");
 }
 
+TEST(GLContext, BlendFuncIsForwarded) {
+  // Point (10.25,20.75) drawn twice into pixel (10,20): first (0.25,0.5,0.75,1) unblended, then
+  // (0.5,0.25,0.125,0.25) with BLEND and SRC_ALPHA, ONE_MINUS_SRC_ALPHA (§4.1.8, FUNC_ADD), As = 0.25:
+  // r 0.125+0.1875, g 0.0625+0.375, b 0.03125+0.5625, a 0.0625+0.75 (hand calc, exact in binary).
+  Scene s = tiny_scene();
+  s.calls.resize(5);  // projection and modelview only
+  auto point = [&](std::vector<float> rgba) {
+    s.calls.push_back(op(Op::Begin, {gl::POINTS}));
+    s.calls.push_back(op(Op::Color, {}, std::move(rgba)));
+    s.calls.push_back(op(Op::Vertex, {}, {10.25f, 20.75f}));
+    s.calls.push_back(op(Op::End));
+  };
+  point({0.25f, 0.5f, 0.75f, 1});
+  s.calls.push_back(op(Op::Enable, {gl::BLEND}));
+  s.calls.push_back(op(Op::BlendFunc, {gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA}));
+  point({0.5f, 0.25f, 0.125f, 0.25f});
+  for (const char* backend : {"osmesa", "egl"}) {
+    const WorkerResult r = run_in_worker(s, parse_backend(backend), 30);
+    ASSERT_EQ(r.status, WorkerStatus::Ok) << backend << ": " << r.message;
+    EXPECT_TRUE(r.out.glErrors.empty()) << backend;
+    expect_pixel(r.out.image, 10, 20, {0.3125f, 0.4375f, 0.59375f, 0.8125f});
+  }
+}
+
 TEST(GLContext, FeedbackOverflowGrowsTheBuffer) {
   // 70000 points x 13 floats (token + 12) > the first buffer (4096 + 8 per call): grow and replay.
   Scene s = tiny_scene();
