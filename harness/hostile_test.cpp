@@ -211,10 +211,13 @@ TEST(Hostile, MillionVertexPrimitives) {
   }
 }
 
-// §2.11.2: 40 pushes on the modelview stack (depth 32) give 8 STACK_OVERFLOW, then 40 pops give
-// 31 successes and 9 STACK_UNDERFLOW; the projection stack (depth 2) alike. Hand count.
-// DISABLED at the stop: fails as written; expectation or code under investigation (see the closing note).
-TEST(Hostile, DISABLED_DeepAndUnbalancedPushPop) {
+// §2.11.2 and §6.2's implementation-dependent values: the modelview stack holds at most 32 matrices (MAX_MODELVIEW_STACK_DEPTH, the
+// minimum 32; the projection stack 2), and the initial matrix counts. §2.5: an erroneous command is
+// ignored and only sets the error. Hand count: 40 pushes from depth 1 give 31 successes (depth 32) and
+// 9 STACK_OVERFLOW; 40 pops give 31 successes and 9 STACK_UNDERFLOW; on the projection stack 3 pushes
+// give 1 success and 2 STACK_OVERFLOW, 3 pops 1 success and 2 STACK_UNDERFLOW. (The first version of
+// this test expected 8 overflows, which would leave 33 matrices on a 32-deep stack.)
+TEST(Hostile, DeepAndUnbalancedPushPop) {
   Scene s = ortho_scene(8, 8);
   s.calls.push_back(op(Op::MatrixMode, {gl::MODELVIEW}));
   for (int i = 0; i < 40; ++i) s.calls.push_back(op(Op::PushMatrix));
@@ -223,7 +226,7 @@ TEST(Hostile, DISABLED_DeepAndUnbalancedPushPop) {
   for (int i = 0; i < 3; ++i) s.calls.push_back(op(Op::PushMatrix));
   for (int i = 0; i < 3; ++i) s.calls.push_back(op(Op::PopMatrix));
   const Outputs o = run_ok(s);
-  std::vector<std::uint32_t> want(8, gl::STACK_OVERFLOW);
+  std::vector<std::uint32_t> want(9, gl::STACK_OVERFLOW);
   want.insert(want.end(), 9, gl::STACK_UNDERFLOW);
   want.insert(want.end(), 2, gl::STACK_OVERFLOW);
   want.insert(want.end(), 2, gl::STACK_UNDERFLOW);
@@ -254,9 +257,9 @@ TEST(Hostile, EmptyBeginEnd) {
   EXPECT_EQ(covered(o), 0);
 }
 
-// A few hostile scenes through a real OSMesa worker: a defined status within the timeout.
-// DISABLED at the stop: fails as written; expectation or code under investigation (see the closing note).
-TEST(Hostile, DISABLED_WorkerGivesDefinedStatus) {
+// A few hostile scenes through a real OSMesa worker: a defined status within the timeout. (Was disabled:
+// it expected 8 STACK_OVERFLOW where §2.11.2 gives 9, as in DeepAndUnbalancedPushPop; llvmpipe agrees.)
+TEST(Hostile, WorkerGivesDefinedStatus) {
 #ifndef FFCONFORM_WITH_GL
   GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
 #endif
@@ -284,8 +287,10 @@ TEST(Hostile, DISABLED_WorkerGivesDefinedStatus) {
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 35.0);
     EXPECT_TRUE(r.status == WorkerStatus::Ok || r.status == WorkerStatus::Crash || r.status == WorkerStatus::Timeout ||
                 r.status == WorkerStatus::BadOutput || r.status == WorkerStatus::Unsupported);
-    if (k == 2 && r.status == WorkerStatus::Ok) {   // GL reports the same errors as the reference (hand count)
-      std::vector<std::uint32_t> want(8, gl::STACK_OVERFLOW);
+    // GL reports the same errors as the reference. Hand count (§2.11.2, depth 32 with the initial matrix):
+    // 40 pushes -> 31 successes + 9 STACK_OVERFLOW; 45 pops -> 31 successes + 14 STACK_UNDERFLOW.
+    if (k == 2 && r.status == WorkerStatus::Ok) {
+      std::vector<std::uint32_t> want(9, gl::STACK_OVERFLOW);
       want.insert(want.end(), 14, gl::STACK_UNDERFLOW);
       EXPECT_EQ(r.out.glErrors, want);
     }
@@ -294,8 +299,8 @@ TEST(Hostile, DISABLED_WorkerGivesDefinedStatus) {
 
 // A worker that writes half its answer: that case is BAD-OUTPUT, the other two are judged as usual, and
 // results.json, junit.xml and report.html are complete (the runner survives a hostile worker).
-// DISABLED at the stop: fails as written; expectation or code under investigation (see the closing note).
-TEST(Hostile, DISABLED_TruncatingWorkerGivesBadOutputAndACompleteRun) {
+// (Was disabled: it looked for `"verdict": "` in results.json, which is compact since 7257b86.)
+TEST(Hostile, TruncatingWorkerGivesBadOutputAndACompleteRun) {
 #ifndef FFCONFORM_WITH_GL
   GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
 #endif
@@ -313,21 +318,30 @@ TEST(Hostile, DISABLED_TruncatingWorkerGivesBadOutputAndACompleteRun) {
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string json = buf.str();
-  // Three results, in case order; the hooked one is BAD-OUTPUT, the others are not.
-  size_t at = 0;
+  // Three results; the hooked one is BAD-OUTPUT, the others are not. results.json is
+  // compact (one case per line, no blank after ':' since 7257b86): match the key with either spacing.
+  const auto value_after = [&](const std::string& key, size_t from, size_t& at) {
+    for (const std::string& k : {"\"" + key + "\":\"", "\"" + key + "\": \""}) {
+      at = json.find(k, from);
+      if (at != std::string::npos) { at += k.size(); return json.substr(at, json.find('"', at) - at); }
+    }
+    at = std::string::npos;
+    return std::string();
+  };
   std::vector<std::string> verdicts;
-  while ((at = json.find("\"verdict\": \"", at)) != std::string::npos) {
-    at += 12;
-    verdicts.push_back(json.substr(at, json.find('"', at) - at));
+  for (size_t from = 0, at = 0;; from = at) {
+    std::string verdict = value_after("verdict", from, at);
+    if (at == std::string::npos) break;
+    verdicts.push_back(verdict);
   }
   ASSERT_EQ(verdicts.size(), 3u) << json.substr(0, 2000);
-  const size_t hooked = json.find("\"case\": \"clip/point_left_plane\"");
-  ASSERT_NE(hooked, std::string::npos);
+  size_t hooked = 0;   // the hooked case's entry (results are sorted by case name, not given order)
+  while (value_after("case", hooked, hooked) != "clip/point_left_plane") ASSERT_NE(hooked, std::string::npos);
   int bad = 0;
   for (const auto& v : verdicts) bad += v == "BAD-OUTPUT";
   EXPECT_EQ(bad, 1);
-  const size_t v = json.find("\"verdict\": \"", hooked);
-  EXPECT_EQ(json.substr(v + 12, 10), "BAD-OUTPUT");
+  size_t v = 0;
+  EXPECT_EQ(value_after("verdict", hooked, v), "BAD-OUTPUT");
   fs::remove_all(out);
 }
 
