@@ -612,6 +612,27 @@ Opts parse_opts(const std::vector<std::string>& args) {
 
 }  // namespace
 
+// One row per (scenario, lights, tier): the table the report embeds ({"columns", "rows"}).
+static json flat_columns() {
+  return json::array({"scenario", "lights", "tier", "specialised ns/vertex", "generic ns/vertex", "speedup",
+                      "bit-identical", "colour max err (1/255)", "colour p99.9 (1/255)", "colour max (float ULP)"});
+}
+static json flat_rows(const json& j) {
+  json rows = json::array();
+  for (const auto& r : j["lighting"])
+    for (auto it = r["tiers"].begin(); it != r["tiers"].end(); ++it) {
+      const json& t = it.value();
+      auto get = [&](const json& o, const char* k) { return o.contains(k) ? o[k] : json(); };
+      json ce = t.contains("color_err") ? t["color_err"] : json::object();
+      rows.push_back({{"scenario", r["scenario"]}, {"lights", r["lights"]}, {"tier", it.key()},
+                      {"specialised ns/vertex", get(t, "specialised_ns")}, {"generic ns/vertex", get(t, "generic_ns")},
+                      {"speedup", get(t, "speedup")}, {"bit-identical", get(t, "bit_identical")},
+                      {"colour max err (1/255)", get(ce, "max_lsb255")}, {"colour p99.9 (1/255)", get(ce, "p999_lsb255")},
+                      {"colour max (float ULP)", get(ce, "max_float_ulp")}});
+    }
+  return rows;
+}
+
 int bench_main(const std::vector<std::string>& args) {
   Opts o;
   try { o = parse_opts(args); } catch (const std::exception& e) {
@@ -654,6 +675,8 @@ int bench_main(const std::vector<std::string>& args) {
   j["targets"] = targets(j);
   j["seconds"] = since(t0);
   std::filesystem::create_directories(o.out);
+  j["columns"] = flat_columns();
+  j["rows"] = flat_rows(j);   // the speed/accuracy table the HTML report shows
   write_file_atomic(o.out + "/bench.json", j.dump(2) + "\n");
   write_file_atomic(o.out + "/bench.svg", pareto_svg(j));
   print_tables(j);

@@ -37,11 +37,12 @@ commands:
       --require-agreement  fail the run when the real-GL backends disagree on a case's verdict
                         (PASS and KNOWN-DEVIATION only count as agreeing when the deviation is
                         listed for every backend that shows it)
+      --bench-json F    bench results to embed in the report (default: out/bench/bench.json if present)
       --quiet           only failures and the summary
   check FILES...        parse case files and report errors (file:line:column)
   bless [CASES|DIRS]    regenerate goldens from the MPFR oracle
   bench [--quick]       speed/accuracy table per tier, side by side with Mesa
-  report RESULTS.json... [--out report.html]   merge shards and write one report
+  report RESULTS.json... [--out report.html] [--bench-json F]   merge shards and write one report
   mutants [CASES|DIRS]  run every mutant reference over the catalogue; print the kill table
                         [--out FILE.md]
   list [CASES|DIRS]     list the cases that would run
@@ -90,6 +91,7 @@ int cmd_run(int argc, char** argv) {
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--no-report") o.writeReport = false;
     else if (a == "--require-agreement") o.requireAgreement = true;
+    else if (a == "--bench-json") o.benchJson = need(i, argc, argv);
     else if (a == "--shard") {
       std::string v = need(i, argc, argv);
       if (std::sscanf(v.c_str(), "%d/%d", &o.shardIndex, &o.shardCount) != 2 || o.shardCount < 1 ||
@@ -123,9 +125,11 @@ int cmd_check(int argc, char** argv) {
 int cmd_report(int argc, char** argv) {
   std::vector<RunResults> shards;
   std::string out = "report.html";
+  ReportOptions ro;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--out") out = need(i, argc, argv);
+    else if (a == "--bench-json") ro.benchJsonPath = need(i, argc, argv);
     else {
       shards.push_back(read_results_json(a));
       resolve_image_paths(shards.back(), std::filesystem::path(a).parent_path().string());
@@ -133,7 +137,7 @@ int cmd_report(int argc, char** argv) {
   }
   if (shards.empty()) usage_error("report needs at least one results.json");
   RunResults merged = merge_shards(shards);   // a (case, backend) in two shards is an error
-  write_report_html(merged, out);
+  write_report_html(merged, out, ro);
   std::filesystem::path dir = std::filesystem::path(out).parent_path();
   if (shards.size() > 1) {
     write_results_json(merged, (dir / "results.merged.json").string());

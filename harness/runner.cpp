@@ -344,7 +344,12 @@ int run_cases(const RunOptions& optIn) {
   for (const CaseResult& c : results.cases) counts[c.verdict]++;
   write_results_json(results, (fs::path(opt.outDir) / "results.json").string());
   write_junit_xml(results, (fs::path(opt.outDir) / "junit.xml").string());
-  if (opt.writeReport) write_report_html(results, (fs::path(opt.outDir) / "report.html").string());
+  if (opt.writeReport) {
+    ReportOptions ro;
+    std::error_code ec;
+    if (!opt.benchJson.empty() && fs::exists(opt.benchJson, ec)) ro.benchJsonPath = opt.benchJson;
+    write_report_html(results, (fs::path(opt.outDir) / "report.html").string(), ro);
+  }
 
   bool ok = true;
   if (opt.requireAgreement) {
