@@ -1,5 +1,7 @@
 #include "harness/report.h"
 
+#include "harness/markup.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -39,16 +41,6 @@ std::optional<std::string> read_bytes(const std::string& path) {
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
-}
-
-// Length of the valid UTF-8 sequence at s[i], or 0 when there is none.
-size_t utf8_len(std::string_view s, size_t i) {
-  const unsigned char c = static_cast<unsigned char>(s[i]);
-  const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  return n;
 }
 
 std::string esc(std::string_view s) { return html_escape(s); }
@@ -617,29 +609,7 @@ std::string base64_encode(std::string_view bytes) {
   return o;
 }
 
-std::string html_escape(std::string_view s) {
-  std::string o;
-  o.reserve(s.size());
-  for (size_t i = 0; i < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    const size_t n = utf8_len(s, i);
-    if (n == 0 || (c < 0x20 && c != '\t' && c != '\n') || c == 0x7F) {
-      o += "\xEF\xBF\xBD";
-      ++i;
-      continue;
-    }
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o.append(s.substr(i, n));
-    }
-    i += n;
-  }
-  return o;
-}
+std::string html_escape(std::string_view s) { return escape_markup(s, Markup::Html); }
 
 EmbeddedImage embed_png_file(const std::string& path) {
   EmbeddedImage e;

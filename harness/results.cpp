@@ -1,5 +1,7 @@
 #include "harness/results.h"
 
+#include "harness/markup.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -191,42 +193,7 @@ std::string read_file(const std::string& path) {
 
 // ---- XML ---------------------------------------------------------------------------------------
 
-// Length of the valid UTF-8 sequence at s[i], or 0 when it is not one.
-size_t utf8_len(const std::string& s, size_t i) {
-  const unsigned char c = static_cast<unsigned char>(s[i]);
-  size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k)
-    if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
-  return n;
-}
-
-// Text or attribute value: markup characters escaped, characters XML 1.0 forbids (control
-// characters other than tab/newline/return) and invalid UTF-8 replaced by U+FFFD.
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (size_t i = 0; i < s.size();) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    size_t n = utf8_len(s, i);
-    if (n == 0 || (c < 0x20 && c != '\t' && c != '\n' && c != '\r')) {
-      o += "\xEF\xBF\xBD";
-      ++i;
-      continue;
-    }
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      case '\r': o += "&#13;"; break;
-      default: o.append(s, i, n);
-    }
-    i += n;
-  }
-  return o;
-}
+std::string xml_escape(const std::string& s) { return escape_markup(s, Markup::Xml); }
 
 // Shortest text that reads back as the same double; "inf", "-inf", "nan" for the rest.
 std::string num_text(double v) {
