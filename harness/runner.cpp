@@ -39,12 +39,17 @@ struct Progress {
   double start = 0;
 };
 
+// A live line on a terminal; in a CI log, one plain line every 10 s (and the final one).
 void print_progress(const Progress& p, bool final) {
-  double el = now_seconds() - p.start;
+  static const bool tty = isatty(STDERR_FILENO);
+  static double lastLine = 0;
+  double now = now_seconds(), el = now - p.start;
+  if (!tty && !final && now - lastLine < 10) return;
+  lastLine = now;
   long d = p.done.load(), f = p.failed.load();
   double eta = d > 0 ? el / d * (p.total - d) : 0;
-  std::fprintf(stderr, "\r[%ld/%ld] %ld failing  %.1fs elapsed  ~%.0fs left   %s", d, p.total, f, el, eta,
-               final ? "\n" : "");
+  std::fprintf(stderr, "%s[%ld/%ld] %ld failing  %.1fs elapsed  ~%.0fs left   %s", tty ? "\r" : "", d, p.total, f, el,
+               eta, final || !tty ? "\n" : "");
   std::fflush(stderr);
 }
 
