@@ -197,6 +197,14 @@ TEST(Hostile, LineWidthZeroAndHuge) {
 }
 
 // 10^6 vertices in one LINE_STRIP and one POINTS primitive: the reference finishes in seconds.
+// A hang detector's limit: about 10 s in a release build; the asan preset (Debug, ASan+UBSan) took
+// 144 s on a loaded 2-core machine, so sanitized builds get 600 s.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kMillionVertexSeconds = 600.0;
+#else
+constexpr double kMillionVertexSeconds = 60.0;
+#endif
+
 TEST(Hostile, MillionVertexPrimitives) {
   for (gl::Enum mode : {gl::POINTS, gl::LINE_STRIP}) {
     Scene s = ortho_scene(32, 32);
@@ -206,7 +214,7 @@ TEST(Hostile, MillionVertexPrimitives) {
     const auto t0 = std::chrono::steady_clock::now();
     const Outputs o = run_ok(s, Tier::Float);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(sec, 60.0) << "mode " << mode;   // seconds in a release build; generous for ASan
+    EXPECT_LT(sec, kMillionVertexSeconds) << "mode " << mode;   // a hang detector, not a benchmark
     EXPECT_EQ(o.primitives.size(), mode == gl::POINTS ? 1000000u : 999999u);
   }
 }

@@ -11,7 +11,7 @@ build=build/$preset
 log=$build/sanitizer-logs
 [[ -f $build/build.ninja ]] || cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
-rm -rf "$log" && mkdir -p "$log"
+rm -rf "$log" "$log.contained" && mkdir -p "$log"
 # log_path: every report lands in a file, so a report inside a forked worker is not lost either.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:log_path=$PWD/$log/asan}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:log_path=$PWD/$log/ubsan}
@@ -31,6 +31,17 @@ if [[ ${FFCONFORM_ASAN_UNIT_ONLY:-0} != 1 ]]; then
   echo "asan.sh: catalogue took $(( $(date +%s) - start )) s (ffconform exit $rc)"
   (( rc > 1 )) && { echo "asan.sh: ffconform ended abnormally ($rc)"; status=1; }
 fi
+# A SEGV inside Mesa/LLVM in a forked GL worker (child_main) is a driver crash the worker exists to
+# contain (its case's verdict is CRASH; gl_context_test provokes a known one): listed, not a finding.
+# Every other report is.
+for f in "$log"/*; do
+  [[ -e $f ]] || continue
+  if grep -q 'AddressSanitizer: SEGV' "$f" && grep -q 'in child_main ' "$f" &&
+     grep -m1 -E '^ *#0 ' "$f" | grep -qE 'libLLVM|libgallium|dri|mesa'; then
+    echo "asan.sh: contained driver crash in a GL worker (not a finding): $f"; grep -m1 SUMMARY "$f"
+    mkdir -p "$log.contained" && mv "$f" "$log.contained/"
+  fi
+done
 if compgen -G "$log/*" >/dev/null; then
   echo "asan.sh: sanitizer reports:"; cat "$log"/* | head -200
   status=1
