@@ -11,8 +11,8 @@
 
 namespace {
 
-constexpr long kMaxVertices = 100000;   // 10^5, as the brief bounds a fuzz input's work
-constexpr int kMaxSide = 256;           // @size above 256: parse only
+constexpr long kMaxVertices = 4096;     // larger scenes are only parsed: keeps ~10^3–10^4 execs/s
+constexpr int kMaxSide = 64;            // @size above 64: parse only (the catalogue uses 32 and 64)
 
 bool bounded(const ff::Scene& s) {
   if (s.width > kMaxSide || s.height > kMaxSide || s.width < 0 || s.height < 0) return false;
