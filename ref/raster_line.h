@@ -123,18 +123,26 @@ template <class S> bool pixel_index(const S& c, bool truncated, std::int64_t& ou
   return true;
 }
 
+// The slides' first-octant form, mirrored: step signs, which axis is major, and the two extents.
+struct Octant {
+  int sx, sy;
+  bool xMajor;
+  std::int64_t major, minor;
+};
+inline Octant octant_of(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1) {
+  const std::int64_t dx = x1 - x0, dy = y1 - y0;
+  const std::int64_t ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+  const bool xm = ax >= ay;
+  return {dx >= 0 ? 1 : -1, dy >= 0 ? 1 : -1, xm, xm ? ax : ay, xm ? ay : ax};
+}
+
 // Bresenham (slide "Bresenham's Algorithm", |m| <= 1, d = 2dy - dx, d <= 0 keeps y) generalised to
 // all octants by mirroring: steps along the major axis, sx/sy the signs. Half-open like GL: the
 // last pixel is drawn only when lastPixel; equal endpoints draw nothing (the slide's do-while would
 // draw one). Returns pixel indices.
 inline std::vector<Pixel> bresenham_pixels(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, bool lastPixel) {
   std::vector<Pixel> out;
-  std::int64_t dx = x1 - x0, dy = y1 - y0;
-  const int sx = dx >= 0 ? 1 : -1, sy = dy >= 0 ? 1 : -1;
-  dx = dx < 0 ? -dx : dx;
-  dy = dy < 0 ? -dy : dy;
-  const bool xm = dx >= dy;
-  const std::int64_t major = xm ? dx : dy, minor = xm ? dy : dx;
+  const auto [sx, sy, xm, major, minor] = octant_of(x0, y0, x1, y1);
   std::int64_t d = 2 * minor - major, x = x0, y = y0;
   const std::int64_t n = major + (lastPixel ? 1 : 0);
   if (major == 0) return out;
@@ -155,12 +163,7 @@ inline std::vector<Pixel> bresenham_pixels(std::int64_t x0, std::int64_t y0, std
 // (x_i + 1, y_i + 1/2), directly, not incrementally; f <= 0 keeps the minor coordinate.
 inline std::vector<Pixel> midpoint_pixels(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, bool lastPixel) {
   std::vector<Pixel> out;
-  std::int64_t dx = x1 - x0, dy = y1 - y0;
-  const int sx = dx >= 0 ? 1 : -1, sy = dy >= 0 ? 1 : -1;
-  dx = dx < 0 ? -dx : dx;
-  dy = dy < 0 ? -dy : dy;
-  const bool xm = dx >= dy;
-  const std::int64_t major = xm ? dx : dy, minor = xm ? dy : dx;
+  const auto [sx, sy, xm, major, minor] = octant_of(x0, y0, x1, y1);
   if (major == 0) return out;
   std::int64_t u = 0, v = 0;  // mirrored first-octant coordinates relative to the start
   for (std::int64_t k = 0; k < major + (lastPixel ? 1 : 0); ++k) {
