@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -1081,7 +1082,9 @@ void Parser::dir_mesh(const Line& L) {
     fail(L.number, *at, "the tube radius r must be smaller than the ring radius R",
          "r >= R makes a self-intersecting spindle torus");
   }
-  for (Call& c : mesh_calls(spec, L.number, L.tokens[0].col)) s_.calls.push_back(std::move(c));
+  std::vector<Call> generated = mesh_calls(spec, L.number, L.tokens[0].col);
+  s_.calls.reserve(s_.calls.size() + generated.size());  // one allocation, not log2(n) regrowths
+  std::move(generated.begin(), generated.end(), std::back_inserter(s_.calls));
 }
 
 bool has_robustness_line(const std::vector<std::string_view>& lines, const std::string& file) {
