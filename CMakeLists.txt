@@ -28,9 +28,12 @@ add_library(ff_warnings INTERFACE)
 target_compile_options(ff_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-psabi
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${FFCONFORM_WERROR}>:-Werror>)
-# The reference's results must not move with the compiler's FMA contraction.
+# The reference's results must not move with the compiler's FMA contraction, nor with GCC's
+# vectorizer: GCC 12.2 at -O2 drops a double -> float -> double rounding when SLP packs two struct
+# members (ref/strict_fp_test.cpp is the canary; the reference is scalar, so it costs little).
 add_library(ff_strict_fp INTERFACE)
-target_compile_options(ff_strict_fp INTERFACE -ffp-contract=off -fno-fast-math)
+target_compile_options(ff_strict_fp INTERFACE -ffp-contract=off -fno-fast-math
+                       $<$<CXX_COMPILER_ID:GNU>:-fno-tree-vectorize>)
 
 enable_testing()
 include(GoogleTest)

@@ -37,8 +37,9 @@ double parse_double(const std::string& tok, const std::string& where, int line) 
   return d;
 }
 
-std::uint64_t fnv1a64(std::string_view s) {
-  std::uint64_t h = 1469598103934665603ull;
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+
+std::uint64_t fnv1a64(std::string_view s, std::uint64_t h = kFnvOffset) {
   for (unsigned char c : s) {
     h ^= c;
     h *= 1099511628211ull;
@@ -98,6 +99,7 @@ void write_exr(const Image& img, const std::string& path) {
     if (!out) throw std::runtime_error(std::string("OpenImageIO cannot write EXR: ") + OIIO::geterror());
     OIIO::ImageSpec spec(img.width, img.height, 4, OIIO::TypeDesc::FLOAT);
     spec.attribute("compression", "zip");
+    spec.attribute("DateTime", "");  // OpenImageIO stamps the time otherwise: re-blessing must not churn bytes
     if (!out->open(tmp, spec)) throw std::runtime_error(tmp + ": " + out->geterror());
     // EXR rows run top to bottom; ff::Image row 0 is the bottom.
     const std::ptrdiff_t row = std::ptrdiff_t(img.width) * 4 * sizeof(float);
@@ -131,9 +133,19 @@ std::string read_text(const std::string& path) {
 
 }  // namespace
 
+// The text and the calls it expands to: a change in what @mesh generates for the same text (a
+// generator fix, or a compiler that rounds differently) makes the golden stale instead of silently
+// comparing the oracle of one input with a run on another.
 std::string case_input_hash(const Scene& s) {
+  std::uint64_t h = fnv1a64(s.text);
+  for (const Call& c : s.calls) {
+    const int op = static_cast<int>(c.op);
+    h = fnv1a64(std::string_view(reinterpret_cast<const char*>(&op), sizeof op), h);
+    for (gl::Enum e : c.e) h = fnv1a64(std::string_view(reinterpret_cast<const char*>(&e), sizeof e), h);
+    for (float f : c.v) h = fnv1a64(std::string_view(reinterpret_cast<const char*>(&f), sizeof f), h);
+  }
   char b[32];
-  std::snprintf(b, sizeof b, "fnv1a64:%016" PRIx64, fnv1a64(s.text));
+  std::snprintf(b, sizeof b, "fnv1a64:%016" PRIx64, h);
   return b;
 }
 
@@ -292,7 +304,7 @@ std::optional<Golden> load_golden(const std::string& root, const Scene& s) {
 std::string golden_staleness(const Golden& g, const Scene& s) {
   std::string why;
   const std::string h = case_input_hash(s);
-  if (g.inputHash != h) why = std::string("case text changed (") + g.inputHash + " -> " + h + ")";
+  if (g.inputHash != h) why = std::string("case text or its generated calls changed (") + g.inputHash + " -> " + h + ")";
   if (g.refVersion != kRefVersion)
     why += (why.empty() ? "" : "; ") + std::string("reference version ") + g.refVersion + " -> " + std::string(kRefVersion);
   return why;

@@ -7,7 +7,7 @@
 // Text format, version 1 (one record per line, every double a C99 hex float, "0"/"1" for 0 and 1):
 //   ffconform-golden 1
 //   case <name>
-//   input-hash fnv1a64:<16 hex digits of the case text>
+//   input-hash fnv1a64:<16 hex digits over the case text, then each call's op, enums and float bits>
 //   ref-version <kRefVersion>
 //   tier <tier>
 //   size <w> <h>
@@ -43,7 +43,7 @@ struct Golden {
   Outputs out;
   ref::ErrorBounds bounds;
   std::string refVersion;
-  std::string inputHash;   // "fnv1a64:<hex>" of the case text
+  std::string inputHash;   // "fnv1a64:<hex>" of the case text and its expanded calls
   std::string tier;        // the tier that produced it ("mpfr" for blessed goldens)
 };
 
@@ -56,9 +56,9 @@ std::string golden_path(const std::string& root, const Scene& s);  // golden_dir
 // nullopt when absent; throws std::runtime_error naming the file and line when malformed.
 std::optional<Golden> load_golden(const std::string& root, const Scene& s);
 
-// True when the case text's hash or kRefVersion differs from what the golden was made from.
+// True when the input hash (case text + expanded calls) or kRefVersion differs from what the golden was made from.
 bool golden_is_stale(const Golden& g, const Scene& s);
-// Why, in words ("case text changed (hash a -> b)", "reference version 1 -> 2"), empty when fresh.
+// Why, in words ("case text or its generated calls changed (hash a -> b)", "reference version 1 -> 2"), empty when fresh.
 std::string golden_staleness(const Golden& g, const Scene& s);
 
 // Writes the golden and its image atomically (harness/atomic_file.h): image first, then the text.

@@ -3,11 +3,14 @@
 // trip must reproduce them bit for bit) or hand-made edits (a changed case text must be stale).
 #include "harness/golden.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <thread>
 
 #include <unistd.h>
 
@@ -155,6 +158,28 @@ TEST(Golden, WriteLoadRoundTripIsBitExactForSparseAndDenseImages) {
   fs::remove_all(root);
 }
 
+// Re-blessing an unchanged case must not churn the repository: the same outputs give the same
+// bytes, EXR included (OpenImageIO would stamp a DateTime into the header unless told not to).
+TEST(Golden, RewritingTheSameOutputsGivesTheSameBytes) {
+  const fs::path root = temp_root("bytes");
+  Scene s = parse_case_text(kCase, (root / "cases" / "demo" / "dense.case").string());
+  RefRun run;
+  run.out = awkward_outputs(24, 16, true);
+  const fs::path dir = root / "golden" / "cases" / "demo";
+  auto bytes = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  write_golden(root.string(), s, run);
+  const std::string text1 = bytes(dir / "dense.golden"), exr1 = bytes(dir / "dense.exr");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a second later: a timestamp would differ
+  write_golden(root.string(), s, run);
+  EXPECT_FALSE(exr1.empty());
+  EXPECT_EQ(bytes(dir / "dense.golden"), text1);
+  EXPECT_TRUE(bytes(dir / "dense.exr") == exr1) << "EXR bytes differ between two writes of the same image";
+  fs::remove_all(root);
+}
+
 TEST(Golden, AbsentGoldenIsNullopt) {
   const fs::path root = temp_root("absent");
   Scene s = parse_case_text(kCase, (root / "cases" / "demo" / "none.case").string());
@@ -182,7 +207,13 @@ TEST(Golden, EditedCaseTextMakesTheGoldenStale) {
   std::ofstream(casePath, std::ios::trunc) << edited;
   Scene s2 = parse_case_file(casePath.string());
   EXPECT_TRUE(golden_is_stale(*g, s2));
-  EXPECT_NE(golden_staleness(*g, s2).find("case text changed"), std::string::npos);
+  EXPECT_NE(golden_staleness(*g, s2).find("case text or its generated calls changed"), std::string::npos);
+  // Same text, different generated calls (what a changed @mesh generator or a compiler that rounds
+  // differently would give): stale too, so an oracle is never paired with another input.
+  Scene s3 = s;
+  s3.calls.back().v.push_back(0.5f);
+  ASSERT_EQ(s3.text, s.text);
+  EXPECT_TRUE(golden_is_stale(*g, s3));
   // A reference-version change alone is stale too.
   Golden old = *g;
   old.refVersion = "0";

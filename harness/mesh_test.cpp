@@ -196,5 +196,32 @@ TEST(Mesh, CallsCarryTheDirectiveLocation) {
   }
 }
 
+// mesh.h promises binary32 positions: the face and average normals are computed from exactly what GL
+// will receive. (GCC 12.2's vectorizer once dropped this rounding for x and y at -O2; the normals then
+// depended on the build type. ref/strict_fp_test.cpp has the minimal case.)
+TEST(Mesh, PositionsAreBinary32Values) {
+  auto is_binary32 = [](double d) {
+    volatile float f = static_cast<float>(d);   // rounding through memory: the optimiser keeps it
+    return static_cast<double>(f) == d;
+  };
+  MeshSpec sphere;
+  sphere.slices = 12;
+  sphere.stacks = 6;
+  MeshSpec torus;
+  torus.kind = MeshKind::Torus;
+  MeshSpec implicit;
+  implicit.kind = MeshKind::Implicit;
+  implicit.grid = 8;
+  for (const MeshSpec& spec : {sphere, torus, implicit}) {
+    const TriMesh m = tessellate(spec);
+    ASSERT_FALSE(m.positions.empty());
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const V& p = m.positions[i];
+      EXPECT_TRUE(is_binary32(p.x) && is_binary32(p.y) && is_binary32(p.z))
+          << "kind " << static_cast<int>(spec.kind) << " position " << i << ": " << p.x << " " << p.y << " " << p.z;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ff

@@ -6,4 +6,6 @@ target_include_directories(ffref PUBLIC ${PROJECT_SOURCE_DIR})
 # XYZW_ONLY: GLM without anonymous unions, so vec/mat can hold MPFR values; UNRESTRICTED: inverse()
 # and transpose() for __float128 and MPFR. Geometric functions go through ref/vecmath.h (tier traits).
 target_compile_definitions(ffref PUBLIC GLM_FORCE_UNRESTRICTED_GENTYPE GLM_FORCE_XYZW_ONLY GLM_FORCE_CXX17)
-target_link_libraries(ffref PUBLIC glm::glm PkgConfig::MPFR quadmath PRIVATE ff_warnings ff_strict_fp)
+# ff_strict_fp is PUBLIC: the reference is mostly templates, instantiated in the harness, tests and
+# bench translation units, and the numeric policy has to hold wherever they are compiled.
+target_link_libraries(ffref PUBLIC glm::glm PkgConfig::MPFR quadmath ff_strict_fp PRIVATE ff_warnings)
