@@ -472,11 +472,14 @@ void Page::case_crash(const CaseResult& c) {
      << (c.stderrTail.empty() ? "(none)" : esc(c.stderrTail)) << "</pre></div>\n";
 }
 
+// An empty path is an image the run did not make (no coverage mask when the coverage layer did not
+// run): no figure. A named file that cannot be read is "image missing", with its path.
 void Page::figure(const std::string& caption, const std::string& path, const std::string& extra) {
+  if (path.empty()) return;
   const EmbeddedImage im = embed_png_file(locate(path, o_.baseDir));
   h_ << "<figure>";
   if (im.uri.empty()) {
-    h_ << "<div class=\"image-missing\">image missing" << (path.empty() ? "" : "<br><small>" + esc(path) + "</small>")
+    h_ << "<div class=\"image-missing\">image missing<br><small>" << esc(path) << "</small>"
        << "</div><figcaption>" << esc(caption) << "</figcaption>";
   } else {
     const int z = zoom_for(im.width, im.height);

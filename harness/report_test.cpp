@@ -178,6 +178,16 @@ TEST(ReportHtml, EscapesCaseTextAndMarksMissingImages) {
   EXPECT_NE(detail_of(h, 4).find("last line &lt;b&gt;"), std::string::npos);
 }
 
+// Found by the browser test on a real run: a KNOWN-DEVIATION judged by its image budget has no
+// coverage mask (empty path), and the page said "image missing" for it. An image the run did not
+// make gets no figure; only a named, unreadable file is "image missing" (the FAIL above, count 1).
+TEST(ReportHtml, NoFigureForAnImageTheRunDidNotMake) {
+  const std::string h = report_html(sample_run());
+  EXPECT_EQ(occurrences(h, "class=\"image-missing\""), 1u);
+  EXPECT_EQ(detail_of(h, 2).find("coverage errors"), std::string::npos);   // maskImagePath empty
+  EXPECT_NE(detail_of(h, 2).find("nowhere/ref.png"), std::string::npos);   // the named one, with its path
+}
+
 TEST(ReportHtml, PassCollapsedOthersOpen) {
   const std::string h = report_html(sample_run());
   const std::string pass = detail_of(h, 0), fail = detail_of(h, 2);

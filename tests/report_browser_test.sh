@@ -6,13 +6,19 @@
 # (the docs' docs/images/report.png is one of these).
 #
 # usage: tests/report_browser_test.sh FIXTURE_BINARY [OUT_DIR]
-#   FIXTURE_BINARY  the report_fixture_test executable
+#        tests/report_browser_test.sh --real FFCONFORM_BINARY [OUT_DIR]
+#   FIXTURE_BINARY  the report_fixture_test executable (every verdict, made-up outputs)
+#   --real          a real run instead: `ffconform run` over the seed cases and three more, against
+#                   OSMesa and a mutant, so the page shows PASS, FAIL and KNOWN-DEVIATION with the
+#                   images a real comparison wrote (run from the repository root)
 #   OUT_DIR         where the run, the DOM dumps and report.png go (default: a temporary folder)
 # env:  CHROMIUM (default /usr/bin/chromium), PYTHON (default python3)
 # Exit 0 pass, 1 fail, 77 skip (Chromium absent: install it with tools/bootstrap.sh --with-browser).
 set -euo pipefail
 
-fixture=${1:?usage: $0 FIXTURE_BINARY [OUT_DIR]}
+real=0
+if [[ ${1:-} == --real ]]; then real=1; shift; fi
+fixture=${1:?usage: $0 [--real] FIXTURE_OR_FFCONFORM_BINARY [OUT_DIR]}
 here=$(cd "$(dirname "$0")" && pwd)
 chromium=${CHROMIUM:-/usr/bin/chromium}
 python=${PYTHON:-python3}
@@ -28,8 +34,19 @@ mkdir -p "$out"
 profiles=$(mktemp -d)
 trap 'rm -rf "$profiles"' EXIT
 
-FF_REPORT_FIXTURE_DIR="$out/run" "$fixture" --gtest_filter='ReportFixture.*' >"$out/fixture.log" 2>&1 ||
-  { cat "$out/fixture.log"; echo "FAIL: the fixture generator failed"; exit 1; }
+if ((real)); then
+  # Exit 1 is "some verdict is a failure", which this run wants (the mutant fails); 2 and up is not.
+  rc=0
+  "$fixture" run "$here/../cases/seed" "$here/../cases/raster/line_strip_blend_x_major.case" \
+    "$here/../cases/clip/line_far_endpoint_1e6.case" --backend osmesa,mutant:bresenham-truncated \
+    --out "$out/run" --quiet -j 2 >"$out/fixture.log" 2>&1 || rc=$?
+  ((rc <= 1)) || { cat "$out/fixture.log"; echo "FAIL: ffconform run ended with $rc"; exit 1; }
+  grep -q '"verdict": *"FAIL"' "$out/run/results.json" ||
+    { echo "FAIL: the real run has no FAIL verdict (the mutant was not killed?)"; exit 1; }
+else
+  FF_REPORT_FIXTURE_DIR="$out/run" "$fixture" --gtest_filter='ReportFixture.*' >"$out/fixture.log" 2>&1 ||
+    { cat "$out/fixture.log"; echo "FAIL: the fixture generator failed"; exit 1; }
+fi
 page="file://$out/run/report.html"
 
 # One headless Chromium run with its own profile (so runs can go side by side); its chatter
