@@ -10,7 +10,7 @@
 #   FIXTURE_BINARY  the report_fixture_test executable (every verdict, made-up outputs)
 #   --real          a real run instead: `ffconform run` over the seed cases and three more, against
 #                   OSMesa and a mutant, so the page shows PASS, FAIL and KNOWN-DEVIATION with the
-#                   images a real comparison wrote (run from the repository root)
+#                   images a real comparison wrote
 #   OUT_DIR         where the run, the DOM dumps and report.png go (default: a temporary folder)
 # env:  CHROMIUM (default /usr/bin/chromium), PYTHON (default python3)
 # Exit 0 pass, 1 fail, 77 skip (Chromium absent: install it with tools/bootstrap.sh --with-browser).
@@ -37,9 +37,10 @@ trap 'rm -rf "$profiles"' EXIT
 if ((real)); then
   # Exit 1 is "some verdict is a failure", which this run wants (the mutant fails); 2 and up is not.
   rc=0
-  "$fixture" run "$here/../cases/seed" "$here/../cases/raster/line_strip_blend_x_major.case" \
-    "$here/../cases/clip/line_far_endpoint_1e6.case" --backend osmesa,mutant:bresenham-truncated \
-    --out "$out/run" --quiet -j 2 >"$out/fixture.log" 2>&1 || rc=$?
+  bin=$(cd "$(dirname "$fixture")" && pwd)/$(basename "$fixture")
+  (cd "$here/.." && "$bin" run cases/seed cases/raster/line_strip_blend_x_major.case \
+    cases/clip/line_far_endpoint_1e6.case --backend osmesa,mutant:bresenham-truncated \
+    --out "$out/run" --quiet -j 2) >"$out/fixture.log" 2>&1 || rc=$?
   ((rc <= 1)) || { cat "$out/fixture.log"; echo "FAIL: ffconform run ended with $rc"; exit 1; }
   grep -q '"verdict": *"FAIL"' "$out/run/results.json" ||
     { echo "FAIL: the real run has no FAIL verdict (the mutant was not killed?)"; exit 1; }
