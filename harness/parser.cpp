@@ -277,7 +277,7 @@ struct CommandDef {
 
 class Parser {
  public:
-  Parser(Scene& s, bool robust) : s_(s), robust_(robust) {}
+  Parser(Scene& s, bool robust, const ParseLimits& limits) : s_(s), robust_(robust), limits_(limits) {}
 
   [[noreturn]] void fail(int line, int col, std::string msg, std::string token, std::string hint) const {
     throw UserError({s_.file, line, col}, std::move(msg), std::move(token), std::move(hint));
@@ -317,11 +317,13 @@ class Parser {
   void dir_requires(const Line& L);
   void dir_robustness(const Line& L);
   void dir_mesh(const Line& L);
+  void check_mesh_size(const Line& L, const MeshSpec& spec, const std::map<std::string, const Token*>& given) const;
   int directive_int(const Line& L, const Token& t, const std::string& what) const;
   float directive_number(const Line& L, int col, std::string_view text) const;
 
   Scene& s_;
   bool robust_;
+  ParseLimits limits_;
   bool sawExpect_ = false;
   int titleLine_ = 0, sizeLine_ = 0, robustLine_ = 0;
   std::set<std::string> tolNames_;
@@ -1082,9 +1084,34 @@ void Parser::dir_mesh(const Line& L) {
     fail(L.number, *at, "the tube radius r must be smaller than the ring radius R",
          "r >= R makes a self-intersecting spindle torus");
   }
+  check_mesh_size(L, spec, given);
   std::vector<Call> generated = mesh_calls(spec, L.number, L.tokens[0].col);
-  s_.calls.reserve(s_.calls.size() + generated.size());  // one allocation, not log2(n) regrowths
-  std::move(generated.begin(), generated.end(), std::back_inserter(s_.calls));
+  if (spec.kind == MeshKind::Implicit && static_cast<long>(generated.size() - 2) / 6 > limits_.maxMeshTriangles)
+    fail(L.number, L.tokens[0], "@mesh implicit made " + std::to_string((generated.size() - 2) / 6) +
+                                    " triangles; at most " + std::to_string(limits_.maxMeshTriangles),
+         "lower grid=");
+  if (s_.calls.empty()) s_.calls = std::move(generated);
+  else std::move(generated.begin(), generated.end(), std::back_inserter(s_.calls));
+}
+
+// Parametric meshes are counted before any work: sphere/ellipsoid 2*slices*(stacks-1) triangles
+// (two fans of slices at the poles, 2*slices per inner band), torus 2*slices*stacks.
+void Parser::check_mesh_size(const Line& L, const MeshSpec& spec, const std::map<std::string, const Token*>& given) const {
+  auto at = [&](const char* key) { return given.count(key) ? *given.at(key) : L.tokens[1]; };
+  if (spec.kind == MeshKind::Implicit) {
+    const long cells = static_cast<long>(spec.grid) * spec.grid * spec.grid;
+    if (cells > limits_.maxImplicitCells)
+      fail(L.number, at("grid"), "@mesh implicit grid=" + std::to_string(spec.grid) + " has " + std::to_string(cells) +
+                                     " cells; at most " + std::to_string(limits_.maxImplicitCells),
+           "lower grid=");
+    return;
+  }
+  const long triangles = spec.kind == MeshKind::Torus ? 2L * spec.slices * spec.stacks
+                                                      : 2L * spec.slices * (spec.stacks - 1);
+  if (triangles > limits_.maxMeshTriangles)
+    fail(L.number, at(given.count("slices") ? "slices" : "stacks"),
+         "@mesh makes " + std::to_string(triangles) + " triangles; at most " + std::to_string(limits_.maxMeshTriangles),
+         "lower slices= or stacks=");
 }
 
 bool has_robustness_line(const std::vector<std::string_view>& lines, const std::string& file) {
@@ -1100,14 +1127,14 @@ bool has_robustness_line(const std::vector<std::string_view>& lines, const std::
 
 }  // namespace
 
-Scene parse_case_text(const std::string& text, const std::string& file) {
+Scene parse_case_text(const std::string& text, const std::string& file, const ParseLimits& limits) {
   Scene s;
   s.file = file;
   s.name = scene_name_for(file);
   s.text = text;
   s.expectFail = file.ends_with(".expect_fail.case");
   const std::vector<std::string_view> lines = physical_lines(text);
-  Parser p(s, has_robustness_line(lines, file));
+  Parser p(s, has_robustness_line(lines, file), limits);
   for (std::size_t i = 0; i < lines.size(); ++i) p.parse_line(split_line(lines[i], static_cast<int>(i) + 1, file));
   p.finish();
   return s;

@@ -8,8 +8,17 @@
 
 namespace ff {
 
+// How much geometry one `@mesh` may generate. Each triangle becomes six calls (Normal, Vertex x3), so
+// the defaults keep a case under ~200 MB; the catalogue's largest mesh has 256 triangles. Over a
+// limit is a UserError at the @mesh line that says which key to lower.
+struct ParseLimits {
+  long maxMeshTriangles = 1L << 18;   // sphere/ellipsoid/torus: counted before tessellating;
+                                      // implicit: the polygonized result
+  long maxImplicitCells = 128L * 128 * 128;   // implicit: grid^3 lattice cells (grid <= 128)
+};
+
 // Parses a case's text; `file` names it in errors and decides Scene::name and expectFail.
-Scene parse_case_text(const std::string& text, const std::string& file);
+Scene parse_case_text(const std::string& text, const std::string& file, const ParseLimits& limits = {});
 
 // Reads and parses a case file; an unreadable file is a UserError too (line 0).
 Scene parse_case_file(const std::string& path);

@@ -27,8 +27,13 @@ bool bounded(const ff::Scene& s) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   ff::Scene scene;
+  // Meshes too big to be rendered here (kMaxVertices) are refused by the parser before they are
+  // built: a UserError like any other, and no time spent generating calls that are only parsed.
+  ff::ParseLimits limits;
+  limits.maxMeshTriangles = kMaxVertices / 3;
+  limits.maxImplicitCells = 16 * 16 * 16;
   try {
-    scene = ff::parse_case_text(text, "fuzz/input.case");
+    scene = ff::parse_case_text(text, "fuzz/input.case", limits);
   } catch (const ff::UserError&) {
     return 0;   // a diagnosed mistake in the case text: the parser's defined verdict
   }

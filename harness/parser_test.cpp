@@ -16,9 +16,9 @@ namespace {
 using ::testing::HasSubstr;
 
 // The UserError a text raises; a sentinel with line -1 when it parses (so every check fails).
-UserError error_of(const std::string& text, const std::string& file = "t.case") {
+UserError error_of(const std::string& text, const std::string& file = "t.case", const ParseLimits& limits = {}) {
   try {
-    parse_case_text(text, file);
+    parse_case_text(text, file, limits);
   } catch (const UserError& e) {
     return e;
   }
@@ -584,6 +584,32 @@ TEST(ParserError, MeshUnknownKindKeyAndValue) {
   EXPECT_THAT(e.hint, HasSubstr("spindle"));
   e = error_of("@mesh implicit surface=torus radius=1\n");
   EXPECT_ERROR_AT(e, 1, 30);
+}
+
+// Hand counts: a sphere has 2*slices*(stacks-1) triangles (slices=1024 stacks=1024: 2,095,104), a
+// torus 2*slices*stacks; "at most" is inclusive.
+TEST(ParserError, MeshOverItsSizeLimitNamesTheKeyToLower) {
+  UserError e = error_of("@mesh sphere slices=1024 stacks=1024\n");   // default limit 262,144
+  EXPECT_ERROR_AT(e, 1, 14);
+  EXPECT_THAT(e.what(), HasSubstr("2095104 triangles; at most 262144"));
+  EXPECT_THAT(e.hint, HasSubstr("slices= or stacks="));
+  ParseLimits small;
+  small.maxMeshTriangles = 8;                                          // sphere 4x2: exactly 8
+  EXPECT_NO_THROW(parse_case_text("@mesh sphere slices=4 stacks=2\n", "t.case", small));
+  e = error_of("@mesh sphere slices=4 stacks=3\n", "t.case", small);  // 16 triangles
+  EXPECT_ERROR_AT(e, 1, 14);
+  e = error_of("@mesh torus stacks=3 slices=3\n", "t.case", small);    // 18 triangles; slices= at col 22
+  EXPECT_ERROR_AT(e, 1, 22);
+  small.maxImplicitCells = 1000;                                       // grid=10: exactly 1000 cells
+  small.maxMeshTriangles = 1L << 18;
+  EXPECT_NO_THROW(parse_case_text("@mesh implicit grid=10\n", "t.case", small));
+  e = error_of("@mesh implicit grid=11\n", "t.case", small);
+  EXPECT_ERROR_AT(e, 1, 16);
+  EXPECT_THAT(e.what(), HasSubstr("1331 cells; at most 1000"));
+  small.maxMeshTriangles = 10;                                         // a closed polygonized sphere has more
+  e = error_of("@mesh implicit grid=8\n", "t.case", small);
+  EXPECT_ERROR_AT(e, 1, 1);
+  EXPECT_THAT(e.what(), HasSubstr("triangles; at most 10"));
 }
 
 TEST(ParserError, MeshInsideBeginEnd) {
