@@ -4,6 +4,7 @@
 // outputs of the right shape. Also replays every input kept under fuzz/regressions/.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -308,25 +309,24 @@ TEST(Hostile, WorkerGivesDefinedStatus) {
 // A worker that writes half its answer: that case is BAD-OUTPUT, the other two are judged as usual, and
 // results.json, junit.xml and report.html are complete (the runner survives a hostile worker).
 // (Was disabled: it looked for `"verdict": "` in results.json, which is compact since 7257b86.)
-TEST(Hostile, TruncatingWorkerGivesBadOutputAndACompleteRun) {
-#ifndef FFCONFORM_WITH_GL
-  GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
-#endif
+// Runs three cases through OSMesa with `hook` on clip/point_left_plane only: that case gets
+// `verdict`, the other two are judged, and results.json, junit.xml and report.html are complete.
+void expect_hooked_case_alone_fails(const std::string& hook, const std::string& verdict) {
   namespace fs = std::filesystem;
-  const fs::path out = fs::temp_directory_path() / ("ffconform_hostile_" + std::to_string(::getpid()));
+  const fs::path out = fs::temp_directory_path() / ("ffconform_hostile_" + std::to_string(::getpid()) + "_" + hook);
   const std::string src = FF_SOURCE_DIR;
-  const std::string cmd = "FFCONFORM_WORKER_HOOK=truncate FFCONFORM_WORKER_HOOK_CASE=clip/point_left_plane " +
+  const std::string cmd = "FFCONFORM_WORKER_HOOK=" + hook + " FFCONFORM_WORKER_HOOK_CASE=clip/point_left_plane " +
                           std::string(FF_BINARY_DIR) + "/tools/ffconform run --quiet --backend osmesa -j 1 --out " +
                           out.string() + " " + src + "/cases/clip/line_in_to_out.case " + src +
                           "/cases/clip/point_left_plane.case " + src + "/cases/clip/line_near_clip.case > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
-  EXPECT_NE(rc, 0);   // a BAD-OUTPUT result makes the run fail
+  EXPECT_NE(rc, 0);   // a BAD-OUTPUT or CRASH result makes the run fail
   for (const char* f : {"results.json", "junit.xml", "report.html"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "results.json");
   std::stringstream buf;
   buf << in.rdbuf();
   const std::string json = buf.str();
-  // Three results; the hooked one is BAD-OUTPUT, the others are not. results.json is
+  // Three results; the hooked one has `verdict`, the others are judged (PASS here). results.json is
   // compact (one case per line, no blank after ':' since 7257b86): match the key with either spacing.
   const auto value_after = [&](const std::string& key, size_t from, size_t& at) {
     for (const std::string& k : {"\"" + key + "\":\"", "\"" + key + "\": \""}) {
@@ -346,11 +346,28 @@ TEST(Hostile, TruncatingWorkerGivesBadOutputAndACompleteRun) {
   size_t hooked = 0;   // the hooked case's entry (results are sorted by case name, not given order)
   while (value_after("case", hooked, hooked) != "clip/point_left_plane") ASSERT_NE(hooked, std::string::npos);
   int bad = 0;
-  for (const auto& v : verdicts) bad += v == "BAD-OUTPUT";
+  for (const auto& v : verdicts) bad += v == verdict;
   EXPECT_EQ(bad, 1);
+  EXPECT_EQ(std::count(verdicts.begin(), verdicts.end(), "PASS"), 2);
   size_t v = 0;
-  EXPECT_EQ(value_after("verdict", hooked, v), "BAD-OUTPUT");
+  EXPECT_EQ(value_after("verdict", hooked, v), verdict);
   fs::remove_all(out);
+}
+
+
+TEST(Hostile, TruncatingWorkerGivesBadOutputAndACompleteRun) {
+#ifndef FFCONFORM_WITH_GL
+  GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
+#endif
+  expect_hooked_case_alone_fails("truncate", "BAD-OUTPUT");
+}
+
+// The issue's "a worker killed mid-write": half its answer is on the pipe when SIGKILL comes.
+TEST(Hostile, WorkerKilledMidWriteGivesCrashAndACompleteRun) {
+#ifndef FFCONFORM_WITH_GL
+  GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
+#endif
+  expect_hooked_case_alone_fails("kill-mid-write", "CRASH");
 }
 
 // Every input the fuzzer kept (fuzz/regressions/) parses to a UserError or runs through the reference.

@@ -92,7 +92,8 @@ std::unique_ptr<Context> open_context(const BackendSpec& b) {
 #endif
 }
 
-// Misbehaves as the hook asks (before the scene plays); returns only for "" and "truncate".
+// Misbehaves as the hook asks (before the scene plays); returns only for "", "truncate" and
+// "kill-mid-write" (which act on the answer, in child_main).
 void apply_hook(const std::string& hook, int fd) {
   if (hook == "crash") { signal(SIGSEGV, SIG_DFL); raise(SIGSEGV); }
   if (hook == "hang") for (;;) pause();
@@ -112,6 +113,10 @@ void apply_hook(const std::string& hook, int fd) {
     apply_hook(hook, fd);
     std::string f = frame('O', serialize(play(scene, *ctx)));
     if (hook == "truncate") f.resize(f.size() / 2);
+    if (hook == "kill-mid-write") {   // half the answer on the pipe, then death by SIGKILL
+      write_all(fd, f.data(), f.size() / 2);
+      raise(SIGKILL);
+    }
     write_all(fd, f.data(), f.size());
     _exit(0);
   } catch (const std::exception& e) {

@@ -28,9 +28,9 @@ struct WorkerResult {
 // truncated bytes -> BadOutput; the child's "unsupported: ..." -> Unsupported; any other exception
 // in the child -> Crash with its text; non-zero exit without an answer -> Crash with the exit code.
 //
-// Test hook: FFCONFORM_WORKER_HOOK=crash|hang|garbage|truncate|exit makes the CHILD misbehave
+// Test hook: FFCONFORM_WORKER_HOOK=crash|hang|garbage|truncate|kill-mid-write|exit makes the CHILD misbehave
 // (crash: SIGSEGV after context creation; hang: sleep forever; garbage: random bytes; truncate: half
-// the answer then _exit(0); exit: _exit(3)); FFCONFORM_WORKER_HOOK_CASE=<scene name> limits it to one.
+// the answer then _exit(0); kill-mid-write: half the answer, then SIGKILL; exit: _exit(3)); FFCONFORM_WORKER_HOOK_CASE=<scene name> limits it to one.
 WorkerResult run_in_worker(const Scene& scene, const BackendSpec& backend, double timeoutSeconds);
 
 // The environment a GL child sets before GL initialises, each only if the user has not set it:

@@ -109,6 +109,21 @@ TEST(Worker, TruncateHookGivesBadOutput) {
   expect_parent_still_works();
 }
 
+// Killed while writing its answer: the half frame on the pipe is not taken for output; the
+// signal decides (CRASH, SIGKILL).
+TEST(Worker, KilledMidWriteGivesCrashWithSigkill) {
+  FF_REQUIRE_GL();
+  WorkerResult r;
+  {
+    HookScope h("kill-mid-write");
+    r = run_in_worker(point_scene("worker_test/kill_mid_write"), kOSMesa, 30);
+  }
+  EXPECT_EQ(r.status, WorkerStatus::Crash) << r.message;
+  EXPECT_EQ(r.signal, SIGKILL);
+  EXPECT_TRUE(r.out.primitives.empty());
+  expect_parent_still_works();
+}
+
 TEST(Worker, ExitHookGivesCrashWithTheExitCode) {
   FF_REQUIRE_GL();
   WorkerResult r;
