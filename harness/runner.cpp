@@ -208,6 +208,10 @@ CaseResult run_one(const std::string& caseFile, const std::string& backend, cons
       if (dev) c.deviation = *dev;
       c.verdict = decide(s, WorkerStatus::Ok, &c.cmp, dev);
       c.message = c.cmp.passed() ? "all layers within bounds" : "";
+      if (s.expect.noCrash && c.cmp.nanPixels > 0)   // decide()'s robustness rule, said in words
+        c.message = std::to_string(c.cmp.nanPixels) +
+                    " NaN pixel(s) in the image: a robustness case must leave defined colours (GL 2.1 §2.14.9 "
+                    "converts final colours to fixed point, which has no NaN)";
       for (const LayerResult* l : {&c.cmp.vertices, &c.cmp.coverage, &c.cmp.color, &c.cmp.image})
         if (l->ran && !l->pass) c.message += (c.message.empty() ? "" : "; ") + l->summary;
       if (s.expectFail) c.message = "expect_fail case: " + c.message;

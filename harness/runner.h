@@ -20,8 +20,8 @@ struct RunOptions {
   bool useGolden = true;                    // compare against the oracle's golden when present and fresh
   bool quiet = false;
   bool writeReport = true;
-  bool requireAgreement = false;
-  std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists            // the real-GL backends must give every case the same verdict
+  bool requireAgreement = false;            // the real-GL backends must give every case the same verdict
+  std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
   int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
   std::string command;                      // the command line, for the record
 };

@@ -41,6 +41,18 @@ TEST(BackendAgreement, ReferenceAndMutantBackendsAreNotCompared) {
   EXPECT_TRUE(backend_disagreements(r).empty());
 }
 
+// A robustness case whose output holds NaN fails by decide()'s rule, and the message must say so
+// (it said "all layers within bounds"). The reference as the implementation keeps NaN: in this case
+// att = 1/0 = inf and inf * 0 = NaN where n.L = 0 (the case's own hand derivation).
+TEST(RunOne, RobustnessFailureForNaNPixelsSaysWhy) {
+  RunOptions opt;
+  opt.root = FF_SOURCE_DIR;
+  const CaseResult c = run_one(std::string(FF_SOURCE_DIR) + "/cases/extreme/attenuation_all_zero.case", "ref:double", opt, false);
+  EXPECT_EQ(c.verdict, Verdict::Fail);
+  EXPECT_GT(c.cmp.nanPixels, 0);
+  EXPECT_NE(c.message.find("NaN pixel(s) in the image"), std::string::npos) << c.message;
+}
+
 TEST(Discovery, FindsCaseFilesRecursivelySortedAndKeepsExplicitFiles) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / "ff_runner_test";
