@@ -97,9 +97,16 @@ std::string nearest_name(std::string_view word, std::span<const std::string_view
   std::string best;
   std::size_t bestDist = limit + 1;
   for (std::string_view c : candidates) {
-    const std::string u = upper(c);
-    std::size_t d = edit_distance(w, u);
-    if (w.size() >= 3 && u.starts_with(w)) d = std::min<std::size_t>(d, 1);  // an abbreviation
+    std::size_t d;
+    if (w.size() >= 3 && c.size() >= w.size() && upper(c.substr(0, w.size())) == w) {
+      d = c.size() == w.size() ? 0 : 1;   // an abbreviation counts as 1 edit (the word itself as 0)
+    } else {
+      // The distance is at least the difference in length: a candidate that cannot beat the best
+      // so far is skipped without the O(|w|·|c|) table (hints are built for every bad token).
+      const std::size_t lengthGap = c.size() > w.size() ? c.size() - w.size() : w.size() - c.size();
+      if (lengthGap >= bestDist) continue;
+      d = edit_distance(w, upper(c));
+    }
     if (d < bestDist) bestDist = d, best = std::string(c);
   }
   return best;
