@@ -46,4 +46,5 @@ if compgen -G "$log/*" >/dev/null; then
   echo "asan.sh: sanitizer reports:"; cat "$log"/* | head -200
   status=1
 fi
+((status == 0)) && echo "asan.sh: clean (no sanitizer report, no failing test)" || echo "asan.sh: FAILED"
 exit $status
