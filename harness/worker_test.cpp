@@ -41,6 +41,12 @@ class HookScope {
 
 const BackendSpec kOSMesa{"osmesa", "llvmpipe", ""};
 
+// One point scene through OSMesa with the hook set for the child (and unset again afterwards).
+WorkerResult run_hooked(const char* hook, const std::string& name, double timeoutSeconds = 30) {
+  HookScope h(hook);
+  return run_in_worker(point_scene(name), kOSMesa, timeoutSeconds);
+}
+
 // Tests that need a real GL child skip in a build without the GL backends.
 #ifdef FFCONFORM_WITH_GL
 #define FF_REQUIRE_GL() (void)0
@@ -59,11 +65,7 @@ void expect_parent_still_works() {
 
 TEST(Worker, CrashHookGivesCrashWithSigsegv) {
   FF_REQUIRE_GL();
-  WorkerResult r;
-  {
-    HookScope h("crash");
-    r = run_in_worker(point_scene("worker_test/crash"), kOSMesa, 30);
-  }
+  const WorkerResult r = run_hooked("crash", "worker_test/crash");
   EXPECT_EQ(r.status, WorkerStatus::Crash);
   EXPECT_EQ(r.signal, SIGSEGV);
   EXPECT_NE(r.message.find("SIGSEGV"), std::string::npos) << r.message;
@@ -72,11 +74,7 @@ TEST(Worker, CrashHookGivesCrashWithSigsegv) {
 
 TEST(Worker, HangHookGivesTimeoutWithinTheLimit) {
   FF_REQUIRE_GL();
-  WorkerResult r;
-  {
-    HookScope h("hang");
-    r = run_in_worker(point_scene("worker_test/hang"), kOSMesa, 1.5);
-  }
+  const WorkerResult r = run_hooked("hang", "worker_test/hang", 1.5);
   EXPECT_EQ(r.status, WorkerStatus::Timeout) << r.message;
   EXPECT_GE(r.seconds, 1.5);
   EXPECT_LT(r.seconds, 2.5);  // the limit plus the kill and reap, not the child's whim
@@ -85,11 +83,7 @@ TEST(Worker, HangHookGivesTimeoutWithinTheLimit) {
 
 TEST(Worker, GarbageHookGivesBadOutput) {
   FF_REQUIRE_GL();
-  WorkerResult r;
-  {
-    HookScope h("garbage");
-    r = run_in_worker(point_scene("worker_test/garbage"), kOSMesa, 30);
-  }
+  const WorkerResult r = run_hooked("garbage", "worker_test/garbage");
   EXPECT_EQ(r.status, WorkerStatus::BadOutput);
   EXPECT_NE(r.message.find("malformed"), std::string::npos) << r.message;
   EXPECT_TRUE(r.out.primitives.empty());
@@ -98,11 +92,7 @@ TEST(Worker, GarbageHookGivesBadOutput) {
 
 TEST(Worker, TruncateHookGivesBadOutput) {
   FF_REQUIRE_GL();
-  WorkerResult r;
-  {
-    HookScope h("truncate");
-    r = run_in_worker(point_scene("worker_test/truncate"), kOSMesa, 30);
-  }
+  const WorkerResult r = run_hooked("truncate", "worker_test/truncate");
   EXPECT_EQ(r.status, WorkerStatus::BadOutput);
   EXPECT_NE(r.message.find("truncated"), std::string::npos) << r.message;
   EXPECT_EQ(r.exitCode, 0);
@@ -113,11 +103,7 @@ TEST(Worker, TruncateHookGivesBadOutput) {
 // signal decides (CRASH, SIGKILL).
 TEST(Worker, KilledMidWriteGivesCrashWithSigkill) {
   FF_REQUIRE_GL();
-  WorkerResult r;
-  {
-    HookScope h("kill-mid-write");
-    r = run_in_worker(point_scene("worker_test/kill_mid_write"), kOSMesa, 30);
-  }
+  const WorkerResult r = run_hooked("kill-mid-write", "worker_test/kill_mid_write");
   EXPECT_EQ(r.status, WorkerStatus::Crash) << r.message;
   EXPECT_EQ(r.signal, SIGKILL);
   EXPECT_TRUE(r.out.primitives.empty());
@@ -126,11 +112,7 @@ TEST(Worker, KilledMidWriteGivesCrashWithSigkill) {
 
 TEST(Worker, ExitHookGivesCrashWithTheExitCode) {
   FF_REQUIRE_GL();
-  WorkerResult r;
-  {
-    HookScope h("exit");
-    r = run_in_worker(point_scene("worker_test/exit"), kOSMesa, 30);
-  }
+  const WorkerResult r = run_hooked("exit", "worker_test/exit");
   EXPECT_EQ(r.status, WorkerStatus::Crash);
   EXPECT_EQ(r.exitCode, 3);
   EXPECT_EQ(r.signal, 0);
