@@ -1090,13 +1090,8 @@ void Parser::dir_mesh(const Line& L) {
     fail(L.number, L.tokens[0], "@mesh implicit made " + std::to_string((generated.size() - 2) / 6) +
                                     " triangles; at most " + std::to_string(limits_.maxMeshTriangles),
          "lower grid=");
-  if (s_.calls.empty()) {
-    s_.calls = std::move(generated);
-  } else {
-    const std::size_t need = s_.calls.size() + generated.size();
-    if (s_.calls.capacity() < need) s_.calls.reserve(std::max(need, 2 * s_.calls.capacity()));  // geometric
-    std::move(generated.begin(), generated.end(), std::back_inserter(s_.calls));
-  }
+  // A range insert grows the vector once (geometrically), not call by call.
+  s_.calls.insert(s_.calls.end(), std::make_move_iterator(generated.begin()), std::make_move_iterator(generated.end()));
 }
 
 // Parametric meshes are counted before any work: sphere/ellipsoid 2*slices*(stacks-1) triangles
