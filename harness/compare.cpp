@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "harness/image_stats.h"
+#include "ref/coverage.h"
 
 namespace ff {
 namespace {
@@ -318,15 +319,21 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
   if (!why.empty()) return fail_layer(out.coverage, why);
   out.coverage.ran = true;
   out.coverageMask.assign(ref.coverage.size(), kOkEmpty);
-  long extra = 0, missing = 0, may = 0;
+  long extra = 0, missing = 0, moved = 0, may = 0;
   std::string firstBad;
+  auto written = [&](int u, int v) { return pixel_covered(actual.at(u, v), clear); };
   for (size_t i = 0; i < ref.coverage.size(); ++i) {
     const int x = static_cast<int>(i % actual.width), y = static_cast<int>(i / actual.width);
-    const bool covered = pixel_covered(actual.at(x, y), clear);
+    const bool covered = written(x, y);
     std::uint8_t m = kOkEmpty;
     switch (ref.coverage[i]) {
       case Coverage::May: m = kMay, ++may; break;
       case Coverage::Must: m = covered ? kOkCovered : kMissing; break;
+      case Coverage::Near:  // §3.4.1 rule 1: the fragment may have moved by one unit (ref/coverage.h)
+        m = covered ? kOkCovered
+            : ref::neighbour_written(x, y, actual.width, actual.height, written) ? kMoved : kMissing;
+        moved += m == kMoved;
+        break;
       case Coverage::MustNot: m = covered ? kExtra : kOkEmpty; break;
     }
     if (m == kExtra || m == kMissing) {
@@ -340,6 +347,7 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
   out.coverage.failures = extra + missing;
   out.coverage.pass = out.coverage.failures == 0;
   out.coverage.summary = std::to_string(extra) + " extra, " + std::to_string(missing) + " missing, " +
+                         (moved ? std::to_string(moved) + " line fragments moved by one unit (§3.4.1 rule 1), " : "") +
                          std::to_string(may) + " MAY of " + std::to_string(ref.coverage.size()) + " pixels" +
                          (firstBad.empty() ? "" : "; " + firstBad);
 }
@@ -363,7 +371,8 @@ void compare_pixel_colors(const Outputs& ref, const Image& actual, const float c
       const float* r = ref.image.at(x, y);
       const float* a = actual.at(x, y);
       const size_t i = static_cast<size_t>(y) * actual.width + x;
-      const bool refCovered = classes ? ref.coverage[i] == Coverage::Must : pixel_covered(r, clear);
+      const bool refCovered =
+          classes ? ref.coverage[i] == Coverage::Must || ref.coverage[i] == Coverage::Near : pixel_covered(r, clear);
       if (!refCovered || !pixel_covered(a, clear)) continue;
       ++compared;
       bool ok = true;

@@ -36,7 +36,8 @@ struct LayerResult {
 };
 
 // Values of CompareResult::coverageMask.
-enum CoverageMaskValue : std::uint8_t { kOkEmpty = 0, kOkCovered = 1, kExtra = 2, kMissing = 3, kMay = 4 };
+// kMoved: a line's diamond-exit pixel left empty with a fragment one unit away (§3.4.1 rule 1).
+enum CoverageMaskValue : std::uint8_t { kOkEmpty = 0, kOkCovered = 1, kExtra = 2, kMissing = 3, kMay = 4, kMoved = 5 };
 
 struct CompareResult {
   LayerResult vertices, coverage, color, image;

@@ -261,7 +261,8 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
       auto colon = tok.find(':');
       if (colon == std::string::npos) throw fail(std::string("coverage run '") + tok + "' is not class:count");
       size_t cls = count(tok.substr(0, colon)), n = count(tok.substr(colon + 1));
-      if (cls > 2 || g.out.coverage.size() + n > pixels) throw fail(std::string("coverage run '") + tok + "' out of range");
+      if (cls > static_cast<size_t>(Coverage::Must) || g.out.coverage.size() + n > pixels)
+        throw fail(std::string("coverage run '") + tok + "' out of range");
       g.out.coverage.insert(g.out.coverage.end(), n, Coverage(cls));
       ++r;
     }

@@ -35,7 +35,8 @@ namespace ff {
 
 // Bump when the reference's semantics change (any output of any case may move): every golden is
 // then stale until re-blessed. Format changes bump kGoldenFormat instead.
-inline constexpr std::string_view kRefVersion = "1";
+// 2: line fragments are NEAR (3×3 neighbourhood, §3.4.1 rule 1), not MUST; coverage class 2 = Near, 3 = Must.
+inline constexpr std::string_view kRefVersion = "2";
 inline constexpr int kGoldenFormat = 1;
 
 struct Golden {

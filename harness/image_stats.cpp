@@ -136,23 +136,24 @@ double write_diff_heatmap(const Image& diff, const std::string& path, double sca
 
 void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height,
                          const std::string& path) {
-  static const unsigned char kPalette[5][3] = {
+  static const unsigned char kPalette[6][3] = {
       {0, 0, 0},       // ok-empty
       {0, 170, 0},     // ok-covered: green
       {230, 0, 0},     // extra: red
       {150, 0, 200},   // missing: purple
-      {240, 220, 0}};  // MAY: yellow
+      {240, 220, 0},   // MAY: yellow
+      {0, 150, 230}};  // moved by one unit (a line, §3.4.1 rule 1): blue
   if (width <= 0 || height <= 0 || mask.size() != static_cast<size_t>(width) * height)
     throw std::invalid_argument("write_coverage_mask: mask size does not match for " + path);
   std::vector<unsigned char> px(mask.size() * 3);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      unsigned v = std::min<unsigned>(mask[static_cast<size_t>(y) * width + x], 4);
+      unsigned v = std::min<unsigned>(mask[static_cast<size_t>(y) * width + x], 5);
       unsigned char* o = &px[(static_cast<size_t>(height - 1 - y) * width + x) * 3];
       for (int c = 0; c < 3; ++c) o[c] = kPalette[v][c];
     }
   write_rgb8(px, width, height, 3, path, "coverage: black ok-empty, green ok-covered, red extra, "
-                                         "purple missing, yellow MAY");
+                                         "purple missing, yellow MAY, blue moved by one unit");
 }
 
 }  // namespace ff

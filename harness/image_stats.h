@@ -40,7 +40,7 @@ void write_png(const Image& img, const std::string& path);
 double write_diff_heatmap(const Image& diff, const std::string& path, double scale = 0);
 
 // Coverage error mask (values as CompareResult::coverageMask): 0 ok-empty black, 1 ok-covered
-// green, 2 extra red, 3 missing purple, 4 MAY yellow. Atomic.
+// green, 2 extra red, 3 missing purple, 4 MAY yellow, 5 moved by one unit blue. Atomic.
 void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height,
                          const std::string& path);
 

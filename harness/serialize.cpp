@@ -143,7 +143,7 @@ void read_body(Reader& r, Outputs& o) {
   const std::uint32_t cov = r.count(1, "coverage entries");
   for (std::uint32_t i = 0; i < cov; ++i) {
     const std::uint8_t c = r.u8();
-    if (c > static_cast<std::uint8_t>(Coverage::Must)) throw Malformed("coverage value out of range");
+    if (c > static_cast<std::uint8_t>(Coverage::Must)) throw Malformed("coverage value out of range");  // Must is the largest
     o.coverage.push_back(static_cast<Coverage>(c));
   }
   const std::uint32_t errs = r.count(4, "glErrors");

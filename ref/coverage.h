@@ -1,6 +1,6 @@
-// Three-valued coverage classes (ref/outputs.h Coverage): what a spec-legal rasterizer MUST, MAY
-// and MUST NOT cover, for points (§3.3.1), lines (§3.4.1's diamond exit and its allowed deviations)
-// and triangles (§3.5.1), with the implementation's snapping error as the ambiguity band. The
+// Coverage classes (ref/outputs.h Coverage): what a spec-legal rasterizer MUST, MAY and MUST NOT
+// cover, for points (§3.3.1), lines (§3.4.1's diamond exit and its allowed deviations: NEAR) and
+// triangles (§3.5.1), with the implementation's snapping error as the ambiguity band. The
 // decisions are exact: the reference snaps to a grid 4× finer than the implementation's and widens
 // every band by its own snapping error too.
 #pragma once
@@ -26,7 +26,7 @@ struct CoverageMap {
   CoverageMap(int w, int h) : width(w), height(h), cls(static_cast<size_t>(w) * h, Coverage::MustNot) {}
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
   Coverage at(int x, int y) const { return inside(x, y) ? cls[static_cast<size_t>(y) * width + x] : Coverage::MustNot; }
-  // Max-combine (MustNot < May < Must); out-of-bounds pixels are ignored.
+  // Max-combine (MustNot < May < Near < Must); out-of-bounds pixels are ignored.
   void raise(int x, int y, Coverage c) {
     if (!inside(x, y)) return;
     Coverage& d = cls[static_cast<size_t>(y) * width + x];
@@ -51,9 +51,13 @@ inline void raise_sparse(SparseCoverage& m, std::int64_t x, std::int64_t y, Cove
 }
 
 // One line of width 1 on the fine grid (bits = fine bits), in one major-axis frame (xm):
-// MUST = robust diamond-exit fragments except the first and last; MAY = ambiguous ones, the diamond
-// the segment ends in, the first/last fragments with their 3×3 neighbourhoods, and every pixel ±1 in
-// the minor direction of a (possible) diamond-exit fragment — §3.4.1's "no more than one unit" rule.
+// NEAR = robust diamond-exit fragments except the first and last; MAY = the 3×3 neighbourhood of
+// every (possible) diamond-exit fragment, the diamond the segment ends in included. §3.4.1 allows
+// other algorithms whose fragments are "no more than one unit in either x or y" from a corresponding
+// diamond-exit fragment (rule 1), with the count within ±1 (rule 2) because "the initial and final
+// conditions ... may be difficult to implement": so an interior diamond-exit fragment needs a
+// fragment in its 3×3 neighbourhood, not in its own pixel (the reading dEQP's single-sample line
+// verifier takes), and the first and last need none.
 inline void classify_line_unit(GridPoint a, GridPoint b, int bits, bool xm, int width, SparseCoverage& out) {
   const std::int64_t H = (std::int64_t(1) << bits) / 2, m = kLineMarginL1;
   std::vector<Pixel> ideal, robust, possible;
@@ -68,15 +72,14 @@ inline void classify_line_unit(GridPoint a, GridPoint b, int bits, bool xm, int 
     for (int k = -below; k < width + above; ++k)
       raise_sparse(out, xm ? p.x : p.x + k, xm ? p.y + k : p.y, c);
   };
-  for (const Pixel& p : possible) column(p, Coverage::May, 1, 1);
-  for (const Pixel& p : ideal) column(p, Coverage::May, 1, 1);
-  for (const Pixel* e : {ideal.empty() ? nullptr : &ideal.front(), ideal.empty() ? nullptr : &ideal.back()}) {
-    if (!e) continue;
-    for (int d = -1; d <= 1; ++d) column(xm ? Pixel{e->x + d, e->y} : Pixel{e->x, e->y + d}, Coverage::May, 1, 1);
-  }
+  auto neighbourhood = [&](const Pixel& p) {  // rule 1: one unit in x and in y, around each replica
+    for (int d = -1; d <= 1; ++d) column(xm ? Pixel{p.x + d, p.y} : Pixel{p.x, p.y + d}, Coverage::May, 1, 1);
+  };
+  for (const Pixel& p : possible) neighbourhood(p);
+  for (const Pixel& p : ideal) neighbourhood(p);
   for (const Pixel& p : robust) {
     if (p == ideal.front() || p == ideal.back()) continue;
-    column(p, Coverage::Must, 0, 0);
+    column(p, Coverage::Near, 0, 0);
   }
 }
 
@@ -88,8 +91,8 @@ template <class S> bool snap_fine(const WindowVertex<S>& v, int subpixelBits, in
 
 // Classes of a line into a sparse map. §3.4.2 wide lines: the segment shifted by -(width-1)/2 in the
 // minor direction, each fragment replicated `width` times. When the implementation's snapping could
-// flip the major axis (|Δx| and |Δy| within its error), both frames are classified: MUST where both
-// say MUST, MAY where either allows.
+// flip the major axis (|Δx| and |Δy| within its error), both frames are classified: NEAR where both
+// say NEAR, MAY where either allows.
 template <class S>
 SparseCoverage classify_line_sparse(const WindowVertex<S>& a, const WindowVertex<S>& b, int width, int subpixelBits) {
   SparseCoverage out;
@@ -115,7 +118,7 @@ SparseCoverage classify_line_sparse(const WindowVertex<S>& a, const WindowVertex
   SparseCoverage other = frame(!xm);
   for (auto& [p, c] : out) {
     auto it = other.find(p);
-    if (c == Coverage::Must && (it == other.end() || it->second != Coverage::Must)) c = Coverage::May;
+    if (c == Coverage::Near && (it == other.end() || it->second != Coverage::Near)) c = Coverage::May;
   }
   for (auto& [p, c] : other) raise_sparse(out, p.x, p.y, Coverage::May);
   return out;
@@ -170,9 +173,24 @@ LineRuleReport check_line_rules(const WindowVertex<S>& a, const WindowVertex<S>&
 // Per-pixel judgement of an implementation's fragments against a map.
 struct CoverageCheck {
   std::vector<Pixel> extra;    // produced where MUST-NOT
-  std::vector<Pixel> missing;  // MUST but not produced
+  std::vector<Pixel> missing;  // MUST but not produced, or NEAR with nothing produced in its 3×3 neighbourhood
+  std::vector<Pixel> moved;    // NEAR, not produced, but a neighbour is (§3.4.1 rule 1)
   bool ok() const { return extra.empty() && missing.empty(); }
 };
+
+// Whether a fragment may have moved from (x, y) to a neighbour (§3.4.1 rule 1): some pixel of its
+// 3×3 neighbourhood is written, or lies outside the window, where a moved fragment is discarded
+// unseen (dEQP forgives border fragments the same way).
+template <class Written> bool neighbour_written(int x, int y, int width, int height, const Written& written) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int u = x + dx, v = y + dy;
+      if (u < 0 || v < 0 || u >= width || v >= height) return true;
+      if ((dx || dy) && written(u, v)) return true;
+    }
+  return false;
+}
+
 inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixel>& produced) {
   CoverageCheck r;
   std::vector<char> hit(m.cls.size(), 0);
@@ -181,9 +199,14 @@ inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixe
     hit[static_cast<size_t>(p.y) * m.width + p.x] = 1;
     if (m.at(p.x, p.y) == Coverage::MustNot) r.extra.push_back(p);
   }
+  auto written = [&](int x, int y) { return hit[static_cast<size_t>(y) * m.width + x] != 0; };
   for (int y = 0; y < m.height; ++y)
-    for (int x = 0; x < m.width; ++x)
-      if (m.at(x, y) == Coverage::Must && !hit[static_cast<size_t>(y) * m.width + x]) r.missing.push_back({x, y});
+    for (int x = 0; x < m.width; ++x) {
+      const Coverage c = m.at(x, y);
+      if ((c != Coverage::Must && c != Coverage::Near) || written(x, y)) continue;
+      if (c == Coverage::Near && neighbour_written(x, y, m.width, m.height, written)) r.moved.push_back({x, y});
+      else r.missing.push_back({x, y});
+    }
   return r;
 }
 

@@ -1,5 +1,6 @@
-// Coverage classes: a legal Bresenham line and a parallelogram rasterizer pass; a line with one middle
-// pixel moved off by one fails; points and triangles near pixel edges get MAY.
+// Coverage classes: a legal Bresenham line and a parallelogram rasterizer pass; a line fragment moved
+// by one unit passes (§3.4.1 rule 1), by two or a gap of three columns fails; points and triangles
+// near pixel edges get MAY.
 #include "ref/coverage.h"
 
 #include <gtest/gtest.h>
@@ -34,10 +35,12 @@ bool line_passes(const WindowVertex<double>& a, const WindowVertex<double>& b, i
 }
 
 // A Bresenham line between pixel centres (the slide's algorithm on its own terms) is legal, and so is
-// the reference's own diamond exit. Moving one middle pixel off by one (hand-picked: column 5 of
-// (0.5,0.5)-(20.5,7.5) has y = 2.25, robustly row 2) leaves a MUST pixel uncovered; moving it by two
-// also lands on MUST-NOT.
-TEST(LineCoverage, BresenhamPassesOffByOneFails) {
+// the reference's own diamond exit. Hand-picked line (0.5,0.5)-(20.5,7.5), slope 7/20: column i's
+// centre has y = 0.5 + 0.35 i, so column 4 is row 1 (1.9), column 5 row 2 (2.25), column 6 row 2
+// (2.6), column 7 row 2 (2.95), all robustly. §3.4.1 rule 1 lets a fragment move by one unit: moving
+// column 5's to row 3 leaves (5,2) NEAR and empty but satisfied (moved), so the line still passes;
+// moving it to row 4 lands two units away, on MUST-NOT.
+TEST(LineCoverage, BresenhamPassesAndAFragmentMovedByOneUnitIsLegal) {
   auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 7.5);
   auto bres = pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham));
   std::string why;
@@ -48,13 +51,52 @@ TEST(LineCoverage, BresenhamPassesOffByOneFails) {
   moved[5].y = 3;
   CoverageMap m(64, 64);
   classify_line(a, b, 1, 8, m);
-  EXPECT_EQ(m.at(5, 2), Coverage::Must);
-  EXPECT_EQ(m.at(5, 3), Coverage::May);  // within one unit: allowed there, but (5,2) is now missing
+  EXPECT_EQ(m.at(5, 2), Coverage::Near);
+  EXPECT_EQ(m.at(5, 3), Coverage::May);
+  EXPECT_EQ(m.at(5, 4), Coverage::MustNot);  // two rows above row 2, and columns 4 and 6 reach row 3 at most
   auto c = check_coverage(m, moved);
-  ASSERT_EQ(c.missing.size(), 1u);
-  EXPECT_EQ(c.missing[0], (Pixel{5, 2}));
+  EXPECT_TRUE(c.ok());
+  ASSERT_EQ(c.moved.size(), 1u);
+  EXPECT_EQ(c.moved[0], (Pixel{5, 2}));
+  EXPECT_TRUE(line_passes(a, b, 1, 8, moved, &why)) << why;
   moved[5].y = 4;
   EXPECT_EQ(check_coverage(m, moved).extra.size(), 1u);
+}
+
+// Rule 1 bounds the move: with columns 4, 5 and 6 all left empty, nothing lies within one unit of
+// (5,2) and it is missing; (4,1) and (6,2) still have column 3's (3,1) and column 7's (7,2) beside
+// them (hand values above: column 3 has y = 1.55, row 1), so they count as moved, not missing.
+TEST(LineCoverage, NearPixelWithNothingWithinOneUnitIsMissing) {
+  auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 7.5);
+  CoverageMap m(64, 64);
+  classify_line(a, b, 1, 8, m);
+  std::vector<Pixel> gap;
+  for (const Pixel& p : pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::DiamondExit)))
+    if (p.x < 4 || p.x > 6) gap.push_back(p);
+  auto c = check_coverage(m, gap);
+  ASSERT_EQ(c.missing.size(), 1u);
+  EXPECT_EQ(c.missing[0], (Pixel{5, 2}));
+  EXPECT_EQ(c.moved, (std::vector<Pixel>{{4, 1}, {6, 2}}));
+  EXPECT_TRUE(c.extra.empty());
+}
+
+// On the window border a fragment may have moved out of the window, where nothing is written: a
+// NEAR pixel in row 0 with nothing produced is forgiven (moved), one in row 1 is not. Hand line:
+// (0.5,0.5)-(20.5,0.5) runs through row 0's centres: it exits the diamonds of columns 0..19 and ends
+// in column 20's, so the diamond-exit fragments are columns 0..19 and NEAR, without the first and
+// last, is columns 1..18.
+TEST(LineCoverage, NearPixelOnTheWindowBorderIsForgiven) {
+  auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 0.5);
+  CoverageMap m(64, 64);
+  classify_line(a, b, 1, 8, m);
+  ASSERT_EQ(m.at(10, 0), Coverage::Near);
+  auto c = check_coverage(m, {});
+  EXPECT_TRUE(c.missing.empty());
+  EXPECT_EQ(c.moved.size(), 18u);
+  auto up = wv<double>(0.5, 1.5), upEnd = wv<double>(20.5, 1.5);
+  CoverageMap m1(64, 64);
+  classify_line(up, upEnd, 1, 8, m1);
+  EXPECT_EQ(check_coverage(m1, {}).missing.size(), 18u);
 }
 
 // A parallelogram rasterizer in the style of llvmpipe (x-major: columns whose centre lies in
@@ -97,17 +139,20 @@ TEST(LineCoverage, ParallelogramAndDiamondExitPassRandomLines) {
   EXPECT_EQ(pass, 2000);
 }
 
-// Mutant BresenhamTruncated: endpoints (int)(x - 1/2) move the line by a pixel; on an off-centre
-// line it must fail somewhere (any of 200 random lines), while the reference passes all of them.
-TEST(LineCoverage, TruncatedBresenhamIsCaught) {
+// Mutant BresenhamTruncated: endpoints (int)(x - 1/2) move the whole line by up to one pixel in x
+// and in y. §3.4.1 rule 1 allows exactly that ("no more than one unit in either x or y"), so on
+// lines away from the window border the mutant is a legal rasterizer: all 200 random lines pass the
+// per-pixel classes and the count and column rules. (The catalogue no longer counts it as killed by
+// line coverage; see docs/mutants.md.)
+TEST(LineCoverage, TruncatedBresenhamIsLegalUnderRuleOne) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(2, 60);
-  int caught = 0;
   for (int k = 0; k < 200; ++k) {
     auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng));
-    caught += !line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, true)));
+    std::string why;
+    EXPECT_TRUE(line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, true)), &why))
+        << a.win.x << "," << a.win.y << " " << b.win.x << "," << b.win.y << why;
   }
-  EXPECT_GT(caught, 100);
 }
 
 // Count and column rules by hand: the 20-column line has 20 diamond-exit fragments; 22 fragments

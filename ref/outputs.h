@@ -29,8 +29,11 @@ struct Image {
   const float* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
 
-// Three-valued coverage (reference only): what a spec-legal rasterizer must, may, must not cover.
-enum class Coverage : std::uint8_t { MustNot = 0, May = 1, Must = 2 };
+// Coverage classes (reference only): what a spec-legal rasterizer must, may, must not cover.
+// Near is a line's diamond-exit fragment (§3.4.1): the pixel itself may stay empty, but a fragment
+// must lie in its 3×3 neighbourhood, since rule 1 lets any fragment move by one unit in x and y.
+// Ordered for max-combining: a pixel that a triangle or point MUST cover stays Must.
+enum class Coverage : std::uint8_t { MustNot = 0, May = 1, Near = 2, Must = 3 };
 
 struct Outputs {
   std::vector<OutPrimitive> primitives;  // feedback order
