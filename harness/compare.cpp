@@ -352,8 +352,19 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
                          (firstBad.empty() ? "" : "; " + firstBad);
 }
 
-// Layer 3. Compared pixels: reference class Must and covered in GL's image; without reference
-// coverage classes (polygon scenes), pixels covered in both images.
+namespace {
+bool sole_writer(const Outputs& ref, size_t i) {
+  if (ref.writers.size() == ref.coverage.size()) return ref.writers[i] == 1;
+  return ref.coverage[i] == Coverage::Must || ref.coverage[i] == Coverage::Near;
+}
+}  // namespace
+
+// Layer 3. Compared pixels: covered in both images and, with reference coverage classes, written by
+// exactly one primitive (Outputs::writers == 1): there GL's fragment and the reference's come from the
+// same primitive, evaluated at the same pixel centre (§3.4.1 t, §3.5.1 barycentrics), even when GL
+// moved a line fragment by one unit; where two primitives may write, GL may legally show either (a
+// moved fragment, a different draw order of overlaps is not), so the colour is not determined.
+// Without writer counts (an older reference), class Must or Near stands for "one writer".
 void compare_pixel_colors(const Outputs& ref, const Image& actual, const float clear[4], const CompareBounds& b,
                           CompareResult& out) {
   out.color = LayerResult{};
@@ -364,16 +375,18 @@ void compare_pixel_colors(const Outputs& ref, const Image& actual, const float c
   if (!why.empty()) return fail_layer(out.color, why);
   if (!classes) out.notes.push_back("no reference coverage classes: colour compared where both images are covered");
   out.color.ran = true;
-  long compared = 0;
+  long compared = 0, shared = 0;
   std::string worstAt;
   for (int y = 0; y < actual.height; ++y)
     for (int x = 0; x < actual.width; ++x) {
       const float* r = ref.image.at(x, y);
       const float* a = actual.at(x, y);
       const size_t i = static_cast<size_t>(y) * actual.width + x;
-      const bool refCovered =
-          classes ? ref.coverage[i] == Coverage::Must || ref.coverage[i] == Coverage::Near : pixel_covered(r, clear);
-      if (!refCovered || !pixel_covered(a, clear)) continue;
+      if (!pixel_covered(r, clear) || !pixel_covered(a, clear)) continue;
+      if (classes && !sole_writer(ref, i)) {
+        ++shared;
+        continue;
+      }
       ++compared;
       bool ok = true;
       for (int c = 0; c < 4; ++c) {
@@ -391,7 +404,8 @@ void compare_pixel_colors(const Outputs& ref, const Image& actual, const float c
   out.color.pass = out.color.failures == 0;
   out.color.summary = std::to_string(compared - out.color.failures) + " of " + std::to_string(compared) +
                       " covered pixels within " + fmt(b.pixelColor) +
-                      (worstAt.empty() ? "" : "; worst margin " + fmt(out.color.worstMargin) + " at " + worstAt);
+                      (worstAt.empty() ? "" : "; worst margin " + fmt(out.color.worstMargin) + " at " + worstAt) +
+                      (shared ? "; " + std::to_string(shared) + " covered pixels two primitives may write not compared" : "");
 }
 
 // Layer 4, WPT fuzzy semantics: both images quantised to 8 bits (WPT compares 8-bit screenshots;

@@ -390,6 +390,48 @@ TEST(ColorLayer, OnlyMustPixelsCoveredByGL) {
   EXPECT_NE(c.color.summary.find("1 of 1 covered"), std::string::npos) << c.color.summary;
 }
 
+// Writer counts (Outputs::writers) decide which pixels the colour layer compares: pixel 0 (Must, one
+// writer) and pixel 2 (May, one writer, written by both) are compared; pixel 3 (Must, two writers)
+// is not, since GL may legally show the other primitive's fragment there.
+TEST(ColorLayer, ComparesOnlyWhereOnePrimitiveMayWrite) {
+  Outputs r = coverage_ref();
+  r.writers = {1, 0, 1, 2};
+  set(r.image, 2, 0, 0.6f, 0.6f, 0.6f, 1);
+  Outputs a = r;
+  a.writers.clear();
+  set(a.image, 3, 0, 0.5f, 0.2f, 0.2f, 1);  // another primitive's colour where two may write
+  CompareResult c = compare_outputs(scene_expecting(false, false, true), r, a, bounds());
+  EXPECT_TRUE(c.color.pass) << c.color.summary;
+  EXPECT_NE(c.color.summary.find("2 of 2 covered"), std::string::npos) << c.color.summary;
+  EXPECT_NE(c.color.summary.find("1 covered pixels two primitives may write not compared"), std::string::npos)
+      << c.color.summary;
+  set(a.image, 2, 0, 0.9f, 0.6f, 0.6f, 1);  // the one writer's colour is determined: 0.3 off fails
+  EXPECT_FALSE(compare_outputs(scene_expecting(false, false, true), r, a, bounds()).color.pass);
+}
+
+// §3.4.1 rule 1 in the coverage layer: a 3x3 map with a NEAR centre and MAY around it. GL writing
+// only the corner (0,0) leaves the centre empty but a fragment one unit away: moved, pass. GL
+// writing nothing: the centre's whole neighbourhood lies inside the window and is empty: missing.
+TEST(CoverageLayer, NearPixelIsSatisfiedByAFragmentOneUnitAway) {
+  Outputs r;
+  r.image = image(3, 3);
+  set(r.image, 1, 1, 1, 1, 1, 1);
+  r.coverage.assign(9, Coverage::May);
+  r.coverage[4] = Coverage::Near;
+  Outputs a;
+  a.image = image(3, 3);
+  set(a.image, 0, 0, 1, 1, 1, 1);
+  CompareResult moved = compare_outputs(scene_expecting(false, true), r, a, bounds());
+  EXPECT_TRUE(moved.coverage.pass) << moved.coverage.summary;
+  EXPECT_EQ(moved.coverageMask[4], kMoved);
+  EXPECT_NE(moved.coverage.summary.find("1 line fragments moved by one unit"), std::string::npos)
+      << moved.coverage.summary;
+  a.image = image(3, 3);
+  CompareResult none = compare_outputs(scene_expecting(false, true), r, a, bounds());
+  EXPECT_FALSE(none.coverage.pass);
+  EXPECT_EQ(none.coverageMask[4], kMissing);
+}
+
 Scene scene_with_budget(double lo, double hi, long plo, long phi) {
   Scene s;
   s.expect.image = FuzzyBudget{lo, hi, plo, phi};

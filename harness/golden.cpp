@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "harness/atomic_file.h"
 
@@ -57,14 +58,15 @@ bool image_is_zero(const Image& img) {
   return true;
 }
 
-// Run-length encoding of the coverage classes: "<class>:<count>" tokens, 16 per line.
-std::string coverage_record(const std::vector<Coverage>& cov) {
+// Run-length encoding of a per-pixel byte map (the coverage classes, the writer counts):
+// "<name> <runs>" then "<value>:<count>" tokens, 16 per line.
+template <class T> std::string rle_record(const char* name, const std::vector<T>& values) {
   std::vector<std::pair<int, size_t>> runs;
-  for (Coverage c : cov) {
+  for (T c : values) {
     if (!runs.empty() && runs.back().first == int(c)) ++runs.back().second;
     else runs.push_back({int(c), 1});
   }
-  std::string s = std::string("coverage ") + std::to_string(runs.size()) + "\n";
+  std::string s = std::string(name) + " " + std::to_string(runs.size()) + "\n";
   for (size_t i = 0; i < runs.size(); ++i) {
     s += std::to_string(runs[i].first) + ":" + std::to_string(runs[i].second);
     s += (i % 16 == 15 || i + 1 == runs.size()) ? "\n" : " ";
@@ -174,7 +176,8 @@ std::string golden_text(const Golden& g, const std::string& imageRecord) {
       t += "\n";
     }
   }
-  t += coverage_record(g.out.coverage);
+  t += rle_record("coverage", g.out.coverage);
+  t += rle_record("writers", g.out.writers);
   t += imageRecord;
   if (!imageRecord.empty() && imageRecord.back() != '\n') t += "\n";
   t += "end\n";
@@ -253,21 +256,27 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
     }
     g.out.primitives.push_back(std::move(prim));
   }
-  size_t runs = count(next("coverage"));
-  for (size_t r = 0; r < runs;) {
-    if (!std::getline(in, lineText)) throw fail("truncated coverage");
-    ++line;
-    for (const auto& tok : words(lineText)) {
-      auto colon = tok.find(':');
-      if (colon == std::string::npos) throw fail(std::string("coverage run '") + tok + "' is not class:count");
-      size_t cls = count(tok.substr(0, colon)), n = count(tok.substr(colon + 1));
-      if (cls > static_cast<size_t>(Coverage::Must) || g.out.coverage.size() + n > pixels)
-        throw fail(std::string("coverage run '") + tok + "' out of range");
-      g.out.coverage.insert(g.out.coverage.end(), n, Coverage(cls));
-      ++r;
+  // A run-length record of per-pixel values no larger than maxValue (rle_record).
+  auto rle = [&](const char* key, size_t maxValue, auto& out) {
+    using T = typename std::decay_t<decltype(out)>::value_type;
+    const size_t runs = count(next(key));
+    for (size_t r = 0; r < runs;) {
+      if (!std::getline(in, lineText)) throw fail(std::string("truncated ") + key);
+      ++line;
+      for (const auto& tok : words(lineText)) {
+        auto colon = tok.find(':');
+        if (colon == std::string::npos) throw fail(std::string(key) + " run '" + tok + "' is not value:count");
+        size_t v = count(tok.substr(0, colon)), n = count(tok.substr(colon + 1));
+        if (v > maxValue || out.size() + n > pixels) throw fail(std::string(key) + " run '" + tok + "' out of range");
+        out.insert(out.end(), n, T(v));
+        ++r;
+      }
     }
-  }
-  if (runs && g.out.coverage.size() != pixels) throw fail(std::string("coverage covers ") + std::to_string(g.out.coverage.size()) + " of " + std::to_string(pixels) + " pixels");
+    if (runs && out.size() != pixels)
+      throw fail(std::string(key) + " covers " + std::to_string(out.size()) + " of " + std::to_string(pixels) + " pixels");
+  };
+  rle("coverage", static_cast<size_t>(Coverage::Must), g.out.coverage);
+  rle("writers", 255, g.out.writers);
   auto im = words(next("image"));
   if (im.empty()) throw fail("image needs none|exr|hex");
   if (im[0] == "exr") {

@@ -17,7 +17,8 @@
 //   primitives <n>
 //   p <kind 0-3> <drawIndex> <nverts>                  then nverts lines:
 //   v <x> <y> <z> <w> <r> <g> <b> <a> <sr> <sg> <sb> <sa>
-//   coverage <nruns>                                    then lines of runs "<class>:<count>" (class 0 MustNot, 1 May, 2 Must)
+//   coverage <nruns>                                    then lines of runs "<class>:<count>" (class 0 MustNot, 1 May, 2 Near, 3 Must)
+//   writers <nruns>                                     then runs "<n>:<count>": Outputs::writers (0-255)
 //   image none | image exr <stem>.exr | image hex <npixels>   then "<x> <y> <r> <g> <b> <a>" lines (hex)
 //   end
 #pragma once
@@ -37,7 +38,7 @@ namespace ff {
 // then stale until re-blessed. Format changes bump kGoldenFormat instead.
 // 2: line fragments are NEAR (3×3 neighbourhood, §3.4.1 rule 1), not MUST; coverage class 2 = Near, 3 = Must.
 inline constexpr std::string_view kRefVersion = "2";
-inline constexpr int kGoldenFormat = 1;
+inline constexpr int kGoldenFormat = 2;   // 2: the writers record
 
 struct Golden {
   std::string caseName;

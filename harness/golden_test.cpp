@@ -43,6 +43,7 @@ void expect_identical(const Outputs& a, const Outputs& b) {
     }
   }
   EXPECT_EQ(a.coverage, b.coverage);
+  EXPECT_EQ(a.writers, b.writers);
   EXPECT_EQ(a.glErrors, b.glErrors);
   ASSERT_EQ(a.image.width, b.image.width);
   ASSERT_EQ(a.image.height, b.image.height);
@@ -74,6 +75,7 @@ Outputs awkward_outputs(int w, int h, bool denseImage) {
   o.image.height = h;
   o.image.rgba.assign(size_t(w) * h * 4, 0.0f);
   o.coverage.assign(size_t(w) * h, Coverage::MustNot);
+  o.writers.assign(size_t(w) * h, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (!denseImage && (x + 3 * y) % 17) continue;
@@ -82,7 +84,8 @@ Outputs awkward_outputs(int w, int h, bool denseImage) {
       px[1] = 1.0f / float(y + 3);
       px[2] = std::nextafter(1.0f, 0.0f);
       px[3] = 1;
-      o.coverage[size_t(y) * w + x] = (x + y) % 3 ? Coverage::Must : Coverage::May;
+      o.coverage[size_t(y) * w + x] = (x + y) % 3 ? ((x + y) % 3 == 1 ? Coverage::Must : Coverage::Near) : Coverage::May;
+      o.writers[size_t(y) * w + x] = std::uint8_t(1 + (x * 7 + y) % 255);
     }
   return o;
 }

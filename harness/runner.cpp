@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <span>
 #include <stdexcept>
 
 #include "harness/backend_spec.h"
@@ -98,10 +99,12 @@ RefRun reference_for(const Scene& s, const RunOptions& opt, std::string& source)
 }
 
 ref::Mutant parse_mutant(const std::string& name) {
-  for (ref::Mutant m : ref::kAllMutants)
-    if (name == ref::mutant_name(m)) return m;
   std::string all;
-  for (ref::Mutant m : ref::kAllMutants) all += " " + std::string(ref::mutant_name(m));
+  for (const auto& list : {std::span<const ref::Mutant>(ref::kAllMutants), std::span<const ref::Mutant>(ref::kLegalControls)})
+    for (ref::Mutant m : list) {
+      if (name == ref::mutant_name(m)) return m;
+      all += " " + std::string(ref::mutant_name(m));
+    }
   throw std::invalid_argument("unknown mutant '" + name + "'; known:" + all);
 }
 

@@ -105,6 +105,8 @@ void write_body(Writer& w, const Outputs& o) {
   for (float f : o.image.rgba) w.f32(f);
   w.u32(static_cast<std::uint32_t>(o.coverage.size()));
   for (Coverage c : o.coverage) w.u8(static_cast<std::uint8_t>(c));
+  w.u32(static_cast<std::uint32_t>(o.writers.size()));
+  for (std::uint8_t n : o.writers) w.u8(n);
   w.u32(static_cast<std::uint32_t>(o.glErrors.size()));
   for (std::uint32_t e : o.glErrors) w.u32(e);
   w.u32(static_cast<std::uint32_t>(o.info.size()));
@@ -146,6 +148,8 @@ void read_body(Reader& r, Outputs& o) {
     if (c > static_cast<std::uint8_t>(Coverage::Must)) throw Malformed("coverage value out of range");  // Must is the largest
     o.coverage.push_back(static_cast<Coverage>(c));
   }
+  const std::uint32_t writers = r.count(1, "writer counts");
+  for (std::uint32_t i = 0; i < writers; ++i) o.writers.push_back(r.u8());
   const std::uint32_t errs = r.count(4, "glErrors");
   for (std::uint32_t i = 0; i < errs; ++i) o.glErrors.push_back(r.u32());
   const std::uint32_t infos = r.count(8, "info pairs");

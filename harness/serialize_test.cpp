@@ -28,7 +28,8 @@ Outputs sample_outputs() {
   o.image.height = 2;
   for (int i = 0; i < 24; ++i) o.image.rgba.push_back(static_cast<float>(i) / 7.f);
   o.image.rgba[5] = -0.f;
-  o.coverage = {Coverage::Must, Coverage::May, Coverage::MustNot};
+  o.coverage = {Coverage::Must, Coverage::May, Coverage::MustNot, Coverage::Near};
+  o.writers = {1, 2, 0, 255};
   o.glErrors = {0x0500, 0x0502};
   o.info = {{"GL_RENDERER", "llvmpipe"}, {std::string("nul\0key", 7), ""}};
   return o;
@@ -62,6 +63,7 @@ TEST(Serialize, RoundTripsEveryFieldBitExactly) {
   ASSERT_EQ(out.image.rgba.size(), in.image.rgba.size());
   for (std::size_t i = 0; i < in.image.rgba.size(); ++i) EXPECT_TRUE(same_bits(out.image.rgba[i], in.image.rgba[i]));
   EXPECT_EQ(out.coverage, in.coverage);
+  EXPECT_EQ(out.writers, in.writers);
   EXPECT_EQ(out.glErrors, in.glErrors);
   EXPECT_EQ(out.info, in.info);
 }

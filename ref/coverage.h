@@ -21,17 +21,41 @@ namespace ff::ref {
 
 struct CoverageMap {
   int width = 0, height = 0;
-  std::vector<Coverage> cls;  // width*height, row 0 at the bottom, initially MustNot
+  std::vector<Coverage> cls;           // width*height, row 0 at the bottom, initially MustNot
+  std::vector<std::uint8_t> writers;   // Outputs::writers
   CoverageMap() = default;
-  CoverageMap(int w, int h) : width(w), height(h), cls(static_cast<size_t>(w) * h, Coverage::MustNot) {}
+  CoverageMap(int w, int h)
+      : width(w), height(h), cls(size_t(w) * h, Coverage::MustNot), writers(size_t(w) * h, 0),
+        last_(size_t(w) * h, -1), lastMerged_(size_t(w) * h, 0) {}
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
   Coverage at(int x, int y) const { return inside(x, y) ? cls[static_cast<size_t>(y) * width + x] : Coverage::MustNot; }
-  // Max-combine (MustNot < May < Near < Must); out-of-bounds pixels are ignored.
+
+  // The raises that follow belong to a new primitive (a point, a line segment, a whole polygon).
+  // rule4WithPrevious: this segment and the previous one share an endpoint and run in the same
+  // major direction, so §3.4.1 rule 4 forbids a fragment of both: a pixel both may write holds at
+  // most one of their fragments.
+  void begin_primitive(bool rule4WithPrevious = false) { ++prim_, rule4_ = rule4WithPrevious; }
+
+  // Max-combine (MustNot < May < Near < Must) and count the primitive once per pixel; out-of-bounds
+  // pixels are ignored.
   void raise(int x, int y, Coverage c) {
     if (!inside(x, y)) return;
-    Coverage& d = cls[static_cast<size_t>(y) * width + x];
-    if (c > d) d = c;
+    const size_t i = static_cast<size_t>(y) * width + x;
+    if (c > cls[i]) cls[i] = c;
+    if (c == Coverage::MustNot || last_[i] == prim_) return;  // MUST-NOT: this primitive never writes here
+    // Merge only with the directly previous segment, and only once: in a chain A, B, C the pair
+    // (A, B) holds one fragment and C may add another (rule 4 says nothing about A and C).
+    const bool merge = rule4_ && last_[i] == prim_ - 1 && !lastMerged_[i];
+    if (!merge && writers[i] < 255) ++writers[i];
+    last_[i] = prim_;
+    lastMerged_[i] = merge;
   }
+
+ private:
+  std::vector<std::int32_t> last_;     // the last primitive that raised each pixel
+  std::vector<std::uint8_t> lastMerged_;
+  std::int32_t prim_ = 0;
+  bool rule4_ = false;
 };
 
 // Extra bits of the reference's grid over the implementation's, and the resulting margins in

@@ -150,7 +150,7 @@ TEST(LineCoverage, TruncatedBresenhamIsLegalUnderRuleOne) {
   for (int k = 0; k < 200; ++k) {
     auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng));
     std::string why;
-    EXPECT_TRUE(line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, true)), &why))
+    EXPECT_TRUE(line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, SlideLineChange::TruncatedEndpoints)), &why))
         << a.win.x << "," << a.win.y << " " << b.win.x << "," << b.win.y << why;
   }
 }
@@ -211,6 +211,30 @@ TEST(TriangleCoverage, RasterizerPassesAndEdgesAreMay) {
   EXPECT_EQ(m.at(3, 0), Coverage::May);   // on the bottom edge
   EXPECT_EQ(m.at(3, 3), Coverage::Must);
   EXPECT_EQ(m.at(9, 9), Coverage::MustNot);
+}
+
+// The writer count by construction (Outputs::writers): a primitive counts once however often it
+// raises a pixel; a rule-4 pair counts once; in a chain A, B, C only (A, B) merges, since rule 4 says
+// nothing about A and C; a primitive not paired with the previous one adds one.
+TEST(CoverageMap, WritersCountPrimitivesAndMergeRuleFourPairsOnce) {
+  CoverageMap m(4, 4);
+  m.begin_primitive();
+  m.raise(1, 1, Coverage::May);
+  m.raise(1, 1, Coverage::Near);
+  EXPECT_EQ(m.writers[1 * 4 + 1], 1);
+  EXPECT_EQ(m.at(1, 1), Coverage::Near);
+  m.begin_primitive(true);
+  m.raise(1, 1, Coverage::May);
+  EXPECT_EQ(m.writers[1 * 4 + 1], 1);
+  m.begin_primitive(true);
+  m.raise(1, 1, Coverage::May);
+  EXPECT_EQ(m.writers[1 * 4 + 1], 2);
+  m.begin_primitive(false);
+  m.raise(1, 1, Coverage::MustNot);  // MUST-NOT: this primitive cannot write there, no writer
+  m.raise(2, 2, Coverage::May);
+  EXPECT_EQ(m.writers[1 * 4 + 1], 2);
+  EXPECT_EQ(m.writers[2 * 4 + 2], 1);
+  EXPECT_EQ(m.writers[0], 0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // It records what feedback would report (§5.3), the image, and the coverage classes.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "ref/clip.h"
@@ -35,9 +36,7 @@ template <class S> class Machine {
     out_.image.width = width;
     out_.image.height = height;
     out_.image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
-    coverage_.width = width;
-    coverage_.height = height;
-    coverage_.cls.assign(static_cast<size_t>(width) * height, Coverage::MustNot);
+    coverage_ = CoverageMap(width, height);
     viewport_ = {0, 0, width, height};   // GL's initial viewport is the window (§2.11.1)
     scissorBox_ = {0, 0, width, height};
   }
@@ -194,6 +193,7 @@ template <class S> class Machine {
 
   Outputs finish() {
     out_.coverage = coverage_.cls;
+    out_.writers = coverage_.writers;
     return std::move(out_);
   }
 
@@ -405,6 +405,7 @@ template <class S> class Machine {
     Vec4<S> c = fragment_color(w.color, w.secondary);
     const PixelBox fb{0, 0, out_.image.width, out_.image.height};   // loops clamped to the framebuffer
     for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
+    coverage_.begin_primitive();
     classify_point(w.win, pointSize_, coverage_);
   }
 
@@ -422,16 +423,42 @@ template <class S> class Machine {
     out_.primitives.push_back({PrimKind::Line, {to_out(wa), to_out(wb)}, drawIndex_});
     track_gradient(wa, wb);
     const Mutant m = opt_.variants.mutant;
-    LineAlgo algo = m == Mutant::BresenhamTruncated ? LineAlgo::Bresenham : opt_.variants.line;
+    const bool slide = m == Mutant::BresenhamTruncated || m == Mutant::BresenhamXOnly;
+    const LineAlgo algo = slide ? LineAlgo::Bresenham : opt_.variants.line;
+    const SlideLineChange change = m == Mutant::BresenhamTruncated ? SlideLineChange::TruncatedEndpoints
+                                   : m == Mutant::BresenhamXOnly   ? SlideLineChange::XStepsOnly
+                                                                   : SlideLineChange::None;
     auto frags = rasterize_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, algo,
-                                m == Mutant::LastPixelDrawn, m == Mutant::BresenhamTruncated);
+                                m == Mutant::LastPixelDrawn, change);
     for (const auto& f : frags) {
       // §3.4.1: attributes interpolated with t (already perspective-corrected by the rasterizer).
       Vec4<S> pri = wa.color * (S(1) - f.t) + wb.color * f.t;
       Vec4<S> sec = wa.secondary * (S(1) - f.t) + wb.secondary * f.t;
       write_fragment(f.x, f.y, fragment_color(pri, sec));
     }
+    coverage_.begin_primitive(rule4_pair(wa, wb));
     classify_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, coverage_);
+  }
+
+  // §3.4.1 rule 4: this segment starts exactly where the previous segment of the same Begin/End
+  // ended (window coordinates after clipping) and both are x-major in the same x direction or
+  // y-major in the same y direction. Width 1 only, and not where the implementation's snapping could
+  // make either segment's major axis go the other way (then it need not apply the rule).
+  bool rule4_pair(const WindowVertex<S>& a, const WindowVertex<S>& b) {
+    using T = Traits<S>;
+    const S dx = S(b.win.x - a.win.x), dy = S(b.win.y - a.win.y);
+    const S gap = S(T::abs(dx) - T::abs(dy));
+    const S axisError = S(std::ldexp(1.0, 1 - opt_.variants.subpixelBits));
+    Segment now{true, drawIndex_, b.win.x, b.win.y, gap > S(0), 0};
+    const S major = now.xMajor ? dx : dy;
+    now.sign = major > S(0) ? 1 : (major < S(0) ? -1 : 0);
+    const bool clearAxis = T::abs(gap) > axisError && now.sign != 0;
+    const bool pair = clearAxis && lastSegment_.valid && lastSegment_.draw == drawIndex_ && line_width_int() == 1 &&
+                      a.win.x == lastSegment_.endX && a.win.y == lastSegment_.endY &&
+                      now.xMajor == lastSegment_.xMajor && now.sign == lastSegment_.sign;
+    now.valid = clearAxis;
+    lastSegment_ = now;
+    return pair;
   }
 
   void draw_polygon(std::vector<PipeVertex<S>> poly, size_t provoking) {
@@ -453,6 +480,7 @@ template <class S> class Machine {
     OutPrimitive prim{PrimKind::Polygon, {}, drawIndex_};
     for (const auto& w : win) prim.v.push_back(to_out(w));
     out_.primitives.push_back(std::move(prim));
+    coverage_.begin_primitive();   // one polygon writes each pixel at most once, however it is split
     for (size_t i = 1; i + 1 < win.size(); ++i) {   // convex after clipping: a fan
       const WindowVertex<S>& a = win[0]; const WindowVertex<S>& b = win[i]; const WindowVertex<S>& c = win[i + 1];
       for (const auto& f : rasterize_triangle(a, b, c)) {
@@ -485,6 +513,13 @@ template <class S> class Machine {
   int drawIndex_ = 0;
   Outputs out_;
   CoverageMap coverage_;
+  struct Segment {  // the last line segment drawn, for rule4_pair
+    bool valid = false;
+    int draw = -1;
+    S endX{}, endY{};
+    bool xMajor = false;
+    int sign = 0;
+  } lastSegment_;
   ErrorBounds bounds_;
   double maxNdc_ = 0;
 };

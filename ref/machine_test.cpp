@@ -205,5 +205,57 @@ TEST(Machine, StripSharedEndpointWrittenOnceUnlessLastPixelMutant) {
   }
 }
 
+// Outputs::writers by hand. The strip above turns at (8.6,6.3) but both segments run left to right
+// and are x-major (|dx| 6.3 > |dy| 1.7, 5.7 > 1.7): §3.4.1 rule 4 binds, so pixel (8,6), which both
+// may write (the end diamond of one, the first fragment of the other), holds at most one fragment.
+// Turning back to the left instead (second segment (8.6,6.3) -> (2.6,8.3)) breaks the "same
+// direction" condition: two. A quad is one polygon: the pixel on its split diagonal, (8,8), has one
+// writer. A point drawn on a line's pixel: two.
+TEST(Machine, WriterMapCountsARuleFourPairOnce) {
+  auto run = [](auto draw) {
+    Machine<double> m(16, 16);
+    const float box[6] = {0, 16, 0, 16, -1, 1};
+    m.matrix_mode(gl::PROJECTION);
+    m.ortho(box);
+    m.matrix_mode(gl::MODELVIEW);
+    draw(m);
+    return m.finish();
+  };
+  auto strip = [&](float x2, float y2) {
+    return run([&](Machine<double>& m) {
+      m.begin(gl::LINE_STRIP);
+      m.vertex(2.3f, 4.6f, 0, 1);
+      m.vertex(8.6f, 6.3f, 0, 1);
+      m.vertex(x2, y2, 0, 1);
+      m.end();
+    });
+  };
+  const Outputs same = strip(14.3f, 4.6f), back = strip(2.6f, 8.3f);
+  ASSERT_EQ(same.writers.size(), 256u);
+  EXPECT_EQ(same.writers[6 * 16 + 8], 1);
+  EXPECT_EQ(back.writers[6 * 16 + 8], 2);
+  EXPECT_EQ(same.writers[15 * 16 + 15], 0);  // far from both segments: MUST-NOT, no writer
+  const Outputs quad = run([](Machine<double>& m) {
+    m.begin(gl::QUADS);
+    m.vertex(2.3f, 2.2f, 0, 1);
+    m.vertex(14.2f, 2.3f, 0, 1);
+    m.vertex(14.3f, 14.2f, 0, 1);
+    m.vertex(2.2f, 14.3f, 0, 1);
+    m.end();
+  });
+  EXPECT_EQ(quad.coverage[8 * 16 + 8], Coverage::Must);
+  EXPECT_EQ(quad.writers[8 * 16 + 8], 1);
+  const Outputs crossed = run([](Machine<double>& m) {
+    m.begin(gl::POINTS);
+    m.vertex(8.5f, 8.5f, 0, 1);
+    m.end();
+    m.begin(gl::LINES);
+    m.vertex(2.5f, 8.5f, 0, 1);
+    m.vertex(14.5f, 8.5f, 0, 1);
+    m.end();
+  });
+  EXPECT_EQ(crossed.writers[8 * 16 + 8], 2);
+}
+
 }  // namespace
 }  // namespace ff::ref

@@ -39,6 +39,10 @@ struct Outputs {
   std::vector<OutPrimitive> primitives;  // feedback order
   Image image;
   std::vector<Coverage> coverage;        // width*height, reference only (empty from GL)
+  // width*height, reference only: the most fragments a legal rasterizer may write at each pixel,
+  // i.e. the primitives whose classes are not MUST-NOT there, a §3.4.1 rule-4 pair counted once
+  // (saturating at 255). Where it is 1 the pixel's colour is determined by one primitive.
+  std::vector<std::uint8_t> writers;
   std::vector<std::uint32_t> glErrors;   // GL errors in call order (glGetError after each call)
   std::vector<std::pair<std::string, std::string>> info;  // GL_RENDERER, GL_VERSION, ...
 };

@@ -20,7 +20,7 @@ namespace ff::ref {
   template WindowVertex<S> to_window<S>(const PipeVertex<S>&, const ViewportBox&, const DepthRangeS<S>&, bool);      \
   template std::vector<Pixel> rasterize_point<S>(const Vec3<S>&, S, PointRule);                                     \
   template std::vector<LineFragment<S>> rasterize_line<S>(const WindowVertex<S>&, const WindowVertex<S>&, int, int,  \
-                                                          LineAlgo, bool, bool);                                    \
+                                                          LineAlgo, bool, SlideLineChange);                         \
   template S signed_area<S>(const std::vector<WindowVertex<S>>&);                                                   \
   template std::vector<PolyFragment<S>> rasterize_triangle<S>(const WindowVertex<S>&, const WindowVertex<S>&,       \
                                                               const WindowVertex<S>&);                              \

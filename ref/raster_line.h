@@ -139,10 +139,14 @@ inline Octant octant_of(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::
 // Bresenham (slide "Bresenham's Algorithm", |m| <= 1, d = 2dy - dx, d <= 0 keeps y) generalised to
 // all octants by mirroring: steps along the major axis, sx/sy the signs. Half-open like GL: the
 // last pixel is drawn only when lastPixel; equal endpoints draw nothing (the slide's do-while would
-// draw one). Returns pixel indices.
-inline std::vector<Pixel> bresenham_pixels(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, bool lastPixel) {
+// draw one). xOnly (mutant BresenhamXOnly): the slide's loop steps x even on a steep line, so y moves
+// at most one row per column and the line stops after |dx| steps. Returns pixel indices.
+inline std::vector<Pixel> bresenham_pixels(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, bool lastPixel,
+                                           bool xOnly = false) {
   std::vector<Pixel> out;
-  const auto [sx, sy, xm, major, minor] = octant_of(x0, y0, x1, y1);
+  Octant o = octant_of(x0, y0, x1, y1);
+  if (xOnly && !o.xMajor) o = {o.sx, o.sy, true, o.minor, o.major};
+  const auto [sx, sy, xm, major, minor] = o;
   std::int64_t d = 2 * minor - major, x = x0, y = y0;
   const std::int64_t n = major + (lastPixel ? 1 : 0);
   if (major == 0) return out;
@@ -227,14 +231,19 @@ template <class S> bool grid_is_x_major(const WindowVertex<S>& a, const WindowVe
   return Traits<S>::abs(b.win.x - a.win.x) >= Traits<S>::abs(b.win.y - a.win.y);
 }
 
+// Changes to the slides' Bresenham that the mutants make (ref/variant.h).
+enum class SlideLineChange : std::uint8_t { None, TruncatedEndpoints, XStepsOnly };
+
 // The line a -> b. algo = DiamondExit: GL's rule on the grid of 2^subpixelBits per pixel (clamped to
 // [1, 16]), endpoints snapped round-half-even, exact, half-open (lastPixel = mutant LastPixelDrawn
-// keeps the diamond the line ends in). width (§3.4.2) < 1 is taken as 1. truncatedBresenham = mutant
-// BresenhamTruncated (Bresenham/Midpoint only). NaN/Inf endpoints, or a major extent beyond
-// kMaxLinePixels: no fragments. Fragments come in order from a to b.
+// keeps the diamond the line ends in). width (§3.4.2) < 1 is taken as 1. change: the control
+// BresenhamTruncated or the mutant BresenhamXOnly (Bresenham/Midpoint only). NaN/Inf endpoints, or a
+// major extent beyond kMaxLinePixels: no fragments. Fragments come in order from a to b.
 template <class S>
 std::vector<LineFragment<S>> rasterize_line(const WindowVertex<S>& a, const WindowVertex<S>& b, int width, int subpixelBits,
-                                            LineAlgo algo, bool lastPixel = false, bool truncatedBresenham = false) {
+                                            LineAlgo algo, bool lastPixel = false,
+                                            SlideLineChange change = SlideLineChange::None) {
+  const bool truncatedBresenham = change == SlideLineChange::TruncatedEndpoints;
   std::vector<LineFragment<S>> out;
   if (width < 1) width = 1;
   const int bits = std::clamp(subpixelBits, 1, kMaxSubpixelBits);
@@ -265,9 +274,10 @@ std::vector<LineFragment<S>> rasterize_line(const WindowVertex<S>& a, const Wind
       !pixel_index(b.win.x, truncatedBresenham, x1) || !pixel_index(b.win.y, truncatedBresenham, y1))
     return out;
   if (std::max(x1 > x0 ? x1 - x0 : x0 - x1, y1 > y0 ? y1 - y0 : y0 - y1) > kMaxLinePixels) return out;
-  const bool xm = (x1 > x0 ? x1 - x0 : x0 - x1) >= (y1 > y0 ? y1 - y0 : y0 - y1);
+  const bool xOnly = change == SlideLineChange::XStepsOnly;
+  const bool xm = xOnly || (x1 > x0 ? x1 - x0 : x0 - x1) >= (y1 > y0 ? y1 - y0 : y0 - y1);
   const int lo = (width - 1) / 2;
-  std::vector<Pixel> base = algo == LineAlgo::Bresenham ? bresenham_pixels(x0, y0, x1, y1, lastPixel)
+  std::vector<Pixel> base = algo == LineAlgo::Bresenham ? bresenham_pixels(x0, y0, x1, y1, lastPixel, xOnly)
                                                         : midpoint_pixels(x0, y0, x1, y1, lastPixel);
   for (Pixel& p : base) (xm ? p.y : p.x) -= lo;
   replicate_minor(base, xm, width, a, b, out);

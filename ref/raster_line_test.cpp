@@ -222,7 +222,7 @@ TEST(SlideLines, BresenhamSlideTrace) {
 // truncates to 0 (hand): the whole line moves.
 TEST(SlideLines, TruncatedBresenhamMutantMoves) {
   auto good = pixels(rasterize_line(wv<double>(1.2, 1.2), wv<double>(6.2, 1.2), 1, 8, LineAlgo::Bresenham));
-  auto bad = pixels(rasterize_line(wv<double>(1.2, 1.2), wv<double>(6.2, 1.2), 1, 8, LineAlgo::Bresenham, false, true));
+  auto bad = pixels(rasterize_line(wv<double>(1.2, 1.2), wv<double>(6.2, 1.2), 1, 8, LineAlgo::Bresenham, false, SlideLineChange::TruncatedEndpoints));
   EXPECT_EQ(good, (std::vector<Pixel>{{1, 1}, {2, 1}, {3, 1}, {4, 1}, {5, 1}}));
   EXPECT_EQ(bad, (std::vector<Pixel>{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}));
 }

@@ -11,7 +11,9 @@ enum class LineAlgo : std::uint8_t { DiamondExit, Bresenham, Midpoint, DDA };  /
 enum class PointRule : std::uint8_t { GL, Round };                            // GL: floor (§3.3.1); slide: ROUND(x)
 enum class HalfVector : std::uint8_t { Spec, SlideAverage };                  // spec: normalize(VP+VPe); slide: (l+v)/2
 
-// Deliberately wrong references. Each must be killed by at least one case of the catalogue.
+// Deliberately wrong references (each must be killed by at least one case of the catalogue), and
+// legal controls: alternatives the spec allows, which no case may fail (a FAIL would be the suite
+// rejecting what GL permits).
 enum class Mutant : std::uint8_t {
   None,
   SlideHalfVector,        // h = (l+v)/2 used as if it were GL's rule
@@ -19,17 +21,20 @@ enum class Mutant : std::uint8_t {
   AttenuateDirectional,   // attenuation applied to lights with w = 0
   SpotStrictEdge,         // '>' instead of '>=' at the spot cone edge
   NoNormalize,            // NORMALIZE ignored
-  BresenhamTruncated,     // Bresenham from (int)-truncated endpoints used as the GL line rule
+  BresenhamTruncated,     // control: Bresenham from (int)(c - 1/2) endpoints, the line moved by up to a pixel
+                          // in x and y, which §3.4.1 rule 1 allows ("no more than one unit in either x or y")
   LastPixelDrawn,         // line segments not half-open: the last fragment is drawn
   ClipFromFarEndpoint,    // clipped vertex interpolated with t measured from the outside endpoint
   NoClampBeforeInterp,    // colours interpolated before clamping to [0,1]
   FrontColorForBack,      // back-facing polygons get the front colour under two-sided lighting
+  BresenhamXOnly,         // the slide's Bresenham (|m| <= 1) on every line, steep ones too: x steps only
 };
 inline constexpr Mutant kAllMutants[] = {
     Mutant::SlideHalfVector,   Mutant::SpecularWithoutFi,  Mutant::AttenuateDirectional,
-    Mutant::SpotStrictEdge,    Mutant::NoNormalize,        Mutant::BresenhamTruncated,
+    Mutant::SpotStrictEdge,    Mutant::NoNormalize,        Mutant::BresenhamXOnly,
     Mutant::LastPixelDrawn,    Mutant::ClipFromFarEndpoint, Mutant::NoClampBeforeInterp,
     Mutant::FrontColorForBack};
+inline constexpr Mutant kLegalControls[] = {Mutant::BresenhamTruncated};
 
 constexpr std::string_view mutant_name(Mutant m) {
   switch (m) {
@@ -44,6 +49,7 @@ constexpr std::string_view mutant_name(Mutant m) {
     case Mutant::ClipFromFarEndpoint: return "clip-from-far-endpoint";
     case Mutant::NoClampBeforeInterp: return "no-clamp-before-interp";
     case Mutant::FrontColorForBack: return "front-color-for-back";
+    case Mutant::BresenhamXOnly: return "bresenham-x-only";
   }
   return "?";
 }

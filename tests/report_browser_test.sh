@@ -38,8 +38,8 @@ if ((real)); then
   # Exit 1 is "some verdict is a failure", which this run wants (the mutant fails); 2 and up is not.
   rc=0
   bin=$(cd "$(dirname "$fixture")" && pwd)/$(basename "$fixture")
-  (cd "$here/.." && "$bin" run cases/seed cases/raster/line_strip_blend_x_major.case \
-    cases/clip/line_far_endpoint_1e6.case --backend osmesa,mutant:bresenham-truncated \
+  (cd "$here/.." && "$bin" run cases/seed cases/raster/line_strip_blend_x_major.case cases/raster/line_loop.case \
+    cases/clip/line_far_endpoint_1e6.case --backend osmesa,mutant:bresenham-x-only \
     --out "$out/run" --quiet -j 2) >"$out/fixture.log" 2>&1 || rc=$?
   ((rc <= 1)) || { cat "$out/fixture.log"; echo "FAIL: ffconform run ended with $rc"; exit 1; }
   grep -q '"verdict": *"FAIL"' "$out/run/results.json" ||

@@ -170,10 +170,16 @@ att_case("attenuation_linear", (0, 0.25, 0), "point 1: 1/(0.25*4) = 1; point 2: 
 att_case("attenuation_quadratic", (0, 0, 0.0625), "point 1: 1/(16/16) = 1; point 2: 0.8/(25/16) = 0.512.", "Quadratic attenuation k2 = 1/16.")
 att_case("attenuation_combined", (1, 0.5, 0.25), "point 1: 1/(1+2+4) = 0.142857; point 2: 0.8/(1+2.5+6.25) = 0.082051.", "All three attenuation constants.")
 
-case("attenuation_ignored_directional", "A directional light (w = 0) is never attenuated: att_i = 1. GL 2.1 §2.14.1 (att only if P_pli w != 0).",
-     "k0 = 4, k1 = 3, k2 = 2 but w = 0: diffuse 1*1 = 1.", "attenuation ignored for directional lights", "attenuation directional",
-     PRE + lit() + light(0, dif=(1, 1, 1, 1), pos=(0, 0, 1, 0)) + "Light LIGHT0 CONSTANT_ATTENUATION 4\nLight LIGHT0 LINEAR_ATTENUATION 3\nLight LIGHT0 QUADRATIC_ATTENUATION 2\n" +
-     "Material FRONT DIFFUSE 1 1 1 1\n" + points([(["Normal 0 0 1"], 10.5, 10.5)]))
+# Initial materials and light (no dark()), so k = (2, 1, 1) applied would at least halve a visible colour.
+write("lighting/attenuation_ignored_directional.case",
+      "A directional light (w = 0) is never attenuated, whatever its constants (GL 2.1 §2.14.1: att_i = 1 when\n"
+      "P_pli has w = 0). k = (2, 1, 1) would halve the colour or worse if it were applied.\n"
+      "Expected (hand calculation): initial state (Tables 2.11, 2.12): 0.2 x 0.2 global ambient + 0.8 diffuse x n.L:\n"
+      "point 1 (n.L = 1) 0.84, point 2 (n.L = 0.8) 0.68; alpha 1.",
+      "attenuation constants ignored for a directional light", "lighting attenuation directional",
+      ortho_box(-1, 1, -1, 1, -10, 10) + "Enable LIGHTING\nEnable LIGHT0\nLight LIGHT0 POSITION 0 0 1 0\n"
+      "Light LIGHT0 CONSTANT_ATTENUATION 2\nLight LIGHT0 LINEAR_ATTENUATION 1\nLight LIGHT0 QUADRATIC_ATTENUATION 1\n"
+      "Begin POINTS\n  Normal 0 0 1\n  Vertex -0.47 0.03 0\n  Normal 0 0.6 0.8\n  Vertex 0.53 0.03 0\nEnd\n", (32, 32))
 
 case("attenuation_scales_ambient", "Attenuation multiplies the light's ambient term too (it factors the whole bracket). " + S_LIGHT + ".",
      "light ambient 1, a_cm 1, k0 = 4: 0.25 at both points (ambient is independent of distance only through k0).",

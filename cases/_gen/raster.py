@@ -83,30 +83,33 @@ case("lit_polygon_flat", "ShadeModel FLAT on lit TRIANGLES: each triangle takes 
 # fragment, a pixel holds n·c for n fragments, so a doubled shared endpoint reads 0.5 (mutant last-pixel-drawn).
 RULE4 = ("GL 2.1 §3.4.1 rule 4 (same-direction segments sharing an endpoint: no duplicated fragment, no gap) "
          "and §4.1.8 (BlendFunc ONE ONE, FUNC_ADD: C = Cs + Cd, sums kept below 1)")
-BUDGET = ("@expect vertices coverage color image fuzzy maxDifference=0-64 totalPixels=0-%d\n"
-          "# Image budget: a pixel may be off by at most one fragment (0.25 -> 64/255); totalPixels: %s")
+# The check is the colour layer's: the reference's writer map (ref/coverage.h) counts a rule-4 pair once, so
+# at such a pixel GL must show one fragment, 0.25; pixels two primitives may legally write are not compared.
+RULE4_EXPECT = ("@expect vertices coverage color\n"
+                "# Rule 4 is checked by the colour layer: where the reference's writer map allows one fragment (a "
+                "rule-4 pair counts once), GL must show 0.25, and a doubled fragment reads 0.5; %s")
 BLEND = "Enable BLEND\nBlendFunc ONE ONE\nColor 0.25 0.25 0.25 0.25\n"
 def vfrac(vs): return "".join("  Vertex %s\n" % fs(x, y) for x, y in vs)
-def blend_case(name, what, exp, title, tags, mode, strips, pixels, why):
+def blend_case(name, what, exp, title, tags, mode, strips, why):
     body = O + BLEND + "".join("Begin %s\n" % mode + vfrac(vs) + "End\n" for vs in strips)
     write(D + name + ".case", what + " " + RULE4 + ".\nExpected (hand calculation): " + exp, title, "raster " + tags, body,
-          (32, 32), BUDGET % (pixels, why))
+          (32, 32), RULE4_EXPECT % why)
 # Every vertex sits inside a pixel's diamond, 0.3 from its centre in L1 (fractions .3/.6), never on a centre
 # (Mesa 22.3's short-line bug) nor on a diamond edge.
 blend_case("line_strip_blend_x_major", "An x-major LINE_STRIP drawn left to right, zigzagging between octant 0 (up) and octant 7 (down): all five shared endpoints fall under rule 4.",
            "each shared vertex lies in a diamond: the segment ending there does not produce it, the next one does: every lit pixel 0.25, none 0.5; "
            "the mutant doubles the 5 shared pixels and draws the last one (30,12): 6 pixels differ.", "x-major strip, shared endpoints under additive blending", "line strip blend",
-           "LINE_STRIP", [[(2.3, 10.6), (7.6, 14.3), (12.3, 10.6), (17.6, 14.3), (22.3, 10.6), (27.6, 14.3), (30.3, 12.6)]], 2,
-           "the strip's two free ends may each differ by a fragment (count ±1); its shared endpoints may not.")
+           "LINE_STRIP", [[(2.3, 10.6), (7.6, 14.3), (12.3, 10.6), (17.6, 14.3), (22.3, 10.6), (27.6, 14.3), (30.3, 12.6)]],
+           "all five junctions bind.")
 blend_case("line_strip_blend_y_major", "Two y-major LINE_STRIPs: one drawn bottom to top (octants 1 and 2), one top to bottom (octants 5 and 6): every shared endpoint falls under rule 4.",
            "each shared vertex is produced once, by the segment leaving it: every lit pixel 0.25; the mutant doubles the 2 x 4 shared pixels and draws both last pixels: 10 pixels differ.",
            "y-major strips both ways, shared endpoints under additive blending", "line strip blend",
            "LINE_STRIP", [[(4.6, 2.3), (8.3, 7.6), (4.6, 12.3), (8.3, 17.6), (4.6, 22.3), (8.3, 27.6)],
-                          [(22.6, 29.3), (26.3, 24.6), (22.6, 19.3), (26.3, 14.6), (22.6, 9.3), (26.3, 4.6)]], 4,
-           "each strip's two free ends may differ by a fragment (count ±1); its shared endpoints may not.")
+                          [(22.6, 29.3), (26.3, 24.6), (22.6, 19.3), (26.3, 14.6), (22.6, 9.3), (26.3, 4.6)]],
+           "all eight junctions bind.")
 blend_case("line_loop_blend_shared_endpoints", "A LINE_LOOP of ten vertices: x-major runs left to right on top and right to left at the bottom, y-major sides; "
            "the closing segment and the first one are both x-major left to right, so the loop's closing vertex falls under rule 4 (GL 2.1 §2.6.1 LINE_LOOP).",
            "every vertex is produced once, by the segment leaving it: every lit pixel 0.25; rule 4 binds at v0 (closing), v1, v2, v5, v6, v8; "
            "the mutant doubles all ten vertex pixels: 10 pixels differ.", "line loop, shared endpoints under additive blending", "line loop blend",
-           "LINE_LOOP", [[(13.6, 26.3), (18.3, 22.6), (23.6, 26.3), (28.3, 22.6), (23.6, 8.3), (18.3, 4.6), (13.6, 8.3), (8.3, 4.6), (3.6, 14.3), (8.3, 22.6)]], 2,
-           "a loop has no free end; 2 pixels allow one fragment placed one unit away (rule 1) at a junction where rule 4 does not bind.")
+           "LINE_LOOP", [[(13.6, 26.3), (18.3, 22.6), (23.6, 26.3), (28.3, 22.6), (23.6, 8.3), (18.3, 4.6), (13.6, 8.3), (8.3, 4.6), (3.6, 14.3), (8.3, 22.6)]],
+           "the four junctions where the direction changes (v3, v4, v7, v9) may hold two fragments and are not compared there.")

@@ -16,7 +16,7 @@ case("rotated_positions_zero_tolerance", "vertex positions under Rotate 33 about
      "self-test: zero position tolerance under rotation",
      "MatrixMode PROJECTION\nOrtho -1.3 1.7 -1.1 1.9 -3 3\nMatrixMode MODELVIEW\nRotate 33 0 0 1\nBegin POINTS\n" + "".join("  Vertex %s %s 0.1\n" % (f(-0.9 + 0.13 * k), f(0.37 - 0.11 * k)) for k in range(12)) + "End\n",
      "@expect vertices\n@tolerance position 0 self-test: must fail")
-case("missing_pixels_budget", "the budget allows 0 differing pixels, but the scene deliberately draws a line that the reference's MUST set covers, and a fuzzy lower bound of 1 differing pixel can never be met by an exact match: the checker must FAIL.",
-     "self-test: line with a lower-bounded pixel budget",
-     O.replace("-100 100", "-1 1") + "Begin LINES\n  Vertex 3.3 5.2\n  Vertex 28.7 9.1\nEnd\n",
+case("missing_pixels_budget", "the budget demands at least 1 differing pixel, but the scene is one white point of size 1 well inside pixel (5,5), which every conformant implementation draws exactly as the reference does (GL 2.1 §3.3.1: the fragment (floor(x), floor(y)); colour 1 converts to 255 exactly, §2.14.9): a fuzzy lower bound of 1 differing pixel can never be met by an exact match, so the checker must FAIL on every backend. (A line would not do: §3.4.1 lets a legal rasterizer move its fragments, and then the images differ.)",
+     "self-test: point with a lower-bounded pixel budget",
+     O.replace("-100 100", "-1 1") + "Color 1 1 1 1\nBegin POINTS\n  Vertex 5.4 5.6\nEnd\n",
      "@expect image fuzzy maxDifference=1-255 totalPixels=1-1000")
