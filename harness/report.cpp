@@ -503,7 +503,8 @@ void Page::case_images(const CaseResult& c) {
   figure("coverage errors", c.maskImagePath,
          "<ul class=\"legend\"><li><i style=\"background:#00aa00\"></i>correct</li><li><i "
          "style=\"background:#e60000\"></i>extra</li><li><i style=\"background:#9600c8\"></i>missing</li><li><i "
-         "style=\"background:#f0dc00\"></i>MAY</li><li><i style=\"background:#000\"></i>empty</li></ul>");
+         "style=\"background:#f0dc00\"></i>MAY</li><li><i style=\"background:#0096e6\"></i>moved by one unit "
+         "(§3.4.1 rule 1)</li><li><i style=\"background:#000\"></i>empty</li></ul>");
   h_ << "</div>\n";
 }
 
