@@ -164,7 +164,11 @@ std::string kept_prose(const std::string& path) {
   ss << in.rdbuf();
   const std::string text = ss.str();
   const size_t at = text.find(kGeneratedEnd);
-  return at == std::string::npos ? "" : text.substr(at + kGeneratedEnd.size());
+  if (at == std::string::npos) {
+    std::fprintf(stderr, "ffconform mutants: %s has no end-of-tables marker; its old text is replaced\n", path.c_str());
+    return "";
+  }
+  return text.substr(at + kGeneratedEnd.size());
 }
 
 int cmd_mutants(int argc, char** argv) {

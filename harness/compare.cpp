@@ -322,6 +322,8 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
   long extra = 0, missing = 0, moved = 0, may = 0;
   std::string firstBad;
   auto written = [&](int u, int v) { return pixel_covered(actual.at(u, v), clear); };
+  const std::vector<ref::NearOutcome> near =
+      ref::match_near(actual.width, actual.height, ref.coverage, ref.writers, written);
   for (size_t i = 0; i < ref.coverage.size(); ++i) {
     const int x = static_cast<int>(i % actual.width), y = static_cast<int>(i / actual.width);
     const bool covered = written(x, y);
@@ -329,9 +331,8 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
     switch (ref.coverage[i]) {
       case Coverage::May: m = kMay, ++may; break;
       case Coverage::Must: m = covered ? kOkCovered : kMissing; break;
-      case Coverage::Near:  // §3.4.1 rule 1: the fragment may have moved by one unit (ref/coverage.h)
-        m = covered ? kOkCovered
-            : ref::neighbour_written(x, y, actual.width, actual.height, written) ? kMoved : kMissing;
+      case Coverage::Near:  // §3.4.1 rule 1: its own fragment may lie one unit away (ref::match_near)
+        m = near[i] == ref::NearOutcome::Written ? kOkCovered : near[i] == ref::NearOutcome::Moved ? kMoved : kMissing;
         moved += m == kMoved;
         break;
       case Coverage::MustNot: m = covered ? kExtra : kOkEmpty; break;
@@ -353,9 +354,11 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
 }
 
 namespace {
+// Without writer counts (hand-built Outputs in tests; every reference run and golden has them) only a
+// MUST pixel counts as determined.
 bool sole_writer(const Outputs& ref, size_t i) {
   if (ref.writers.size() == ref.coverage.size()) return ref.writers[i] == 1;
-  return ref.coverage[i] == Coverage::Must || ref.coverage[i] == Coverage::Near;
+  return ref.coverage[i] == Coverage::Must;
 }
 }  // namespace
 
@@ -364,7 +367,7 @@ bool sole_writer(const Outputs& ref, size_t i) {
 // same primitive, evaluated at the same pixel centre (§3.4.1 t, §3.5.1 barycentrics), even when GL
 // moved a line fragment by one unit; where two primitives may write, GL may legally show either (a
 // moved fragment, a different draw order of overlaps is not), so the colour is not determined.
-// Without writer counts (an older reference), class Must or Near stands for "one writer".
+// Without writer counts, class Must stands for "one writer".
 void compare_pixel_colors(const Outputs& ref, const Image& actual, const float clear[4], const CompareBounds& b,
                           CompareResult& out) {
   out.color = LayerResult{};

@@ -59,8 +59,9 @@ CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
   b.color = e.color;
   b.position = e.position;
   b.depth = e.depth;
-  // A covered pixel may sample the primitive up to one pixel (diagonally √2) away from where the
-  // reference did (§3.4.1 / §3.5 allowed deviations): the colour gradient per pixel times that.
+  // Margin from before the writer map: the colour layer now compares only pixels one primitive may
+  // write, where GL evaluates the same primitive at the same pixel centre (§3.4.1 t, §3.5.1), so
+  // 1.5 pixels of colour gradient is looser than the spec needs; tightening it is open.
   b.pixelColor = e.color + 1.5 * e.gradient;
   b.derivation = e.derivation;
   for (const ToleranceOverride& t : s.tolerances) {

@@ -197,22 +197,100 @@ LineRuleReport check_line_rules(const WindowVertex<S>& a, const WindowVertex<S>&
 // Per-pixel judgement of an implementation's fragments against a map.
 struct CoverageCheck {
   std::vector<Pixel> extra;    // produced where MUST-NOT
-  std::vector<Pixel> missing;  // MUST but not produced, or NEAR with nothing produced in its 3×3 neighbourhood
-  std::vector<Pixel> moved;    // NEAR, not produced, but a neighbour is (§3.4.1 rule 1)
+  std::vector<Pixel> missing;  // MUST but not produced, or NEAR without a fragment of its own within one unit
+  std::vector<Pixel> moved;    // NEAR, not produced, with its own fragment one unit away (§3.4.1 rule 1)
   bool ok() const { return extra.empty() && missing.empty(); }
 };
 
-// Whether a fragment may have moved from (x, y) to a neighbour (§3.4.1 rule 1): some pixel of its
-// 3×3 neighbourhood is written, or lies outside the window, where a moved fragment is discarded
-// unseen (dEQP forgives border fragments the same way).
-template <class Written> bool neighbour_written(int x, int y, int width, int height, const Written& written) {
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
-      const int u = x + dx, v = y + dy;
-      if (u < 0 || v < 0 || u >= width || v >= height) return true;
-      if ((dx || dy) && written(u, v)) return true;
+// What became of each NEAR pixel's requirement.
+enum class NearOutcome : std::uint8_t { NotNear, Written, Moved, Missing };
+
+// §3.4.1 rule 1 read as a correspondence: every NEAR pixel (an interior diamond-exit fragment) needs
+// a fragment of its own within one unit in x and y, and one written pixel serves at most as many
+// NEAR pixels as fragments may land on it (writers, 1 where unknown). That is a maximum bipartite
+// matching of NEAR pixels to written pixels in their 3×3 neighbourhoods (Kuhn's augmenting paths,
+// iterative). A NEAR pixel with a neighbour outside the window is forgiven: its fragment may have
+// moved out, where it is discarded unseen (dEQP forgives border fragments the same way). Rule 2's
+// ±1 is taken up by the first and last fragments, which are MAY, not NEAR: the spec gives "the
+// initial and final conditions" as the reason for the relaxation.
+template <class Written>
+std::vector<NearOutcome> match_near(int width, int height, const std::vector<Coverage>& cls,
+                                    const std::vector<std::uint8_t>& writers, const Written& written) {
+  const size_t n = cls.size();
+  std::vector<NearOutcome> out(n, NearOutcome::NotNear);
+  constexpr size_t kNone = static_cast<size_t>(-1);
+  std::vector<size_t> lefts;                 // pixel index of each NEAR pixel to match
+  std::vector<std::vector<size_t>> cand;     // its written pixels within one unit, itself first
+  for (int pass = 0; pass < 2; ++pass)       // written NEAR pixels first: each takes itself
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const size_t i = static_cast<size_t>(y) * width + x;
+        if (cls[i] != Coverage::Near || written(x, y) != (pass == 0)) continue;
+        std::vector<size_t> c;
+        bool border = false;
+        if (pass == 0) c.push_back(i);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int u = x + dx, v = y + dy;
+            if (u < 0 || v < 0 || u >= width || v >= height) border = true;
+            else if ((dx || dy) && written(u, v)) c.push_back(static_cast<size_t>(v) * width + u);
+          }
+        out[i] = pass == 0 ? NearOutcome::Written : NearOutcome::Moved;
+        if (border) continue;   // forgiven: needs no fragment of its own
+        lefts.push_back(i);
+        cand.push_back(std::move(c));
+      }
+  auto capacity = [&](size_t j) { return writers.size() == n ? std::max<int>(1, writers[j]) : 1; };
+  std::map<size_t, std::vector<size_t>> holders;  // written pixel -> the lefts (indices) it serves
+  std::vector<size_t> match(lefts.size(), kNone);
+  std::vector<std::uint32_t> seen(lefts.size(), 0);
+  std::uint32_t stamp = 0;
+  struct Frame { size_t left, c, h, cur; };
+  for (size_t root = 0; root < lefts.size(); ++root) {
+    ++stamp;
+    seen[root] = stamp;
+    std::vector<Frame> st{{root, 0, 0, kNone}};
+    bool done = false;
+    while (!st.empty() && !done) {
+      Frame& f = st.back();
+      bool pushed = false;
+      while (!pushed && !done && f.c < cand[f.left].size()) {  // f dangles once a child is pushed
+        const size_t j = cand[f.left][f.c];
+        std::vector<size_t>& hs = holders[j];
+        if (j == match[f.left]) { ++f.c, f.h = 0; continue; }   // a displaced left must move elsewhere
+        if (f.h == 0 && static_cast<int>(hs.size()) < capacity(j)) {
+          f.cur = j;
+          done = true;
+          break;
+        }
+        while (f.h < hs.size()) {
+          const size_t h = hs[f.h++];
+          if (seen[h] == stamp) continue;
+          seen[h] = stamp;
+          f.cur = j;
+          st.push_back({h, 0, 0, kNone});
+          pushed = true;
+          break;
+        }
+        if (!pushed) ++f.c, f.h = 0;
+      }
+      if (!pushed && !done) st.pop_back();
     }
-  return false;
+    if (!done) {
+      out[lefts[root]] = NearOutcome::Missing;
+      continue;
+    }
+    for (size_t k = st.size(); k-- > 0;) {   // deepest first: each left moves into the slot its child left
+      const size_t l = st[k].left, to = st[k].cur;
+      if (match[l] != kNone) {
+        auto& old = holders[match[l]];
+        old.erase(std::find(old.begin(), old.end(), l));
+      }
+      holders[to].push_back(l);
+      match[l] = to;
+    }
+  }
+  return out;
 }
 
 inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixel>& produced) {
@@ -224,12 +302,12 @@ inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixe
     if (m.at(p.x, p.y) == Coverage::MustNot) r.extra.push_back(p);
   }
   auto written = [&](int x, int y) { return hit[static_cast<size_t>(y) * m.width + x] != 0; };
+  const std::vector<NearOutcome> near = match_near(m.width, m.height, m.cls, m.writers, written);
   for (int y = 0; y < m.height; ++y)
     for (int x = 0; x < m.width; ++x) {
-      const Coverage c = m.at(x, y);
-      if ((c != Coverage::Must && c != Coverage::Near) || written(x, y)) continue;
-      if (c == Coverage::Near && neighbour_written(x, y, m.width, m.height, written)) r.moved.push_back({x, y});
-      else r.missing.push_back({x, y});
+      const size_t i = static_cast<size_t>(y) * m.width + x;
+      if (near[i] == NearOutcome::Moved) r.moved.push_back({x, y});
+      if (near[i] == NearOutcome::Missing || (m.cls[i] == Coverage::Must && !written(x, y))) r.missing.push_back({x, y});
     }
   return r;
 }

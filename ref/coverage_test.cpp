@@ -1,10 +1,12 @@
 // Coverage classes: a legal Bresenham line and a parallelogram rasterizer pass; a line fragment moved
-// by one unit passes (§3.4.1 rule 1), by two or a gap of three columns fails; points and triangles
-// near pixel edges get MAY.
+// by one unit passes (§3.4.1 rule 1), by two fails, and so do gaps, thinned lines and a line drawn
+// too thin (each NEAR pixel needs a fragment of its own); points and triangles near pixel edges get
+// MAY.
 #include "ref/coverage.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -63,10 +65,12 @@ TEST(LineCoverage, BresenhamPassesAndAFragmentMovedByOneUnitIsLegal) {
   EXPECT_EQ(check_coverage(m, moved).extra.size(), 1u);
 }
 
-// Rule 1 bounds the move: with columns 4, 5 and 6 all left empty, nothing lies within one unit of
-// (5,2) and it is missing; (4,1) and (6,2) still have column 3's (3,1) and column 7's (7,2) beside
-// them (hand values above: column 3 has y = 1.55, row 1), so they count as moved, not missing.
-TEST(LineCoverage, NearPixelWithNothingWithinOneUnitIsMissing) {
+// Rule 1 read as a correspondence: each NEAR pixel needs a fragment of its own. Columns 4, 5 and 6
+// left empty: (5,2) has no fragment within one unit at all and is missing. (4,1) and (6,2) are
+// served, because every NEAR pixel towards the ends can move one column outwards: (4,1) -> (3,1),
+// (3,1) -> (2,1), (2,1) -> (1,0), the fragment of the NEAR pixel (1,0), which sits on the window's
+// bottom row and is forgiven; (6,2) -> (7,2) -> ... -> (19,7), the last fragment, which is MAY.
+TEST(LineCoverage, NearPixelsWithoutAFragmentOfTheirOwnAreMissing) {
   auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 7.5);
   CoverageMap m(64, 64);
   classify_line(a, b, 1, 8, m);
@@ -74,10 +78,51 @@ TEST(LineCoverage, NearPixelWithNothingWithinOneUnitIsMissing) {
   for (const Pixel& p : pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::DiamondExit)))
     if (p.x < 4 || p.x > 6) gap.push_back(p);
   auto c = check_coverage(m, gap);
-  ASSERT_EQ(c.missing.size(), 1u);
-  EXPECT_EQ(c.missing[0], (Pixel{5, 2}));
+  EXPECT_EQ(c.missing, (std::vector<Pixel>{{5, 2}}));
   EXPECT_EQ(c.moved, (std::vector<Pixel>{{4, 1}, {6, 2}}));
   EXPECT_TRUE(c.extra.empty());
+}
+
+// The same line with only every third column drawn (0, 3, ..., 18: 7 fragments). NEAR is columns
+// 1..18 except 10, where the line passes at y = 0.5 + 0.35·10 = 4.0, exactly between two rows' centres
+// (a diamond tie: MAY): 17 pixels. (1,0) is on the bottom row and forgiven: 16 to serve. Of the 7
+// fragments, (0,0) lies within one unit of no NEAR pixel but (1,0), and the 6 others are their own
+// columns' NEAR pixels: 16 - 6 = 10 missing. Drawn at width 1 where width 3 is asked for (the line
+// moved 10 rows up, off the border): 3 NEAR pixels in each of those 17 columns, 51, against 20
+// fragments: at least 31 missing.
+TEST(LineCoverage, OneFragmentCannotServeSeveralNearPixels) {
+  auto a = wv<double>(0.5, 0.5), b = wv<double>(20.5, 7.5);
+  const auto de = pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::DiamondExit));
+  ASSERT_EQ(de.size(), 20u);
+  std::vector<Pixel> thirds;
+  for (const Pixel& p : de)
+    if (p.x % 3 == 0) thirds.push_back(p);
+  CoverageMap m(64, 64);
+  classify_line(a, b, 1, 8, m);
+  auto c = check_coverage(m, thirds);
+  EXPECT_EQ(c.missing.size(), 10u);
+  EXPECT_EQ(c.moved, (std::vector<Pixel>{{1, 0}}));
+  auto a10 = wv<double>(0.5, 10.5), b10 = wv<double>(20.5, 17.5);
+  CoverageMap wide(64, 64);
+  classify_line(a10, b10, 3, 8, wide);
+  EXPECT_GE(check_coverage(wide, pixels_of(rasterize_line(a10, b10, 1, 8, LineAlgo::DiamondExit))).missing.size(), 31u);
+}
+
+// Capacity by hand on a 5×3 map: NEAR at (1,1) and (3,1), only (2,1) written between them. One
+// fragment may land there (writers 1): one NEAR pixel is served, the other is missing. Two may
+// (writers 2, e.g. two primitives cross there): both are served.
+TEST(LineCoverage, AWrittenPixelServesAsManyNearPixelsAsItsWriters) {
+  std::vector<Coverage> cls(15, Coverage::May);
+  cls[1 * 5 + 1] = cls[1 * 5 + 3] = Coverage::Near;
+  auto written = [](int x, int y) { return x == 2 && y == 1; };
+  std::vector<std::uint8_t> one(15, 1), two(15, 1);
+  two[1 * 5 + 2] = 2;
+  auto count = [](const std::vector<NearOutcome>& o, NearOutcome k) { return std::count(o.begin(), o.end(), k); };
+  const auto r1 = match_near(5, 3, cls, one, written), r2 = match_near(5, 3, cls, two, written);
+  EXPECT_EQ(count(r1, NearOutcome::Moved), 1);
+  EXPECT_EQ(count(r1, NearOutcome::Missing), 1);
+  EXPECT_EQ(count(r2, NearOutcome::Moved), 2);
+  EXPECT_EQ(count(r2, NearOutcome::Missing), 0);
 }
 
 // On the window border a fragment may have moved out of the window, where nothing is written: a

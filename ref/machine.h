@@ -443,22 +443,34 @@ template <class S> class Machine {
   // §3.4.1 rule 4: this segment starts exactly where the previous segment of the same Begin/End
   // ended (window coordinates after clipping) and both are x-major in the same x direction or
   // y-major in the same y direction. Width 1 only, and not where the implementation's snapping could
-  // make either segment's major axis go the other way (then it need not apply the rule).
+  // make either segment's major axis go the other way (then it need not apply the rule). Rule 4 does
+  // not say which of the two segments produces a shared pixel, so the pair counts as one writer only
+  // when both carry one and the same colour at both ends: then the pixel's colour is determined.
+  // The closing segment of a LINE_LOOP is not paired with the first one (only consecutive segments
+  // are): its vertex has two writers and is not compared, which is conservative.
   bool rule4_pair(const WindowVertex<S>& a, const WindowVertex<S>& b) {
     using T = Traits<S>;
     const S dx = S(b.win.x - a.win.x), dy = S(b.win.y - a.win.y);
     const S gap = S(T::abs(dx) - T::abs(dy));
-    const S axisError = S(std::ldexp(1.0, 1 - opt_.variants.subpixelBits));
-    Segment now{true, drawIndex_, b.win.x, b.win.y, gap > S(0), 0};
+    const int bits = std::clamp(opt_.variants.subpixelBits, 1, kMaxSubpixelBits);
+    const S axisError = S(std::ldexp(1.0, 1 - bits));
+    Segment now{true, drawIndex_, b.win.x, b.win.y, gap > S(0), 0, a.color, a.secondary};
     const S major = now.xMajor ? dx : dy;
     now.sign = major > S(0) ? 1 : (major < S(0) ? -1 : 0);
-    const bool clearAxis = T::abs(gap) > axisError && now.sign != 0;
+    const bool uniform = same_colour(a.color, b.color) && same_colour(a.secondary, b.secondary);
+    const bool clearAxis = T::abs(gap) > axisError && now.sign != 0 && uniform;
     const bool pair = clearAxis && lastSegment_.valid && lastSegment_.draw == drawIndex_ && line_width_int() == 1 &&
                       a.win.x == lastSegment_.endX && a.win.y == lastSegment_.endY &&
-                      now.xMajor == lastSegment_.xMajor && now.sign == lastSegment_.sign;
+                      now.xMajor == lastSegment_.xMajor && now.sign == lastSegment_.sign &&
+                      same_colour(a.color, lastSegment_.color) && same_colour(a.secondary, lastSegment_.secondary);
     now.valid = clearAxis;
     lastSegment_ = now;
     return pair;
+  }
+  static bool same_colour(const Vec4<S>& p, const Vec4<S>& q) {
+    for (int i = 0; i < 4; ++i)
+      if (!(p[i] == q[i])) return false;   // NaN never matches
+    return true;
   }
 
   void draw_polygon(std::vector<PipeVertex<S>> poly, size_t provoking) {
@@ -519,6 +531,7 @@ template <class S> class Machine {
     S endX{}, endY{};
     bool xMajor = false;
     int sign = 0;
+    Vec4<S> color{}, secondary{};   // its one colour (valid only when uniform)
   } lastSegment_;
   ErrorBounds bounds_;
   double maxNdc_ = 0;

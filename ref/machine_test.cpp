@@ -234,6 +234,40 @@ TEST(Machine, WriterMapCountsARuleFourPairOnce) {
   ASSERT_EQ(same.writers.size(), 256u);
   EXPECT_EQ(same.writers[6 * 16 + 8], 1);
   EXPECT_EQ(back.writers[6 * 16 + 8], 2);
+  // No pair either when the second segment runs along the diagonal (dx = dy = 6: snapping may make
+  // it y-major), when the lines are 2 wide, when the two segments are separate draws, or when the
+  // colour varies along the strip (rule 4 does not say which segment writes the shared pixel, so its
+  // colour would not be determined).
+  EXPECT_EQ(strip(14.6f, 12.3f).writers[6 * 16 + 8], 2);
+  const Outputs graded = run([](Machine<double>& m) {
+    m.begin(gl::LINE_STRIP);
+    m.vertex(2.3f, 4.6f, 0, 1);
+    m.vertex(8.6f, 6.3f, 0, 1);
+    m.color(1.0f, 0.0f, 0.0f, 1.0f);   // the second segment runs from white to red
+    m.vertex(14.3f, 4.6f, 0, 1);
+    m.end();
+  });
+  EXPECT_EQ(graded.writers[6 * 16 + 8], 2);
+  const Outputs wide = run([](Machine<double>& m) {
+    m.line_width(2.0f);
+    m.begin(gl::LINE_STRIP);
+    m.vertex(2.3f, 4.6f, 0, 1);
+    m.vertex(8.6f, 6.3f, 0, 1);
+    m.vertex(14.3f, 4.6f, 0, 1);
+    m.end();
+  });
+  EXPECT_EQ(wide.writers[6 * 16 + 8], 2);
+  const Outputs apart = run([](Machine<double>& m) {
+    m.begin(gl::LINES);
+    m.vertex(2.3f, 4.6f, 0, 1);
+    m.vertex(8.6f, 6.3f, 0, 1);
+    m.end();
+    m.begin(gl::LINES);
+    m.vertex(8.6f, 6.3f, 0, 1);
+    m.vertex(14.3f, 4.6f, 0, 1);
+    m.end();
+  });
+  EXPECT_EQ(apart.writers[6 * 16 + 8], 2);
   EXPECT_EQ(same.writers[15 * 16 + 15], 0);  // far from both segments: MUST-NOT, no writer
   const Outputs quad = run([](Machine<double>& m) {
     m.begin(gl::QUADS);

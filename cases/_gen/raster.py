@@ -110,6 +110,6 @@ blend_case("line_strip_blend_y_major", "Two y-major LINE_STRIPs: one drawn botto
 blend_case("line_loop_blend_shared_endpoints", "A LINE_LOOP of ten vertices: x-major runs left to right on top and right to left at the bottom, y-major sides; "
            "the closing segment and the first one are both x-major left to right, so the loop's closing vertex falls under rule 4 (GL 2.1 §2.6.1 LINE_LOOP).",
            "every vertex is produced once, by the segment leaving it: every lit pixel 0.25; rule 4 binds at v0 (closing), v1, v2, v5, v6, v8; "
-           "the mutant doubles all ten vertex pixels: 10 pixels differ.", "line loop, shared endpoints under additive blending", "line loop blend",
+           "the mutant doubles all ten vertex pixels: 10 pixels differ. The writer map pairs consecutive segments only, so v0 (closing and first segment) counts two writers and is not compared.", "line loop, shared endpoints under additive blending", "line loop blend",
            "LINE_LOOP", [[(13.6, 26.3), (18.3, 22.6), (23.6, 26.3), (28.3, 22.6), (23.6, 8.3), (18.3, 4.6), (13.6, 8.3), (8.3, 4.6), (3.6, 14.3), (8.3, 22.6)]],
            "the four junctions where the direction changes (v3, v4, v7, v9) may hold two fragments and are not compared there.")
