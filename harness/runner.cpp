@@ -60,8 +60,11 @@ CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
   b.position = e.position;
   b.depth = e.depth;
   // Margin from before the writer map: the colour layer now compares only pixels one primitive may
-  // write, where GL evaluates the same primitive at the same pixel centre (§3.4.1 t, §3.5.1), so
-  // 1.5 pixels of colour gradient is looser than the spec needs; tightening it is open.
+  // write, where §3.4.1's t (and §3.5.1's barycentrics) are taken at the fragment's own centre, so
+  // 1.5 pixels of colour gradient is looser than that reading needs. Without it llvmpipe fails 64
+  // results over 33 line cases (by up to 0.043, growing with the width: §3.4.2 "replicates"
+  // fragments, which may mean each replica carries its column's data, while the reference evaluates
+  // t at every replica's centre); which reading the spec takes is open, so the margin stays.
   b.pixelColor = e.color + 1.5 * e.gradient;
   b.derivation = e.derivation;
   for (const ToleranceOverride& t : s.tolerances) {
