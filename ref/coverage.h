@@ -80,8 +80,8 @@ inline void raise_sparse(SparseCoverage& m, std::int64_t x, std::int64_t y, Cove
 // other algorithms whose fragments are "no more than one unit in either x or y" from a corresponding
 // diamond-exit fragment (rule 1), with the count within ±1 (rule 2) because "the initial and final
 // conditions ... may be difficult to implement": so an interior diamond-exit fragment needs a
-// fragment in its 3×3 neighbourhood, not in its own pixel (the reading dEQP's single-sample line
-// verifier takes), and the first and last need none.
+// fragment of its own within one unit, not in its own pixel (match_near; dEQP's single-sample line
+// verifier reads it the same way), and the first and last need none.
 inline void classify_line_unit(GridPoint a, GridPoint b, int bits, bool xm, int width, SparseCoverage& out) {
   const std::int64_t H = (std::int64_t(1) << bits) / 2, m = kLineMarginL1;
   std::vector<Pixel> ideal, robust, possible;
@@ -182,9 +182,7 @@ LineRuleReport check_line_rules(const WindowVertex<S>& a, const WindowVertex<S>&
     for (const Pixel& p : produced) w = std::max(w, ++n[xm ? p.x : p.y]);
     return w;
   };
-  using T = Traits<S>;
-  const S gap = T::abs(S(T::abs(b.win.x - a.win.x) - T::abs(b.win.y - a.win.y)));
-  const bool xm = grid_is_x_major(a, b), ambiguousAxis = gap <= S(std::ldexp(1.0, 1 - subpixelBits));
+  const bool xm = grid_is_x_major(a, b), ambiguousAxis = major_axis_ambiguous(a, b, subpixelBits);
   r.maxPerColumn = ambiguousAxis ? std::min(worst(xm), worst(!xm)) : worst(xm);
   if (r.maxPerColumn > width) {
     r.ok = false;

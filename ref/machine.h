@@ -6,7 +6,6 @@
 // It records what feedback would report (§5.3), the image, and the coverage classes.
 #pragma once
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "ref/clip.h"
@@ -449,16 +448,11 @@ template <class S> class Machine {
   // The closing segment of a LINE_LOOP is not paired with the first one (only consecutive segments
   // are): its vertex has two writers and is not compared, which is conservative.
   bool rule4_pair(const WindowVertex<S>& a, const WindowVertex<S>& b) {
-    using T = Traits<S>;
-    const S dx = S(b.win.x - a.win.x), dy = S(b.win.y - a.win.y);
-    const S gap = S(T::abs(dx) - T::abs(dy));
-    const int bits = std::clamp(opt_.variants.subpixelBits, 1, kMaxSubpixelBits);
-    const S axisError = S(std::ldexp(1.0, 1 - bits));
-    Segment now{true, drawIndex_, b.win.x, b.win.y, gap > S(0), 0, a.color, a.secondary};
-    const S major = now.xMajor ? dx : dy;
+    Segment now{true, drawIndex_, b.win.x, b.win.y, grid_is_x_major(a, b), 0, a.color, a.secondary};
+    const S major = now.xMajor ? S(b.win.x - a.win.x) : S(b.win.y - a.win.y);
     now.sign = major > S(0) ? 1 : (major < S(0) ? -1 : 0);
     const bool uniform = same_colour(a.color, b.color) && same_colour(a.secondary, b.secondary);
-    const bool clearAxis = T::abs(gap) > axisError && now.sign != 0 && uniform;
+    const bool clearAxis = !major_axis_ambiguous(a, b, opt_.variants.subpixelBits) && now.sign != 0 && uniform;
     const bool pair = clearAxis && lastSegment_.valid && lastSegment_.draw == drawIndex_ && line_width_int() == 1 &&
                       a.win.x == lastSegment_.endX && a.win.y == lastSegment_.endY &&
                       now.xMajor == lastSegment_.xMajor && now.sign == lastSegment_.sign &&

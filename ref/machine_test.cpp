@@ -221,11 +221,14 @@ TEST(Machine, WriterMapCountsARuleFourPairOnce) {
     draw(m);
     return m.finish();
   };
-  auto strip = [&](float x2, float y2) {
+  // The strip (2.3,4.6) -> (8.6,6.3) -> (x2,y2), optionally wide or turning red at its last vertex.
+  auto strip = [&](float x2, float y2, float width = 1, bool redEnd = false) {
     return run([&](Machine<double>& m) {
+      m.line_width(width);
       m.begin(gl::LINE_STRIP);
       m.vertex(2.3f, 4.6f, 0, 1);
       m.vertex(8.6f, 6.3f, 0, 1);
+      if (redEnd) m.color(1.0f, 0.0f, 0.0f, 1.0f);   // the second segment runs from white to red
       m.vertex(x2, y2, 0, 1);
       m.end();
     });
@@ -239,24 +242,8 @@ TEST(Machine, WriterMapCountsARuleFourPairOnce) {
   // colour varies along the strip (rule 4 does not say which segment writes the shared pixel, so its
   // colour would not be determined).
   EXPECT_EQ(strip(14.6f, 12.3f).writers[6 * 16 + 8], 2);
-  const Outputs graded = run([](Machine<double>& m) {
-    m.begin(gl::LINE_STRIP);
-    m.vertex(2.3f, 4.6f, 0, 1);
-    m.vertex(8.6f, 6.3f, 0, 1);
-    m.color(1.0f, 0.0f, 0.0f, 1.0f);   // the second segment runs from white to red
-    m.vertex(14.3f, 4.6f, 0, 1);
-    m.end();
-  });
-  EXPECT_EQ(graded.writers[6 * 16 + 8], 2);
-  const Outputs wide = run([](Machine<double>& m) {
-    m.line_width(2.0f);
-    m.begin(gl::LINE_STRIP);
-    m.vertex(2.3f, 4.6f, 0, 1);
-    m.vertex(8.6f, 6.3f, 0, 1);
-    m.vertex(14.3f, 4.6f, 0, 1);
-    m.end();
-  });
-  EXPECT_EQ(wide.writers[6 * 16 + 8], 2);
+  EXPECT_EQ(strip(14.3f, 4.6f, 1, true).writers[6 * 16 + 8], 2);
+  EXPECT_EQ(strip(14.3f, 4.6f, 2).writers[6 * 16 + 8], 2);
   const Outputs apart = run([](Machine<double>& m) {
     m.begin(gl::LINES);
     m.vertex(2.3f, 4.6f, 0, 1);

@@ -2,6 +2,7 @@
 // the seed lecture's Bresenham, midpoint and DDA algorithms as named variants (ref/variant.h LineAlgo).
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -229,6 +230,14 @@ template <class S> void replicate_minor(const std::vector<Pixel>& base, bool xm,
 
 template <class S> bool grid_is_x_major(const WindowVertex<S>& a, const WindowVertex<S>& b) {
   return Traits<S>::abs(b.win.x - a.win.x) >= Traits<S>::abs(b.win.y - a.win.y);
+}
+
+// Whether an implementation snapping to 2^subpixelBits per pixel could see the other major axis:
+// ||Δx| - |Δy|| within 2^(1-bits), the most the snap moves it (half a unit per coordinate and end).
+template <class S> bool major_axis_ambiguous(const WindowVertex<S>& a, const WindowVertex<S>& b, int subpixelBits) {
+  using T = Traits<S>;
+  const S gap = T::abs(S(T::abs(b.win.x - a.win.x) - T::abs(b.win.y - a.win.y)));
+  return gap <= S(std::ldexp(1.0, 1 - std::clamp(subpixelBits, 1, kMaxSubpixelBits)));
 }
 
 // Changes to the slides' Bresenham that the mutants make (ref/variant.h).
