@@ -38,34 +38,29 @@ target_compile_options(ff_strict_fp INTERFACE -ffp-contract=off -fno-fast-math
 enable_testing()
 include(GoogleTest)
 
+# Unit tests sit beside the code and share one thin main; one executable per test file, so a file's
+# tests build and run on their own (`ninja lighting_test`). ff_unit_tests(LIB SOURCES...) registers them.
+add_library(ff_test_main OBJECT tests/test_main.cpp)
+target_link_libraries(ff_test_main PUBLIC GTest::gtest GTest::gmock)
+function(ff_unit_tests lib)
+  file(RELATIVE_PATH label ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(src ${ARGN})
+    get_filename_component(target ${src} NAME_WE)
+    add_executable(${target} ${src} $<TARGET_OBJECTS:ff_test_main>)
+    target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gmock ff_warnings ff_strict_fp)
+    target_compile_definitions(${target} PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               FF_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${label}")
+  endforeach()
+endfunction()
+
+# Layers, bottom to top: ref (the clean-room reference), harness (its folders in the order of
+# harness/CMakeLists.txt), bench, tools (the CLI), then the whole-system tests and the fuzz targets.
+# A folder includes only from the layers below it.
 add_subdirectory(ref)
 add_subdirectory(harness)
-add_subdirectory(tools)
 add_subdirectory(bench)
+add_subdirectory(tools)
 add_subdirectory(tests)
+add_subdirectory(fuzz)
 
-# --- fuzzing ---
-# FFCONFORM_FUZZ=ON (Clang only; tools/fuzz.sh configures build/fuzz): harness/parser_fuzz.cpp and the
-# sources it needs (parser, enum names, meshes, the reference context at the float/double/long-double
-# tiers) become the libFuzzer executable `parser_fuzz`, compiled on their own with
-# -fsanitize=fuzzer,address,undefined and FF_NO_EXTENDED_TIERS (ref/scalar.h: no __float128 or MPFR
-# tier; Clang's libstdc++ lacks numeric_limits<__float128>, which Boost.Multiprecision needs). The
-# other targets are untouched (build only `parser_fuzz` in a Clang tree). Off by default.
-option(FFCONFORM_FUZZ "Build the libFuzzer targets (Clang only)" OFF)
-if(FFCONFORM_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "FFCONFORM_FUZZ needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
-  endif()
-  set(ff_fuzz_sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-  add_executable(parser_fuzz
-    harness/parser_fuzz.cpp harness/parser.cpp harness/enum_names.cpp harness/mesh.cpp
-    harness/ref_context.cpp harness/ref_tier_float.cpp harness/ref_tier_double.cpp
-    harness/ref_tier_long_double.cpp)
-  target_include_directories(parser_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(parser_fuzz PRIVATE FF_NO_EXTENDED_TIERS
-                             GLM_FORCE_UNRESTRICTED_GENTYPE GLM_FORCE_XYZW_ONLY GLM_FORCE_CXX17)
-  target_compile_options(parser_fuzz PRIVATE ${ff_fuzz_sanitizers} -fno-omit-frame-pointer)
-  target_link_options(parser_fuzz PRIVATE ${ff_fuzz_sanitizers})
-  target_link_libraries(parser_fuzz PRIVATE glm::glm PkgConfig::MPFR ff_warnings ff_strict_fp)
-endif()
-# --- end fuzzing ---

@@ -1,6 +1,6 @@
-# Google Benchmark targets: numbers live here, never in timed tests.
-file(GLOB ff_bench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ref/*_bench.cpp ${PROJECT_SOURCE_DIR}/harness/*_bench.cpp)
-if(ff_bench_sources)
-  add_executable(ffbench ${ff_bench_sources})
-  target_link_libraries(ffbench PRIVATE ffharness benchmark::benchmark_main ff_warnings ff_strict_fp)
-endif()
+# `ffconform bench` (speed and accuracy per tier beside llvmpipe) and the Google Benchmark programs.
+# Numbers live here, never in timed tests.
+add_library(ff_bench STATIC bench.cpp bench_rig.cpp)
+target_link_libraries(ff_bench PUBLIC ff_worker ff_base PRIVATE ff_warnings)
+add_executable(ffbench lighting_bench.cpp raster_bench.cpp)
+target_link_libraries(ffbench PRIVATE ff_bench benchmark::benchmark_main ff_warnings ff_strict_fp)

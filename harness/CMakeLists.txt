@@ -1,12 +1,18 @@
-# ffharness: scene model, parser, contexts and backends, worker, comparators, verdicts, reporters.
-file(GLOB ffharness_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER ffharness_sources EXCLUDE REGEX "_(test|bench|fuzz)\\.cpp$")
-if(NOT FFCONFORM_WITH_GL)
-  list(FILTER ffharness_sources EXCLUDE REGEX "gl_.*\\.cpp$")
-endif()
-add_library(ffharness STATIC ${ffharness_sources})
-target_link_libraries(ffharness PUBLIC ffref PkgConfig::OIIO PRIVATE ff_warnings)
-if(FFCONFORM_WITH_GL)
-  target_link_libraries(ffharness PUBLIC PkgConfig::OSMESA PkgConfig::EGL)
-  target_compile_definitions(ffharness PUBLIC FFCONFORM_WITH_GL=1)
-endif()
+# The harness, one library per folder, bottom to top. A folder includes only from itself, from the
+# folders listed before it here, and from ref/; never from one after it.
+#   base    files written atomically, text files read whole
+#   case    the scene model and the case-file language: lexer, parser, directives, meshes
+#   play    the GL-shaped Context, the reference context and its tiers, backend specs; gl/ real GL
+#   worker  one isolated child process per (case, backend): containment, timeouts, serialisation
+#   judge   comparison layers, image statistics, deviation lists, verdicts
+#   golden  stored oracle outputs per case, and blessing them
+#   report  results.json, JUnit, the HTML report
+#   run     the runner: discovery, the per-case pipeline, jobs and shards
+add_subdirectory(base)
+add_subdirectory(case)
+add_subdirectory(play)
+add_subdirectory(worker)
+add_subdirectory(judge)
+add_subdirectory(golden)
+add_subdirectory(report)
+add_subdirectory(run)

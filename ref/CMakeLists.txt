@@ -1,7 +1,6 @@
-# ffref: the clean-room reference. Spec and textbooks only; never a GL, EGL or Mesa header.
-file(GLOB ffref_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER ffref_sources EXCLUDE REGEX "_(test|bench)\\.cpp$")
-add_library(ffref STATIC ${ffref_sources})
+# ffref: the clean-room reference. Spec and textbooks only; never a GL, EGL or Mesa header, and
+# nothing from harness/ (the ground floor includes only itself).
+add_library(ffref STATIC placeholder.cpp raster_instantiate.cpp)
 target_include_directories(ffref PUBLIC ${PROJECT_SOURCE_DIR})
 # XYZW_ONLY: GLM without anonymous unions, so vec/mat can hold MPFR values; UNRESTRICTED: inverse()
 # and transpose() for __float128 and MPFR. Geometric functions go through ref/vecmath.h (tier traits).
@@ -9,3 +8,7 @@ target_compile_definitions(ffref PUBLIC GLM_FORCE_UNRESTRICTED_GENTYPE GLM_FORCE
 # ff_strict_fp is PUBLIC: the reference is mostly templates, instantiated in the harness, tests and
 # bench translation units, and the numeric policy has to hold wherever they are compiled.
 target_link_libraries(ffref PUBLIC glm::glm PkgConfig::MPFR quadmath ff_strict_fp PRIVATE ff_warnings)
+
+ff_unit_tests(ffref
+  clip_test.cpp cohen_sutherland_test.cpp coverage_test.cpp lighting_test.cpp machine_test.cpp
+  normals_test.cpp raster_line_test.cpp raster_point_test.cpp raster_polygon_test.cpp strict_fp_test.cpp)

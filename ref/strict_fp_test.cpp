@@ -1,6 +1,6 @@
 // The numeric policy ff_strict_fp (CMakeLists.txt) must survive the optimiser. GCC 12.2 at -O2 drops
 // the double -> float -> double rounding of two neighbouring struct members when its SLP vectorizer
-// packs them (found through harness/mesh.cpp: positions that should be binary32 were not, so the
+// packs them (found through harness/case/mesh.cpp: positions that should be binary32 were not, so the
 // Debug and RelWithDebInfo builds generated different normals). ff_strict_fp turns the vectorizer
 // off for GCC; this test is the canary that fails if a flag change lets the miscompile back.
 #include <gtest/gtest.h>

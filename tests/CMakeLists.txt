@@ -1,21 +1,7 @@
-# Unit tests sit beside the code (ref/*_test.cpp, harness/*_test.cpp) and share one thin main.
-# One executable per test file, so a file's tests build and run on their own (`ninja lighting_test`).
-add_library(ff_test_main OBJECT test_main.cpp)
-target_link_libraries(ff_test_main PUBLIC GTest::gtest GTest::gmock)
-
-function(ff_add_unit_tests dir lib)
-  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*_test.cpp)
-  foreach(src ${sources})
-    get_filename_component(target ${src} NAME_WE)
-    add_executable(${target} ${src} $<TARGET_OBJECTS:ff_test_main>)
-    target_link_libraries(${target} PRIVATE ${lib} GTest::gtest GTest::gmock ff_warnings ff_strict_fp)
-    target_compile_definitions(${target} PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                               FF_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;${dir}")
-  endforeach()
-endfunction()
-ff_add_unit_tests(ref ffref)
-ff_add_unit_tests(harness ffharness)
+# Whole-system tests: hostile inputs, determinism across -j, the tiers against the oracle, the report
+# fixture, real GL contexts.
+ff_unit_tests(ff_run hostile_test.cpp determinism_test.cpp tiers_test.cpp report_fixture_test.cpp
+              gl_context_test.cpp)
 
 # Conformance: every case file is one ctest test, discovered at configure time, labelled by folder.
 # Adding a file under cases/ adds a test the next time CMake runs; no C++ change.
@@ -47,3 +33,10 @@ if(FFCONFORM_WITH_GL)
   set_tests_properties(report/browser-real PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()
 # --- end report browser test ---
+
+# The include graph has no arrow that runs from a lower layer to a higher one (tools/check_layers.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layers PROPERTIES LABELS "unit;tests")
+endif()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The report in a real browser: writes a fixture run (PASS, FAIL, KNOWN-DEVIATION, CRASH, TIMEOUT;
-# harness/report_fixture_test.cpp), opens report.html in headless Chromium and checks the DOM after
+# tests/report_fixture_test.cpp), opens report.html in headless Chromium and checks the DOM after
 # the page's script ran (tests/report/check_dom.py): summary counts against results.json, every
 # image of a non-PASS case decoded, the URL-hash filter and sort. Then takes a 1400x1000 screenshot
 # (the docs' docs/images/report.png is one of these).

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Fuzzes the case parser + reference machine with libFuzzer (harness/parser_fuzz.cpp).
+# Fuzzes the case parser + reference machine with libFuzzer (fuzz/parser_fuzz.cpp).
 #   tools/fuzz.sh [SECONDS] [MAX_RUNS]   default 600 s, no run limit (MAX_RUNS=0)
 # Configures build/fuzz with clang (FFCONFORM_FUZZ=ON, ASan+UBSan), seeds build/fuzz/corpus from
 # cases/**/*.case and fuzz/regressions/*, and runs the fuzzer. A crashing input is written to
-# fuzz/regressions/ (keep it, fix the bug, and harness/hostile_test.cpp replays it).
+# fuzz/regressions/ (keep it, fix the bug, and tests/hostile_test.cpp replays it).
 # FUZZ_JOBS=N runs N independent fuzzer processes on the shared corpus, each logging to
 # out/fuzz/job<i>.log, and prints the executions of all of them added up (the figure
 # docs/hardening.md reports). MAX_RUNS applies to each process.

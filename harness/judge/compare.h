@@ -1,0 +1,81 @@
+// The three comparison layers (vertices, coverage, colour of covered pixels) and the WPT-style
+// image budget, judging GL's Outputs against the reference's. Bounds come from the reference's
+// error model (filled per scene elsewhere): the comparators never invent a tolerance.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/case/scene.h"
+#include "ref/outputs.h"
+
+namespace ff {
+
+struct CompareBounds {
+  double color = 0;       // per channel, absolute, for vertex colours (includes ½ LSB conversion)
+  double position = 0;    // window x/y, pixels
+  double depth = 0;       // window z
+  double pixelColor = 0;  // per channel for covered pixels (vertex bound + interpolation slack)
+  std::string derivation; // one line: which terms contributed
+};
+
+// One compared value. diff = actual - ref; margin = bound - |diff| (negative: failed by that much).
+struct VertexRow {
+  int prim = 0, vert = 0;  // reference primitive index (after fan split) and vertex within it
+  std::string field;       // "x","y","z","r","g","b","a"
+  double ref = 0, actual = 0, diff = 0, bound = 0, margin = 0;
+  bool pass = true;
+};
+
+struct LayerResult {
+  bool ran = false, pass = true;
+  std::string summary;
+  double worstMargin = INFINITY;  // smallest margin seen (vertices, colour: colour units; image: 1/255)
+  long failures = 0;
+};
+
+// Values of CompareResult::coverageMask.
+// kMoved: a line's diamond-exit pixel left empty with a fragment one unit away (§3.4.1 rule 1).
+enum CoverageMaskValue : std::uint8_t { kOkEmpty = 0, kOkCovered = 1, kExtra = 2, kMissing = 3, kMay = 4, kMoved = 5 };
+
+struct CompareResult {
+  LayerResult vertices, coverage, color, image;
+  std::vector<VertexRow> rows;  // every compared value, in comparison order (see failing_first)
+  // Image statistics: OIIO compare of ref vs actual, RGBA float; max/mean/rms in 1/255 units.
+  double maxError = 0, meanError = 0, rmsError = 0, psnr = 0;
+  int maxX = -1, maxY = -1;
+  long failingPixels = 0;  // pixels with a channel differing by more than bounds.pixelColor
+  long nanPixels = 0;      // pixels of the actual image with a NaN channel (robustness cases)
+  bool haveImageStats = false;
+  Image diff;                              // |ref-actual| per channel (for heatmaps)
+  std::vector<std::uint8_t> coverageMask;  // CoverageMaskValue per pixel, when coverage ran
+  std::vector<std::string> notes;          // e.g. "feedback has no secondary colour: ..."
+
+  bool passed() const { return vertices.pass && coverage.pass && color.pass && image.pass; }
+};
+
+CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outputs& actual,
+                              const CompareBounds& b);
+
+// The layers one at a time (compare_outputs runs those the scene expects).
+void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBounds& b,
+                      CompareResult& out);
+void compare_coverage(const Outputs& ref, const Image& actual, const float clear[4], CompareResult& out);
+void compare_pixel_colors(const Outputs& ref, const Image& actual, const float clear[4],
+                          const CompareBounds& b, CompareResult& out);
+void compare_image_budget(const Image& ref, const Image& actual, const FuzzyBudget& budget,
+                          CompareResult& out);
+
+// The clear colour in effect at the scene's last Clear call (ClearColor values clamped to [0,1],
+// §4.2.3); (0,0,0,0), GL's initial value, when the scene sets none.
+void scene_clear_color(const Scene& scene, float out[4]);
+
+// GL's pixel counts as covered when any channel differs from the clear colour. With the suite's
+// convention (clear to 0,0,0,0, draw with alpha 1) that is "alpha > 0 or any channel non-zero".
+bool pixel_covered(const float* rgba, const float clear[4]);
+
+// Rows with pass == false first, each group in its original order.
+std::vector<VertexRow> failing_first(const std::vector<VertexRow>& rows);
+
+}  // namespace ff

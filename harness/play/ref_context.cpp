@@ -1,0 +1,61 @@
+#include "harness/play/ref_context.h"
+
+#include <stdexcept>
+
+namespace ff {
+
+std::unique_ptr<RefContext> make_ref_context_float(const RefOptions&);
+std::unique_ptr<RefContext> make_ref_context_double(const RefOptions&);
+std::unique_ptr<RefContext> make_ref_context_long_double(const RefOptions&);
+#ifndef FF_NO_EXTENDED_TIERS
+std::unique_ptr<RefContext> make_ref_context_float128(const RefOptions&);
+std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&);
+#else
+// A build without the extended tiers (the Clang fuzz build: ref/scalar.h FF_NO_EXTENDED_TIERS) has
+// no float128 or MPFR machine; asking for one is a caller's error, not a silent downgrade.
+std::unique_ptr<RefContext> make_ref_context_float128(const RefOptions&) {
+  throw std::invalid_argument("tier 'float128' is not built (FF_NO_EXTENDED_TIERS)");
+}
+std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&) {
+  throw std::invalid_argument("tier 'mpfr' is not built (FF_NO_EXTENDED_TIERS)");
+}
+#endif
+
+std::string_view tier_name(Tier t) {
+  switch (t) {
+    case Tier::Float: return "float";
+    case Tier::Double: return "double";
+    case Tier::LongDouble: return "long-double";
+    case Tier::Float128: return "float128";
+    case Tier::Mpfr: return "mpfr";
+  }
+  return "?";
+}
+
+Tier parse_tier(const std::string& s) {
+  for (Tier t : {Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128, Tier::Mpfr})
+    if (s == tier_name(t)) return t;
+  throw std::invalid_argument("unknown tier '" + s + "' (float, double, long-double, float128, mpfr)");
+}
+
+std::unique_ptr<RefContext> make_ref_context(const RefOptions& o) {
+  switch (o.tier) {
+    case Tier::Float: return make_ref_context_float(o);
+    case Tier::Double: return make_ref_context_double(o);
+    case Tier::LongDouble: return make_ref_context_long_double(o);
+    case Tier::Float128: return make_ref_context_float128(o);
+    case Tier::Mpfr: return make_ref_context_mpfr(o);
+  }
+  return make_ref_context_double(o);
+}
+
+RefRun run_reference(const Scene& s, const RefOptions& opt) {
+  auto ctx = make_ref_context(opt);
+  RefRun r;
+  r.out = play(s, *ctx);
+  r.bounds = ctx->bounds();
+  r.features = ctx->draw_features();
+  return r;
+}
+
+}  // namespace ff

@@ -1,0 +1,136 @@
+#include "harness/worker/serialize.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+namespace ff {
+namespace {
+
+// A payload exercising every field, with values that must survive bit-exactly: -0, NaN, denormal,
+// infinity, and an info string holding a NUL byte.
+Outputs sample_outputs() {
+  Outputs o;
+  OutPrimitive pt{PrimKind::Point, {}, 0};
+  OutVertex v;
+  v.x = 10.25; v.y = -0.0; v.z = std::numeric_limits<double>::denorm_min(); v.w = 1;
+  v.color[0] = std::numeric_limits<double>::quiet_NaN();
+  v.secondary[2] = std::numeric_limits<double>::infinity();
+  pt.v.push_back(v);
+  o.primitives.push_back(pt);
+  o.primitives.push_back({PrimKind::Polygon, {v, v, v}, 2});
+  o.primitives.push_back({PrimKind::LineReset, {v, v}, 1});
+  o.image.width = 3;
+  o.image.height = 2;
+  for (int i = 0; i < 24; ++i) o.image.rgba.push_back(static_cast<float>(i) / 7.f);
+  o.image.rgba[5] = -0.f;
+  o.coverage = {Coverage::Must, Coverage::May, Coverage::MustNot, Coverage::Near};
+  o.writers = {1, 2, 0, 255};
+  o.glErrors = {0x0500, 0x0502};
+  o.info = {{"GL_RENDERER", "llvmpipe"}, {std::string("nul\0key", 7), ""}};
+  return o;
+}
+
+template <class T>
+bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same(const OutVertex& a, const OutVertex& b) {
+  for (auto [x, y] : {std::pair{a.x, b.x}, {a.y, b.y}, {a.z, b.z}, {a.w, b.w}}) EXPECT_TRUE(same_bits(x, y));
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(same_bits(a.color[i], b.color[i]));
+    EXPECT_TRUE(same_bits(a.secondary[i], b.secondary[i]));
+  }
+}
+
+TEST(Serialize, RoundTripsEveryFieldBitExactly) {
+  const Outputs in = sample_outputs();
+  Outputs out;
+  std::string err;
+  ASSERT_TRUE(deserialize(serialize(in), out, err)) << err;
+  ASSERT_EQ(out.primitives.size(), in.primitives.size());
+  for (std::size_t i = 0; i < in.primitives.size(); ++i) {
+    EXPECT_EQ(out.primitives[i].kind, in.primitives[i].kind);
+    EXPECT_EQ(out.primitives[i].drawIndex, in.primitives[i].drawIndex);
+    ASSERT_EQ(out.primitives[i].v.size(), in.primitives[i].v.size());
+    for (std::size_t k = 0; k < in.primitives[i].v.size(); ++k) expect_same(out.primitives[i].v[k], in.primitives[i].v[k]);
+  }
+  EXPECT_EQ(out.image.width, 3);
+  EXPECT_EQ(out.image.height, 2);
+  ASSERT_EQ(out.image.rgba.size(), in.image.rgba.size());
+  for (std::size_t i = 0; i < in.image.rgba.size(); ++i) EXPECT_TRUE(same_bits(out.image.rgba[i], in.image.rgba[i]));
+  EXPECT_EQ(out.coverage, in.coverage);
+  EXPECT_EQ(out.writers, in.writers);
+  EXPECT_EQ(out.glErrors, in.glErrors);
+  EXPECT_EQ(out.info, in.info);
+}
+
+TEST(Serialize, EmptyOutputsRoundTrip) {
+  Outputs out;
+  out.glErrors = {7};  // must be overwritten, not appended to
+  std::string err;
+  ASSERT_TRUE(deserialize(serialize(Outputs{}), out, err)) << err;
+  EXPECT_TRUE(out.primitives.empty());
+  EXPECT_TRUE(out.glErrors.empty());
+  EXPECT_EQ(out.image.width, 0);
+}
+
+TEST(Serialize, RejectsEveryTruncationPrefix) {
+  const std::string bytes = serialize(sample_outputs());
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    Outputs out;
+    std::string err;
+    EXPECT_FALSE(deserialize(bytes.substr(0, n), out, err)) << "prefix of " << n << " bytes accepted";
+    EXPECT_FALSE(err.empty());
+  }
+}
+
+TEST(Serialize, RejectsEverySingleByteChange) {
+  // FNV-1a maps a one-byte change of the body to a different hash (each step is a bijection of the
+  // state), and header bytes are checked directly, so every flip must be caught.
+  const std::string bytes = serialize(sample_outputs());
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string bad = bytes;
+    bad[i] = static_cast<char>(bad[i] ^ 0x5a);
+    Outputs out;
+    std::string err;
+    EXPECT_FALSE(deserialize(bad, out, err)) << "flip at byte " << i << " accepted";
+  }
+}
+
+TEST(Serialize, RejectsTrailingBytesAndGarbage) {
+  Outputs out;
+  std::string err;
+  EXPECT_FALSE(deserialize(serialize(sample_outputs()) + "x", out, err));
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string g(rng() % 300, '\0');
+    for (char& c : g) c = static_cast<char>(rng());
+    if (trial % 2 == 0 && g.size() >= 6) std::memcpy(g.data(), "FFOUT", 6);  // past the magic check
+    EXPECT_FALSE(deserialize(g, out, err));
+  }
+}
+
+// Builds a payload by hand (the documented format, not serialize()) whose checksum is right but whose
+// primitive count claims 2^32-1 entries: it must be refused before anything is allocated.
+TEST(Serialize, RejectsHugeCountsWithValidChecksum) {
+  std::string body(4, '\xff');
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64, by its published definition
+  for (unsigned char c : body) h = (h ^ c) * 0x100000001b3ull;
+  std::string p("FFOUT\0", 6);
+  auto le = [&](std::uint64_t v, int n) { for (int i = 0; i < n; ++i) p.push_back(static_cast<char>(v >> (8 * i))); };
+  le(kSerializeVersion, 4);
+  le(body.size(), 8);
+  p += body;
+  le(h, 8);
+  Outputs out;
+  std::string err;
+  EXPECT_FALSE(deserialize(p, out, err));
+  EXPECT_NE(err.find("exceeds"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace ff
