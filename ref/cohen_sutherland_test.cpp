@@ -78,7 +78,7 @@ TEST(CohenSutherland, NonFiniteRejected) {
   EXPECT_FALSE(cohen_sutherland<double>({0, 0, 1, 1}, 2, 0, 0, 2, out));  // empty rectangle
 }
 
-// Torture (numerics-and-performance.md §5 #24, plotink #40, SDL #10866): bounds of 1e-9 in float and
+// Torture (the cases that broke other clippers: plotink #40, SDL #10866): bounds of 1e-9 in float and
 // double, far endpoints, corner grazing. Must terminate with a result inside the box, and swapping the
 // endpoints must give the same segment reversed, bit for bit.
 template <class S> void torture(std::uint64_t seed) {

@@ -187,8 +187,8 @@ TEST(LineCoverage, ParallelogramAndDiamondExitPassRandomLines) {
 // Mutant BresenhamTruncated: endpoints (int)(x - 1/2) move the whole line by up to one pixel in x
 // and in y. §3.4.1 rule 1 allows exactly that ("no more than one unit in either x or y"), so on
 // lines away from the window border the mutant is a legal rasterizer: all 200 random lines pass the
-// per-pixel classes and the count and column rules. (The catalogue no longer counts it as killed by
-// line coverage; see docs/mutants.md.)
+// per-pixel classes and the count and column rules, so the catalogue must not kill it (docs/mutants.md
+// lists it as a legal control).
 TEST(LineCoverage, TruncatedBresenhamIsLegalUnderRuleOne) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(2, 60);

@@ -50,7 +50,7 @@ void print_info(const std::string& label, const WorkerResult& r) {
 
 void expect_vertex(const OutVertex& v, double x, double y, const double (&rgba)[4]) {
   // Window x,y exact in binary32 for this scene (see tiny_scene); allow 1e-4 px for the feedback
-  // path's Y flip on window-system buffers (mesa-internals §5: Height - y, one rounding).
+  // path's Y flip on window-system buffers (Mesa computes Height - y, one rounding).
   EXPECT_NEAR(v.x, x, 1e-4);
   EXPECT_NEAR(v.y, y, 1e-4);
   EXPECT_NEAR(v.z, 0.5, 1e-6);  // §2.11.1: z_w = (f - n)/2 * z_ndc + (n + f)/2 with z_ndc = 0
@@ -140,7 +140,7 @@ TEST(GLContext, OSMesaAndEglAgreeOnTinyScene) {
     }
   }
   // No sample of this scene sits on an edge, so the two buffers' different tie rules
-  // (bottom_edge_rule, mesa-internals §4) cannot apply: every pixel must agree.
+  // (Mesa's bottom-edge rule for window-system buffers) cannot apply: every pixel must agree.
   EXPECT_EQ(differing_pixels(a.out.image, b.out.image), 0);
 }
 

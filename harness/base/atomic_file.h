@@ -3,6 +3,7 @@
 // atomic), are fsync'ed, and the temporary is renamed over the target. On any error the temporary
 // is removed and std::runtime_error names the path and the system's reason.
 #pragma once
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -16,5 +17,10 @@ void write_file_atomic(const std::string& path, const std::string& bytes);
 // temporary is then fsync'ed and renamed over `path`. If `writer` throws, nothing is left behind.
 void replace_file_atomic(const std::string& path, const std::string& suffix,
                          const std::function<void(const std::string& tmpPath)>& writer);
+
+// Reads a whole file as bytes. Only a regular file is read (a FIFO, device or directory would hang or
+// mislead), and one larger than maxBytes is refused before any byte is read. Throws
+// std::runtime_error naming the path and the reason (missing, not a regular file, too large, I/O).
+std::string read_text_file(const std::string& path, std::size_t maxBytes = std::size_t{1} << 30);
 
 }  // namespace ff
