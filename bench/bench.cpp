@@ -40,11 +40,7 @@ using ref::Traits;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-struct Opts {
-  std::string out = "out/bench";
-  bool quick = false, mesa = true;
-  double minTime() const { return quick ? 0.01 : 0.2; }   // seconds per timing
-};
+using Opts = BenchOptions;
 
 // Runs f (which processes `items` items) until minTime has passed; seconds per item.
 template <class F> double time_per_item(F&& f, double items, double minTime) {
@@ -76,7 +72,11 @@ json stat_json(const Stat& s, double ulpScale) {
           {"max_float_ulp", s.max / ulpScale}};
 }
 
-const char* kTierNames[] = {"float", "double", "long-double", "float128", "mpfr"};
+const char* kTierNames[] = {
+#define FF_X(id, name) name,
+    FF_TIERS(FF_X)
+#undef FF_X
+};
 
 // ---------------------------------------------------------------------------------------------
 // Lighting kernels: time and per-channel error against the MPFR kernel on the same inputs.
@@ -599,17 +599,6 @@ json targets(const json& j) {
   return t;
 }
 
-Opts parse_opts(const std::vector<std::string>& args) {
-  Opts o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out" && i + 1 < args.size()) o.out = args[++i];
-    else if (args[i] == "--quick") o.quick = true;
-    else if (args[i] == "--no-mesa") o.mesa = false;
-    else throw std::invalid_argument("unknown argument " + args[i]);
-  }
-  return o;
-}
-
 }  // namespace
 
 // One row per (scenario, lights, tier): the table the report embeds ({"columns", "rows"}).
@@ -633,12 +622,7 @@ static json flat_rows(const json& j) {
   return rows;
 }
 
-int bench_main(const std::vector<std::string>& args) {
-  Opts o;
-  try { o = parse_opts(args); } catch (const std::exception& e) {
-    std::fprintf(stderr, "ffconform bench: %s\nusage: ffconform bench [--out DIR] [--quick] [--no-mesa]\n", e.what());
-    return 2;
-  }
+void run_bench(const BenchOptions& o) {
   const auto t0 = Clock::now();
   json j;
   j["quick"] = o.quick;
@@ -681,7 +665,6 @@ int bench_main(const std::vector<std::string>& args) {
   write_file_atomic(o.out + "/bench.svg", pareto_svg(j));
   print_tables(j);
   std::printf("\nbench: %.1f s; wrote %s/bench.json and %s/bench.svg\n", since(t0), o.out.c_str(), o.out.c_str());
-  return 0;
 }
 
 }  // namespace ff

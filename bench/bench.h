@@ -88,7 +88,13 @@ template <class S> std::vector<ref::LightingInput<S>> rig_inputs(const std::vect
 // pipeline and for Mesa. Vertex count n; image size px × px.
 std::string rig_case_text(const LightRig& r, int n, int px = 64);
 
-// Entry point of `ffconform bench [--out DIR] [--quick] [--no-mesa]`; returns the exit status.
-int bench_main(const std::vector<std::string>& args);
+// What `ffconform bench` measures (tools/cli.cpp parses the command line).
+struct BenchOptions {
+  std::string out = "out/bench";
+  bool quick = false, mesa = true;
+  double minTime() const { return quick ? 0.01 : 0.2; }   // seconds per timing
+};
+// Runs every section, writes <out>/bench.json and bench.svg and prints the tables.
+void run_bench(const BenchOptions& o);
 
 }  // namespace ff

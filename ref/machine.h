@@ -11,6 +11,7 @@
 #include "ref/clip.h"
 #include "ref/coverage.h"
 #include "ref/error_model.h"
+#include "ref/precision_bound.h"
 #include "ref/features.h"
 #include "ref/lighting.h"
 #include "ref/outputs.h"
@@ -203,6 +204,13 @@ template <class S> class Machine {
     b.merge(position_bounds(maxNdc_, viewport_.w, viewport_.h, opt_.variants.subpixelBits));
     return b;
   }
+  // The magnitudes the draws so far involved, for the loose bound (ref/precision_bound.h).
+  Magnitudes magnitudes() const {
+    Magnitudes m = magnitudes_;
+    m.extent = 0.5 * std::max(viewport_.w, viewport_.h);
+    m.subpixelBits = opt_.variants.subpixelBits;
+    return m;
+  }
   const LightingState<S>& lighting() const { return lighting_; }
 
   // Exposed for tests and the bench: the whole per-vertex stage for the current state.
@@ -219,6 +227,7 @@ template <class S> class Machine {
                              lighting_.normalize, opt_.variants.mutant);
       in.material[0] = &lighting_.material[0];
       in.material[1] = &lighting_.material[1];
+      track_eye_conditioning(in.eyePos);
       LightingOptions lo{opt_.variants.half, opt_.variants.mutant};
       LightKernel<S> k = generic_kernel<S>(features_.kernel_key());
       // The 128 specialisations are instantiated for the hardware tiers; __float128 and MPFR (the
@@ -281,6 +290,24 @@ template <class S> class Machine {
     double m = std::max({std::fabs(Traits<S>::to_double(c.x)), std::fabs(Traits<S>::to_double(c.y)),
                          std::fabs(Traits<S>::to_double(c.z))}) / w;
     if (std::isfinite(m)) maxNdc_ = std::max(maxNdc_, std::min(m, 1.0));  // clipped vertices lie within |ndc| ≤ 1
+    if (std::isfinite(m)) magnitudes_.clip = std::max(magnitudes_.clip, m);  // the operands of clipping: unclamped
+  }
+
+  // (|P| + |V|) / |P − V| for each enabled positional light: how much of the operands' rounding the
+  // light vector's direction may carry (ref/precision_bound.h).
+  void track_eye_conditioning(const Vec3<S>& v) {
+    auto len = [](double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); };
+    const double vx = Traits<S>::to_double(v.x), vy = Traits<S>::to_double(v.y), vz = Traits<S>::to_double(v.z);
+    for (int i = 0; i < gl::kMaxLights; ++i) {
+      const LightState<S>& l = lighting_.lights[i];
+      const double w = Traits<S>::to_double(l.position.w);
+      if (!l.enabled || w == 0) continue;
+      const double px = Traits<S>::to_double(l.position.x) / w, py = Traits<S>::to_double(l.position.y) / w,
+                   pz = Traits<S>::to_double(l.position.z) / w;
+      const double d = len(px - vx, py - vy, pz - vz);
+      const double r = (len(px, py, pz) + len(vx, vy, vz)) / d;
+      if (d > 0 && std::isfinite(r)) magnitudes_.eye = std::max(magnitudes_.eye, r);
+    }
   }
 
   // Largest per-pixel colour change between two window vertices (the pixel layer's slack for the
@@ -529,6 +556,7 @@ template <class S> class Machine {
   } lastSegment_;
   ErrorBounds bounds_;
   double maxNdc_ = 0;
+  Magnitudes magnitudes_;
 };
 
 }  // namespace ff::ref

@@ -1,119 +1,108 @@
-// The ffconform command: run, check, bless, bench, report, mutants, list.
+// The ffconform command: run, check, bless, bench, report, mutants, list (CLI11; tools/cli_args.h holds
+// the value checks). Every subcommand has its own --help; every usage error exits 2.
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
-#include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "bench/bench.h"
 #include "harness/base/atomic_file.h"
+#include "harness/base/suggest.h"
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
+#include "harness/golden/golden.h"
 #include "harness/report/report.h"
 #include "harness/report/results.h"
+#include "harness/run/mutants.h"
 #include "harness/run/runner.h"
+#include "tools/cli_args.h"
 
-#include "bench/bench.h"
-#include "harness/golden/golden.h"
+#ifndef FFCONFORM_VERSION
+#define FFCONFORM_VERSION "0.2"
+#endif
 
 namespace {
 using namespace ff;
+namespace fs = std::filesystem;
 
-constexpr const char* kUsage = R"(usage: ffconform COMMAND [options]
+constexpr const char* kExitStatus =
+    "Exit status: 0 every result PASS, KNOWN-DEVIATION, QUALITY-WARNING (unless --warnings-fail) or UNSUPPORTED "
+    "by @requires; 1 failures; 2 usage or input error (bad flag, no such file, bad case file or deviation list, "
+    "missing or stale golden); 3 incomplete run (a job died, a worker's answer was lost, results missing, no case "
+    "selected, or a requested backend could not run without --allow-unsupported).";
 
-commands:
-  run [CASES|DIRS...]   run cases (default: cases/) against backends and judge them
-      --backend LIST    comma-separated: osmesa, osmesa:softpipe, egl, egl:llvmpipe, egl:softpipe,
-                        egl-device, ref:<tier>, mutant:<name>        (default: osmesa,egl)
-      --out DIR         results.json, junit.xml, report.html, images/  (default: out)
-      -j N              parallel jobs (processes)                     (default: 1)
-      --timeout S       per-case worker timeout in seconds            (default: 60)
-      --tier T          live reference tier when no fresh golden: float double long-double float128 mpfr
-      --no-golden       always compare against the live reference tier
-      --shard I/N       run shard I of N (also GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS)
-      --root DIR        repository root holding golden/ (default: .)
-      --require-agreement  fail the run when the real-GL backends disagree on a case's verdict
-                        (PASS and KNOWN-DEVIATION only count as agreeing when the deviation is
-                        listed for every backend that shows it)
-      --bench-json F    bench results to embed in the report (default: out/bench/bench.json if present)
-      --quiet           only failures and the summary
-  check FILES...        parse case files and report errors (file:line:column)
-  bless [CASES|DIRS]    regenerate goldens from the MPFR oracle
-  bench [--quick]       speed/accuracy table per tier, side by side with Mesa
-  report RESULTS.json... [--out report.html] [--bench-json F]   merge shards and write one report
-  mutants [CASES|DIRS]  run every mutant reference over the catalogue; print the kill table
-                        and the legal controls (must pass every case) [--out FILE.md];
-                        exit 1 if a mutant survives or a control fails
-  list [CASES|DIRS]     list the cases that would run
-
-Exit status: 0 when every result is PASS, KNOWN-DEVIATION or UNSUPPORTED; 1 otherwise; 2 on usage errors.
-)";
-
-[[noreturn]] void usage_error(const std::string& msg) {
-  std::fprintf(stderr, "ffconform: %s\n(run 'ffconform help' for usage)\n", msg.c_str());
-  std::exit(2);
+std::string backend_help() {
+  return "comma-separated backends (default osmesa,egl): " + join_names(backend_spellings());
 }
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  size_t p = 0;
-  while (p <= s.size()) {
-    size_t q = s.find(',', p);
-    if (q == std::string::npos) q = s.size();
-    if (q > p) out.push_back(s.substr(p, q - p));
-    p = q + 1;
-  }
-  return out;
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
-std::string need(int& i, int argc, char** argv) {
-  if (i + 1 >= argc) usage_error(std::string("option ") + argv[i] + " needs a value");
-  return argv[++i];
+// GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS, as strict as --shard (ctest's sharding sets them).
+void shard_from_environment(RunOptions& o) {
+  const char* n = std::getenv("GTEST_TOTAL_SHARDS");
+  const char* k = std::getenv("GTEST_SHARD_INDEX");
+  if (!n && !k) return;
+  cli::parse_shard(std::string(k ? k : "0") + "/" + (n ? n : "1"), "GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS",
+                   o.shardIndex, o.shardCount);
 }
 
-int cmd_run(int argc, char** argv) {
+struct RunArgs {
   RunOptions o;
-  for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
-  o.command = "ffconform " + o.command;
-  if (const char* n = std::getenv("GTEST_TOTAL_SHARDS")) o.shardCount = std::max(1, std::atoi(n));
-  if (const char* k = std::getenv("GTEST_SHARD_INDEX")) o.shardIndex = std::atoi(k);
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--backend" || a == "--backends") o.backends = split_commas(need(i, argc, argv));
-    else if (a == "--out") o.outDir = need(i, argc, argv);
-    else if (a == "-j" || a == "--jobs") o.jobs = std::atoi(need(i, argc, argv).c_str());
-    else if (a.rfind("-j", 0) == 0 && a.size() > 2) o.jobs = std::atoi(a.c_str() + 2);
-    else if (a == "--timeout") o.timeoutSeconds = std::atof(need(i, argc, argv).c_str());
-    else if (a == "--tier") o.tier = parse_tier(need(i, argc, argv));
-    else if (a == "--no-golden") o.useGolden = false;
-    else if (a == "--root") o.root = need(i, argc, argv);
-    else if (a == "--quiet") o.quiet = true;
-    else if (a == "--no-report") o.writeReport = false;
-    else if (a == "--require-agreement") o.requireAgreement = true;
-    else if (a == "--bench-json") o.benchJson = need(i, argc, argv);
-    else if (a == "--shard") {
-      std::string v = need(i, argc, argv);
-      if (std::sscanf(v.c_str(), "%d/%d", &o.shardIndex, &o.shardCount) != 2 || o.shardCount < 1 ||
-          o.shardIndex < 0 || o.shardIndex >= o.shardCount)
-        usage_error("--shard wants I/N with 0 <= I < N, got '" + v + "'");
-    } else if (a.rfind("-", 0) == 0) usage_error("unknown option '" + a + "' for run");
-    else o.inputs.push_back(a);
-  }
-  if (o.backends.empty()) usage_error("--backend needs at least one backend");
-  return run_cases(o);
+  std::vector<std::string> backends;
+  std::string tier = "double", shard;
+};
+
+void add_run(CLI::App& app, RunArgs& a) {
+  CLI::App* r = app.add_subcommand("run", "run cases against backends and judge them");
+  r->footer(kExitStatus);
+  r->add_option("cases", a.o.inputs, "case files or folders (default: <root>/cases)")->check(cli::existing_path());
+  r->add_option("--backend,--backends", a.backends, backend_help())->delimiter(',')->check(cli::backend_name());
+  r->add_option("--out", a.o.outDir, "results.json, junit.xml, report.html, images/ (default: out)");
+  r->add_option("-j,--jobs", a.o.jobs, "parallel jobs (processes), default 1")->check(cli::whole_number("jobs", 1, 256));
+  r->add_option("--timeout", a.o.timeoutSeconds, "per-case worker timeout in seconds, default 60")
+      ->check(cli::seconds(86400));
+  r->add_option("--tier", a.tier, "the live reference tier for --live-reference: " + join_names(tier_names()))
+      ->check(cli::tier_name_check());
+  r->add_flag("--live-reference,--no-golden", a.o.liveReference,
+              "compare against the live reference tier; no golden required");
+  r->add_option("--shard", a.shard, "run shard I of N (also GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS)");
+  r->add_option("--root", a.o.root, "project root holding cases/ and golden/ (default: found above the cases)")
+      ->check(CLI::ExistingDirectory);
+  r->add_flag("--require-agreement", a.o.requireAgreement,
+              "fail the run when the real-GL backends disagree on a case's verdict");
+  r->add_flag("--allow-unsupported", a.o.allowUnsupported, "a backend that cannot run does not make the run incomplete");
+  r->add_flag("--warnings-fail", a.o.warningsFail, "QUALITY-WARNING counts as a failure");
+  r->add_option("--bench-json", a.o.benchJson, "bench results to embed in the report (if the file exists)");
+  r->add_flag("--no-report", [&a](std::int64_t) { a.o.writeReport = false; }, "write no report.html");
+  r->add_flag("--quiet", a.o.quiet, "no progress; one line per result that is not PASS, and the summary");
 }
 
-int cmd_check(int argc, char** argv) {
-  std::vector<std::string> in;
-  for (int i = 1; i < argc; ++i) in.push_back(argv[i]);
-  if (in.empty()) in = {"cases"};
+int cmd_run(RunArgs& a, int argc, char** argv) {
+  a.o.command = "ffconform";
+  for (int i = 0; i < argc; ++i) a.o.command += " " + std::string(argv[i]);
+  try {
+    shard_from_environment(a.o);
+    if (!a.shard.empty()) cli::parse_shard(a.shard, "--shard", a.o.shardIndex, a.o.shardCount);
+  } catch (const CLI::ValidationError& e) {
+    std::fprintf(stderr, "ffconform run: %s\n", e.what());
+    return exit_code(ExitStatus::Usage);
+  }
+  for (const std::string& b : a.backends) a.o.backends.push_back(parse_any_backend(b));
+  a.o.tier = parse_tier(a.tier);
+  return exit_code(run_cases(a.o));
+}
+
+int cmd_check(const std::vector<std::string>& in) {
   int bad = 0;
-  auto files = discover_cases(in);
+  const auto files = discover_cases(in.empty() ? std::vector<std::string>{"cases"} : in);
   for (const std::string& f : files) {
     try {
       parse_case_file(f);
@@ -123,154 +112,163 @@ int cmd_check(int argc, char** argv) {
     }
   }
   std::fprintf(stderr, "ffconform check: %zu files, %d with errors\n", files.size(), bad);
-  return bad ? 1 : 0;
+  if (files.empty()) return exit_code(ExitStatus::Incomplete);
+  return bad ? exit_code(ExitStatus::Usage) : 0;
 }
 
-int cmd_report(int argc, char** argv) {
+int cmd_report(const std::vector<std::string>& inputs, const std::string& out, const std::string& benchJson) {
   std::vector<RunResults> shards;
-  std::string out = "report.html";
   ReportOptions ro;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--out") out = need(i, argc, argv);
-    else if (a == "--bench-json") ro.benchJsonPath = need(i, argc, argv);
-    else {
-      shards.push_back(read_results_json(a));
-      resolve_image_paths(shards.back(), std::filesystem::path(a).parent_path().string());
+  ro.benchJsonPath = benchJson;
+  try {
+    for (const std::string& in : inputs) {
+      shards.push_back(read_results_json(in));
+      resolve_image_paths(shards.back(), fs::path(in).parent_path().string());
     }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform report: %s\n", e.what());
+    return exit_code(ExitStatus::Usage);
   }
-  if (shards.empty()) usage_error("report needs at least one results.json");
-  RunResults merged = merge_shards(shards);   // a (case, backend) in two shards is an error
+  RunResults merged = merge_shards(shards);  // a (case, backend) in two shards is an error
   write_report_html(merged, out, ro);
-  std::filesystem::path dir = std::filesystem::path(out).parent_path();
+  const fs::path dir = fs::path(out).parent_path();
   if (shards.size() > 1) {
     write_results_json(merged, (dir / "results.merged.json").string());
     write_junit_xml(merged, (dir / "junit.merged.xml").string());
   }
-  std::fprintf(stderr, "ffconform report: %zu results from %zu file(s) -> %s\n", merged.cases.size(), shards.size(),
-               out.c_str());
-  return 0;
+  long failing = 0;
+  for (const CaseResult& c : merged.cases) failing += verdict_is_failure(c.verdict);
+  std::fprintf(stderr, "ffconform report: %zu results from %zu file(s), %ld failing -> %s\n", merged.cases.size(),
+               shards.size(), failing, out.c_str());
+  if (merged.cases.empty()) return exit_code(ExitStatus::Incomplete);
+  return failing ? exit_code(ExitStatus::Failures) : 0;
 }
 
-// Runs every mutant over the catalogue: a mutant is killed by each case it FAILS.
-// The mutant table's file keeps whatever follows this line (hand-written explanations) when it is
-// regenerated.
-constexpr std::string_view kGeneratedEnd = "\n<!-- end of generated tables: text below is kept by `ffconform mutants --out` -->\n";
-
-std::string kept_prose(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "";
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  const size_t at = text.find(kGeneratedEnd);
-  if (at == std::string::npos) {
-    std::fprintf(stderr, "ffconform mutants: %s has no end-of-tables marker; its old text is replaced\n", path.c_str());
-    return "";
+int cmd_bless(const std::vector<std::string>& inputs, bool all, BlessOptions o, const std::string& tier) {
+  if (inputs.empty() && !all) {
+    std::fprintf(stderr, "ffconform bless: name the cases to bless, or --all for the whole catalogue\n");
+    return exit_code(ExitStatus::Usage);
   }
-  return text.substr(at + kGeneratedEnd.size());
+  o.tier = parse_tier(tier);
+  std::vector<std::string> in = inputs;
+  if (all) in.push_back((fs::path(o.root) / "cases").string());
+  o.files = discover_cases(in);
+  if (o.files.empty()) {
+    std::fprintf(stderr, "ffconform bless: no case selected\n");
+    return exit_code(ExitStatus::Incomplete);
+  }
+  return bless_cases(o) ? exit_code(ExitStatus::Failures) : 0;
 }
 
-int cmd_mutants(int argc, char** argv) {
-  RunOptions o;
-  std::string out;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--out") out = need(i, argc, argv);
-    else if (a == "--root") o.root = need(i, argc, argv);
-    else o.inputs.push_back(a);
+int cmd_mutants(const std::vector<std::string>& inputs, const std::string& out, const std::string& rootFlag) {
+  CaseContext ctx;
+  std::vector<std::string> files;
+  try {
+    files = discover_cases(inputs.empty() ? std::vector<std::string>{"cases"} : inputs);
+    ctx.root = find_project_root(files, rootFlag);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform mutants: %s\n", e.what());
+    return exit_code(ExitStatus::Usage);
   }
-  if (o.inputs.empty()) o.inputs = {"cases"};
-  auto files = discover_cases(o.inputs);
-  std::string table = "| mutant | cases that kill it | count |\n|---|---|---|\n";
-  int survivors = 0;
-  // Eligible cases: conformance cases (no @robustness, no expect_fail) that the clean float-tier
-  // reference passes — a mutant runs at float, as a GL implementation would, so a kill is its error
-  // and never float's own imprecision.
-  std::vector<std::string> eligible;
-  for (const std::string& f : files) {
-    try {
-      Scene sc = parse_case_file(f);
-      if (sc.expectFail || sc.expect.noCrash) continue;
-    } catch (const UserError&) { continue; }
-    if (run_one(f, "ref:float", o, false).verdict == Verdict::Pass) eligible.push_back(f);
+  if (files.empty()) {
+    std::fprintf(stderr, "ffconform mutants: no case selected\n");
+    return exit_code(ExitStatus::Incomplete);
   }
-  std::fprintf(stderr, "%zu of %zu cases eligible (conformance cases the float reference passes)\n", eligible.size(),
-               files.size());
-  auto killers_of = [&](ref::Mutant m) {
-    std::vector<std::string> killers;
-    for (const std::string& f : eligible) {
-      CaseResult c = run_one(f, "mutant:" + std::string(ref::mutant_name(m)), o, false);
-      if (c.verdict == Verdict::Fail) killers.push_back(c.caseName);
-    }
-    std::string list;
-    for (size_t k = 0; k < killers.size() && k < 6; ++k) list += (k ? ", " : "") + ("`" + killers[k] + "`");
-    if (killers.size() > 6) list += ", …";
-    return std::pair{killers.size(), list};
-  };
-  for (ref::Mutant m : ref::kAllMutants) {
-    auto [n, list] = killers_of(m);
-    if (n == 0) { list = "**SURVIVES**"; ++survivors; }
-    table += "| `" + std::string(ref::mutant_name(m)) + "` | " + list + " | " + std::to_string(n) + " |\n";
-    std::fprintf(stderr, "%-26s killed by %zu case(s)\n", std::string(ref::mutant_name(m)).c_str(), n);
-  }
-  // Legal controls: a spec-legal alternative that some case FAILs is the suite over-rejecting.
-  std::string controls = "| legal control | cases that fail it (must be none) | count |\n|---|---|---|\n";
-  int rejected = 0;
-  for (ref::Mutant m : ref::kLegalControls) {
-    auto [n, list] = killers_of(m);
-    if (n == 0) list = "none";
-    else { list = "**REJECTED** " + list; ++rejected; }
-    controls += "| `" + std::string(ref::mutant_name(m)) + "` | " + list + " | " + std::to_string(n) + " |\n";
-    std::fprintf(stderr, "%-26s (legal control) failed by %zu case(s)\n", std::string(ref::mutant_name(m)).c_str(), n);
-  }
-  std::printf("%s\n%s", table.c_str(), controls.c_str());
+  const MutantTable t = run_mutant_table(files, ctx);
+  std::printf("%s\n%s", t.killTable.c_str(), t.controlTable.c_str());
   if (!out.empty()) {
-    const std::string md = "# Mutant kill table\n\nGenerated by `ffconform mutants --out " + out + "` over " +
-                           std::to_string(files.size()) + " case files. Each mutant is a deliberately wrong reference "
-                           "(ref/variant.h) run as the implementation under test; a case kills it when its verdict "
-                           "is FAIL.\n\n" + table +
-                           "\nEach legal control is an alternative the specification allows, run the same way; no "
-                           "case may FAIL it.\n\n" + controls + std::string(kGeneratedEnd) + kept_prose(out);
     try {
-      write_file_atomic(out, md);   // write then rename: a reader never sees half a table
+      write_file_atomic(out, mutant_table_markdown(t, out, kept_prose(read_text(out), out)));
     } catch (const std::exception& e) {
-      usage_error(std::string("cannot write ") + e.what());
+      std::fprintf(stderr, "ffconform mutants: cannot write %s\n", e.what());
+      return exit_code(ExitStatus::Usage);
     }
   }
-  return survivors || rejected ? 1 : 0;
+  return t.survivors || t.rejectedControls ? exit_code(ExitStatus::Failures) : 0;
 }
 
-int cmd_list(int argc, char** argv) {
-  std::vector<std::string> in;
-  for (int i = 1; i < argc; ++i) in.push_back(argv[i]);
-  if (in.empty()) in = {"cases"};
-  for (const std::string& f : discover_cases(in)) std::printf("%s\t%s\n", scene_name_for(f).c_str(), f.c_str());
-  return 0;
+int cmd_list(const std::vector<std::string>& in) {
+  const auto files = discover_cases(in.empty() ? std::vector<std::string>{"cases"} : in);
+  for (const std::string& f : files) std::printf("%s\t%s\n", scene_name_for(f).c_str(), f.c_str());
+  return files.empty() ? exit_code(ExitStatus::Incomplete) : 0;
 }
 
 }  // namespace
 
 int ff_main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::printf("%s", kUsage);
-    return argc < 2 ? 2 : 0;
+  CLI::App app{"ffconform: a conformance suite for OpenGL fixed-function lighting, clipping and point/line "
+               "rasterization",
+               "ffconform"};
+  app.set_version_flag("--version", "ffconform " FFCONFORM_VERSION);
+  app.require_subcommand(1, 1);
+  app.footer(kExitStatus);
+
+  RunArgs run;
+  add_run(app, run);
+
+  std::vector<std::string> checkIn;
+  CLI::App* check = app.add_subcommand("check", "parse case files and report errors (file:line:column)");
+  check->add_option("cases", checkIn, "case files or folders (default: cases)")->check(cli::existing_path());
+
+  std::vector<std::string> blessIn;
+  bool blessAll = false;
+  BlessOptions bless;
+  std::string blessTier = "mpfr";
+  CLI::App* bl = app.add_subcommand("bless", "regenerate goldens from the oracle tier");
+  bl->add_option("cases", blessIn, "case files or folders to bless")->check(cli::existing_path());
+  bl->add_flag("--all", blessAll, "bless every case under <root>/cases");
+  bl->add_option("--tier", blessTier, "tier: " + join_names(tier_names()))->check(cli::tier_name_check());
+  bl->add_option("--root", bless.root, "where golden/cases lives (default: .)")->check(CLI::ExistingDirectory);
+  bl->add_option("-j,--jobs", bless.jobs, "threads, default 2")->check(cli::whole_number("jobs", 1, 256));
+  bl->add_flag("--stale-only", bless.staleOnly, "keep goldens that are fresh");
+
+  BenchOptions bench;
+  CLI::App* be = app.add_subcommand("bench", "speed/accuracy table per tier, side by side with Mesa");
+  be->add_option("--out", bench.out, "where bench.json and bench.svg go (default: out/bench)");
+  be->add_flag("--quick", bench.quick, "shorter timings and smaller scenes");
+  be->add_flag("--no-mesa", [&bench](std::int64_t) { bench.mesa = false; }, "skip the Mesa section");
+
+  std::vector<std::string> reportIn;
+  std::string reportOut = "report.html", reportBench;
+  CLI::App* rep = app.add_subcommand("report", "merge results.json files (shards) and write one report");
+  rep->add_option("results", reportIn, "results.json files")->required()->check(CLI::ExistingFile);
+  rep->add_option("--out", reportOut, "the report's path (default: report.html)");
+  rep->add_option("--bench-json", reportBench, "bench results to embed")->check(CLI::ExistingFile);
+
+  std::vector<std::string> mutIn;
+  std::string mutOut, mutRoot;
+  CLI::App* mu = app.add_subcommand("mutants", "run every mutant reference; print the kill table and the legal "
+                                               "controls; exit 1 if a mutant survives or a control fails");
+  mu->add_option("cases", mutIn, "case files or folders (default: cases)")->check(cli::existing_path());
+  mu->add_option("--out", mutOut, "also write the tables to this Markdown file");
+  mu->add_option("--root", mutRoot, "project root (default: found above the cases)")->check(CLI::ExistingDirectory);
+
+  std::vector<std::string> listIn;
+  CLI::App* li = app.add_subcommand("list", "list the cases that would run");
+  li->add_option("cases", listIn, "case files or folders (default: cases)")->check(cli::existing_path());
+
+  if (argc < 2) {
+    std::fprintf(stderr, "%s", app.help().c_str());
+    return exit_code(ExitStatus::Usage);
   }
-  std::string cmd = argv[1];
-  std::vector<std::string> rest(argv + 2, argv + argc);
+  if (const int rc = cli::parse_or_exit(app, argc, argv); rc >= 0) return rc;
   try {
-    if (cmd == "run") return cmd_run(argc - 1, argv + 1);
-    if (cmd == "check") return cmd_check(argc - 1, argv + 1);
-    if (cmd == "bless") return ff::bless_main(rest);
-    if (cmd == "bench") return ff::bench_main(rest);
-    if (cmd == "report") return cmd_report(argc - 1, argv + 1);
-    if (cmd == "mutants") return cmd_mutants(argc - 1, argv + 1);
-    if (cmd == "list") return cmd_list(argc - 1, argv + 1);
+    if (app.got_subcommand("run")) return cmd_run(run, argc - 1, argv + 1);
+    if (app.got_subcommand(check)) return cmd_check(checkIn);
+    if (app.got_subcommand(bl)) return cmd_bless(blessIn, blessAll, bless, blessTier);
+    if (app.got_subcommand(be)) {
+      run_bench(bench);
+      return 0;
+    }
+    if (app.got_subcommand(rep)) return cmd_report(reportIn, reportOut, reportBench);
+    if (app.got_subcommand(mu)) return cmd_mutants(mutIn, mutOut, mutRoot);
+    if (app.got_subcommand(li)) return cmd_list(listIn);
   } catch (const std::invalid_argument& e) {
-    usage_error(e.what());
+    std::fprintf(stderr, "ffconform: %s\n", e.what());
+    return exit_code(ExitStatus::Usage);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ffconform: %s\n", e.what());
-    return 1;
+    return exit_code(ExitStatus::Failures);
   }
-  usage_error("unknown command '" + cmd + "'");
+  return exit_code(ExitStatus::Usage);
 }

@@ -1,3 +1,3 @@
-add_library(ff_base STATIC atomic_file.cpp)
+add_library(ff_base STATIC atomic_file.cpp suggest.cpp)
 target_include_directories(ff_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ff_base PRIVATE ff_warnings)

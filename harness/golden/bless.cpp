@@ -1,4 +1,4 @@
-// `ffconform bless`: runs the oracle tier over the catalogue and writes the goldens (harness/golden/golden.h).
+// Blessing: runs the oracle tier over the catalogue and writes the goldens (harness/golden/golden.h).
 // Cases are independent, so they run on N worker threads (2 by default: the CI machines' cores),
 // the longest-running first is not known in advance, so each thread takes the next case in order.
 #include <algorithm>
@@ -17,67 +17,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct BlessArgs {
-  std::vector<std::string> inputs;
-  std::string root = ".";
-  Tier tier = Tier::Mpfr;
-  int jobs = 2;
-  bool staleOnly = false;
-};
-
-BlessArgs parse_bless_args(const std::vector<std::string>& args) {
-  BlessArgs a;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw std::invalid_argument(s + " needs a value");
-      return args[++i];
-    };
-    if (s == "--tier") a.tier = parse_tier(value());
-    else if (s == "--root") a.root = value();
-    else if (s == "--jobs") a.jobs = std::max(1, std::stoi(value()));
-    else if (s == "--stale-only") a.staleOnly = true;
-    else if (s.rfind("--", 0) == 0) throw std::invalid_argument(std::string("unknown option ") + s);
-    else a.inputs.push_back(s);
-  }
-  if (a.inputs.empty()) a.inputs.push_back(a.root + "/cases");
-  return a;
-}
-
-// Every *.case under the inputs (files taken as given, folders recursively), sorted, unique.
-std::vector<std::string> collect_cases(const std::vector<std::string>& inputs) {
-  std::vector<std::string> files;
-  for (const auto& in : inputs) {
-    if (fs::is_directory(in)) {
-      for (const auto& e : fs::recursive_directory_iterator(in))
-        if (e.is_regular_file() && e.path().extension() == ".case") files.push_back(e.path().string());
-    } else if (fs::exists(in)) {
-      files.push_back(in);
-    } else {
-      throw std::invalid_argument(std::string("no such case file or folder: ") + in);
-    }
-  }
-  std::sort(files.begin(), files.end());
-  files.erase(std::unique(files.begin(), files.end()), files.end());
-  return files;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
 
-int bless_main(const std::vector<std::string>& args) {
-  BlessArgs a;
-  std::vector<std::string> files;
-  try {
-    a = parse_bless_args(args);
-    files = collect_cases(a.inputs);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ffconform bless: %s\nusage: ffconform bless [CASES|dirs] [--tier mpfr] [--root .] [--jobs N] [--stale-only]\n", e.what());
-    return 2;
-  }
+int bless_cases(const BlessOptions& a) {
+  const std::vector<std::string>& files = a.files;
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<size_t> next{0};
   std::atomic<int> failed{0}, written{0}, skipped{0};
@@ -118,7 +65,7 @@ int bless_main(const std::vector<std::string>& args) {
   for (auto& t : pool) t.join();
   std::printf("bless: %d written, %d kept, %d failed, %zu cases, tier %s, %d jobs, %.1f s total\n", written.load(),
               skipped.load(), failed.load(), files.size(), std::string(tier_name(a.tier)).c_str(), a.jobs, seconds_since(t0));
-  return failed ? 1 : 0;
+  return failed.load();
 }
 
 }  // namespace ff

@@ -74,8 +74,16 @@ std::string golden_text(const Golden& g, const std::string& imageRecord);
 // exrName). `where` names the source in errors.
 Golden parse_golden_text(const std::string& text, const std::string& where, std::string* exrName = nullptr);
 
-// `ffconform bless [CASES|dirs] [--tier mpfr] [--root .] [--jobs N] [--stale-only]`: runs the tier
-// over every case (2 jobs by default) and writes goldens; prints progress and the total time.
-int bless_main(const std::vector<std::string>& args);
+// What `ffconform bless` regenerates (tools/cli_bless.cpp parses the command line).
+struct BlessOptions {
+  std::vector<std::string> files;   // case files, already discovered
+  std::string root = ".";           // where golden/cases lives
+  Tier tier = Tier::Mpfr;
+  int jobs = 2;
+  bool staleOnly = false;           // keep goldens that are fresh
+};
+// Runs the tier over every case (on `jobs` threads) and writes goldens; prints progress and the total
+// time. Returns the number of cases that failed.
+int bless_cases(const BlessOptions& o);
 
 }  // namespace ff

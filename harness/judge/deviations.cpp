@@ -1,7 +1,14 @@
 #include "harness/judge/deviations.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include "harness/base/suggest.h"
+#include "harness/judge/deviation_rules.h"
 
 namespace ff {
 namespace {
@@ -17,25 +24,59 @@ std::string trim(const std::string& s) {
   throw DeviationFileError(path + ":" + std::to_string(line) + ": " + what);
 }
 
-// "<case> | <section> | <reason>" -> Deviation, or an error naming the missing part.
+bool valid_id(const std::string& id) {
+  if (id.empty()) return false;
+  for (char c : id)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-')) return false;
+  return true;
+}
+
+// "<rule> | <predicate> | <section> | <reason>" -> Deviation, or an error naming the missing part.
 Deviation parse_line(const std::string& raw, const std::string& path, int line) {
-  const std::string form = "expected '<case name> | <spec section> | <reason>'";
-  size_t p1 = raw.find('|');
-  if (p1 == std::string::npos) fail(path, line, "no '|': " + form);
-  size_t p2 = raw.find('|', p1 + 1);
-  if (p2 == std::string::npos) fail(path, line, "only one '|' (section or reason missing): " + form);
-  Deviation d{trim(raw.substr(0, p1)), trim(raw.substr(p1 + 1, p2 - p1 - 1)), trim(raw.substr(p2 + 1)), line};
-  if (d.caseName.empty()) fail(path, line, "empty case name: " + form);
-  if (d.section.empty()) fail(path, line, "empty spec section for '" + d.caseName + "': " + form);
-  if (d.reason.empty()) fail(path, line, "empty reason for '" + d.caseName + "': " + form);
+  const std::string form = "expected '<rule id> | <predicate> | <spec section> | <reason>'";
+  size_t cut[3];
+  size_t from = 0;
+  for (int k = 0; k < 3; ++k) {
+    cut[k] = raw.find('|', from);
+    if (cut[k] == std::string::npos)
+      fail(path, line, std::to_string(k) + " '|' where 3 are needed: " + form);
+    from = cut[k] + 1;
+  }
+  Deviation d;
+  d.rule = trim(raw.substr(0, cut[0]));
+  d.predicate = trim(raw.substr(cut[0] + 1, cut[1] - cut[0] - 1));
+  d.section = trim(raw.substr(cut[1] + 1, cut[2] - cut[1] - 1));
+  d.reason = trim(raw.substr(cut[2] + 1));
+  d.line = line;
+  d.file = path;
+  if (!valid_id(d.rule)) fail(path, line, "rule id '" + d.rule + "' must be [a-z0-9-]+: " + form);
+  if (!is_deviation_predicate(d.predicate))
+    fail(path, line, "unknown predicate '" + d.predicate + "' for rule '" + d.rule + "'; " +
+                         did_you_mean(d.predicate, deviation_predicate_names()) +
+                         "predicates: " + join_names(deviation_predicate_names()));
+  if (d.section.empty()) fail(path, line, "empty spec section for rule '" + d.rule + "': " + form);
+  if (d.reason.empty()) fail(path, line, "empty reason for rule '" + d.rule + "': " + form);
   return d;
 }
 
 }  // namespace
 
-const Deviation* DeviationList::find(const std::string& caseName) const {
-  auto it = byCase.find(caseName);
-  return it == byCase.end() ? nullptr : &it->second;
+std::string describe_parts(PartSet s) {
+  static const char* kText[] = {
+#define FF_X(id, text) text,
+      FF_FAILURE_PARTS(FF_X)
+#undef FF_X
+  };
+  std::string out;
+  for (unsigned i = 0; i < sizeof kText / sizeof kText[0]; ++i)
+    if (s & (1u << i)) out += (out.empty() ? "" : ", ") + std::string(kText[i]);
+  return out;
+}
+
+const Deviation* DeviationList::find(const std::string& ruleId) const {
+  for (const Deviation& d : rules)
+    if (d.rule == ruleId) return &d;
+  return nullptr;
 }
 
 DeviationList parse_deviations(const std::string& text, const std::string& path) {
@@ -47,23 +88,32 @@ DeviationList parse_deviations(const std::string& text, const std::string& path)
     std::string t = trim(raw);
     if (t.empty() || t[0] == '#') continue;
     Deviation d = parse_line(raw, path, line);
-    if (const Deviation* prev = list.find(d.caseName))
-      fail(path, line, "'" + d.caseName + "' is already listed at line " + std::to_string(prev->line));
-    list.byCase.emplace(d.caseName, std::move(d));
+    if (const Deviation* prev = list.find(d.rule))
+      fail(path, line, "rule '" + d.rule + "' is already defined at line " + std::to_string(prev->line));
+    list.rules.push_back(std::move(d));
   }
   return list;
 }
 
 DeviationList load_deviations(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
+  struct stat st{};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno != ENOENT) throw DeviationFileError(path + ": " + std::strerror(errno));
     DeviationList empty;
     empty.file = path;
     return empty;
   }
-  std::ostringstream s;
-  s << f.rdbuf();
-  return parse_deviations(s.str(), path);
+  if (!S_ISREG(st.st_mode)) throw DeviationFileError(path + ": not a regular file");
+  if (static_cast<std::size_t>(st.st_size) > kMaxDeviationFileBytes)
+    throw DeviationFileError(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                             std::to_string(kMaxDeviationFileBytes) + "-byte limit of a deviation list");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw DeviationFileError(path + ": cannot open: " + std::strerror(errno));
+  std::string text(kMaxDeviationFileBytes + 1, '\0');
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(f.gcount()));
+  if (text.size() > kMaxDeviationFileBytes) throw DeviationFileError(path + ": grew past the size limit while read");
+  return parse_deviations(text, path);
 }
 
 std::string deviations_path(const std::string& root, const std::string& backend) {

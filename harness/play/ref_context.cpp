@@ -21,23 +21,6 @@ std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&) {
 }
 #endif
 
-std::string_view tier_name(Tier t) {
-  switch (t) {
-    case Tier::Float: return "float";
-    case Tier::Double: return "double";
-    case Tier::LongDouble: return "long-double";
-    case Tier::Float128: return "float128";
-    case Tier::Mpfr: return "mpfr";
-  }
-  return "?";
-}
-
-Tier parse_tier(const std::string& s) {
-  for (Tier t : {Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128, Tier::Mpfr})
-    if (s == tier_name(t)) return t;
-  throw std::invalid_argument("unknown tier '" + s + "' (float, double, long-double, float128, mpfr)");
-}
-
 std::unique_ptr<RefContext> make_ref_context(const RefOptions& o) {
   switch (o.tier) {
     case Tier::Float: return make_ref_context_float(o);
@@ -55,6 +38,7 @@ RefRun run_reference(const Scene& s, const RefOptions& opt) {
   r.out = play(s, *ctx);
   r.bounds = ctx->bounds();
   r.features = ctx->draw_features();
+  r.magnitudes = ctx->magnitudes();
   return r;
 }
 

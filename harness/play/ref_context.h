@@ -4,15 +4,14 @@
 #include <string>
 
 #include "harness/play/context.h"
+#include "harness/play/tier.h"
 #include "ref/error_model.h"
+#include "ref/precision_bound.h"
 #include "ref/features.h"
 #include "ref/variant.h"
 
 namespace ff {
 
-enum class Tier { Float, Double, LongDouble, Float128, Mpfr };
-std::string_view tier_name(Tier t);
-Tier parse_tier(const std::string& s);   // "float" "double" "long-double" "float128" "mpfr"; throws std::invalid_argument
 
 struct RefOptions {
   Tier tier = Tier::Double;
@@ -25,6 +24,8 @@ class RefContext : public Context {
   // The error model's bounds and the features of each draw, valid after finish().
   virtual ref::ErrorBounds bounds() const = 0;
   virtual std::vector<ref::Features> draw_features() const = 0;
+  // The magnitudes the draws involved (ref/precision_bound.h), valid after finish().
+  virtual ref::Magnitudes magnitudes() const = 0;
 };
 
 std::unique_ptr<RefContext> make_ref_context(const RefOptions& opt);
@@ -34,6 +35,7 @@ struct RefRun {
   Outputs out;
   ref::ErrorBounds bounds;
   std::vector<ref::Features> features;
+  ref::Magnitudes magnitudes;
 };
 RefRun run_reference(const Scene& s, const RefOptions& opt);
 

@@ -64,10 +64,12 @@ template <class S> class RefContextT final : public RefContext {
   Outputs finish() override {
     bounds_ = machine_->bounds();
     features_ = machine_->draw_features();
+    magnitudes_ = machine_->magnitudes();
     return machine_->finish();
   }
   ref::ErrorBounds bounds() const override { return bounds_; }
   std::vector<ref::Features> draw_features() const override { return features_; }
+  ref::Magnitudes magnitudes() const override { return magnitudes_; }
 
  private:
   // A GLint argument held as float: truncated toward zero, saturated to the int range, NaN -> 0
@@ -86,6 +88,7 @@ template <class S> class RefContextT final : public RefContext {
   std::optional<ref::Machine<S>> machine_;
   ref::ErrorBounds bounds_;
   std::vector<ref::Features> features_;
+  ref::Magnitudes magnitudes_;
 };
 
 }  // namespace ff

@@ -29,9 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr Verdict kAllVerdicts[] = {Verdict::Pass,     Verdict::Fail,    Verdict::KnownDeviation,
-                                    Verdict::UnexpectedPass, Verdict::Crash, Verdict::Timeout,
-                                    Verdict::Unsupported, Verdict::BadOutput};
 
 // ---- small text helpers ------------------------------------------------------------------------
 
@@ -451,7 +448,8 @@ void Page::case_detail(size_t i, const CaseResult& c) {
 
 void Page::case_deviation(const CaseResult& c) {
   if (!c.deviation) return;
-  h_ << "<div class=\"box kd\"><b>Known deviation</b> — spec §" << esc(c.deviation->section)
+  h_ << "<div class=\"box kd\"><b>Known deviation</b> (rule " << esc(c.deviation->rule) << ") — spec §"
+     << esc(c.deviation->section)
      << "<span class=\"section\" hidden>" << esc(c.deviation->section) << "</span><br><span class=\"reason\">"
      << esc(c.deviation->reason) << "</span>";
   if (c.deviation->line > 0)

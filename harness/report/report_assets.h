@@ -6,7 +6,7 @@ namespace ff {
 
 inline constexpr const char* kReportStyle = R"CSS(
 :root{--fg:#1f2328;--muted:#656d76;--line:#d0d7de;--bg:#fff;--soft:#f6f8fa;
---pass:#1a7f37;--fail:#cf222e;--kd:#9a6700;--up:#8250df;--crash:#82071e;--timeout:#bc4c00;--unsup:#6e7781;--bad:#bf3989}
+--pass:#1a7f37;--fail:#cf222e;--kd:#9a6700;--up:#8250df;--crash:#82071e;--timeout:#bc4c00;--unsup:#6e7781;--bad:#bf3989;--qw:#7d8b00}
 *{box-sizing:border-box}
 body{margin:0;font:13px/1.45 system-ui,-apple-system,"Segoe UI",Roboto,"DejaVu Sans",sans-serif;color:var(--fg);background:var(--bg)}
 header.top{padding:12px 24px;background:#24292f;color:#fff;display:flex;align-items:baseline;gap:24px;flex-wrap:wrap}
@@ -24,14 +24,14 @@ code,pre,.num{font-family:ui-monospace,"DejaVu Sans Mono",Menlo,monospace;font-s
 .card.zero{opacity:.45}.card.total{border-left-color:#24292f}
 .card.v-pass{border-left-color:var(--pass)}.card.v-fail{border-left-color:var(--fail)}.card.v-known-deviation{border-left-color:var(--kd)}
 .card.v-unexpected-pass{border-left-color:var(--up)}.card.v-crash{border-left-color:var(--crash)}.card.v-timeout{border-left-color:var(--timeout)}
-.card.v-bad-output{border-left-color:var(--bad)}
+.card.v-bad-output{border-left-color:var(--bad)}.card.v-quality-warning{border-left-color:var(--qw)}
 .breakdowns{display:flex;gap:32px;flex-wrap:wrap;margin-top:10px}
 table{border-collapse:collapse}
 table.grid th,table.grid td{border-bottom:1px solid var(--line);padding:3px 8px;text-align:left;vertical-align:top}
 table.grid thead th{background:var(--soft);font-weight:600;white-space:nowrap}
 table.grid td.zero{color:#afb8c1}
 th.v-pass{color:var(--pass)}th.v-fail{color:var(--fail)}th.v-known-deviation{color:var(--kd)}th.v-crash{color:var(--crash)}
-th.v-unexpected-pass{color:var(--up)}th.v-timeout{color:var(--timeout)}th.v-bad-output{color:var(--bad)}
+th.v-unexpected-pass{color:var(--up)}th.v-timeout{color:var(--timeout)}th.v-bad-output{color:var(--bad)}th.v-quality-warning{color:var(--qw)}
 .env{display:flex;gap:24px;flex-wrap:wrap;align-items:flex-start}
 table.kv caption{text-align:left;font-weight:600;padding:2px 0}
 table.kv th{text-align:left;color:var(--muted);font-weight:normal;padding:1px 12px 1px 0;white-space:nowrap;vertical-align:top}
@@ -47,7 +47,7 @@ a.goto{color:#0969da;cursor:pointer;text-decoration:none}a.goto:hover{text-decor
 .badge{display:inline-block;padding:0 7px;border-radius:10px;font-size:11px;font-weight:600;color:#fff;background:var(--unsup);white-space:nowrap}
 .badge.v-pass{background:var(--pass)}.badge.v-fail{background:var(--fail)}.badge.v-known-deviation{background:var(--kd)}
 .badge.v-unexpected-pass{background:var(--up)}.badge.v-crash{background:var(--crash)}.badge.v-timeout{background:var(--timeout)}
-.badge.v-bad-output{background:var(--bad)}
+.badge.v-bad-output{background:var(--bad)}.badge.v-quality-warning{background:var(--qw)}
 .tag{display:inline-block;background:#ddf4ff;color:#0550ae;border-radius:10px;padding:0 6px;margin:0 3px 1px 0;font-size:11px}
 details.case-detail{border:1px solid var(--line);border-radius:6px;margin:8px 0;background:#fff}
 details.case-detail>summary{padding:6px 10px;cursor:pointer;background:var(--soft);border-radius:6px}

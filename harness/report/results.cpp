@@ -128,7 +128,7 @@ CompareBounds bounds_of(const json& j) {
 json case_json(const CaseResult& c) {
   json dev = nullptr;
   if (c.deviation)
-    dev = {{"case", c.deviation->caseName}, {"section", c.deviation->section}, {"reason", c.deviation->reason},
+    dev = {{"rule", c.deviation->rule}, {"section", c.deviation->section}, {"reason", c.deviation->reason},
            {"line", c.deviation->line}};
   return {{"case", c.caseName},
           {"file", c.file},
@@ -167,7 +167,7 @@ CaseResult case_of(const json& j) {
   c.stderrTail = get_or<std::string>(j, "stderrTail", "");
   if (j.contains("deviation") && !j["deviation"].is_null()) {
     const json& d = j["deviation"];
-    c.deviation = Deviation{d.at("case").get<std::string>(), d.at("section").get<std::string>(),
+    c.deviation = Deviation{d.at(d.contains("rule") ? "rule" : "case").get<std::string>(), d.at("section").get<std::string>(),
                             d.at("reason").get<std::string>(), get_or(d, "line", 0)};
   }
   c.seconds = num_at(j, "seconds");
@@ -312,6 +312,9 @@ void outcome_element(std::ostringstream& x, const CaseResult& c) {
         << xml_escape(failure_text(c)) << "</error>\n";
       break;
     case Verdict::Unsupported: x << "      <skipped message=\"" << xml_escape(msg) << "\"/>\n"; break;
+    case Verdict::QualityWarning:
+      x << "      <system-err>" << xml_escape("QUALITY-WARNING: " + msg) << "</system-err>\n";
+      break;
     case Verdict::Pass:
     case Verdict::KnownDeviation: break;
   }

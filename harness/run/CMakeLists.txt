@@ -1,3 +1,3 @@
-add_library(ff_run STATIC runner.cpp)
+add_library(ff_run STATIC discovery.cpp run_one.cpp jobs.cpp runner.cpp mutants.cpp)
 target_link_libraries(ff_run PUBLIC ff_report ff_golden ff_judge PRIVATE ff_warnings)
 ff_unit_tests(ff_run runner_test.cpp)

@@ -8,20 +8,15 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <set>
-#include <span>
-#include <stdexcept>
 
-#include "harness/play/backend_spec.h"
-#include "harness/judge/compare.h"
-#include "harness/judge/deviations.h"
-#include "harness/case/error.h"
-#include "harness/golden/golden.h"
 #include "harness/case/parser.h"
+#include "harness/golden/golden.h"
 #include "harness/report/report.h"
-#include "harness/worker/worker.h"
+#include "harness/run/jobs.h"
 
 namespace fs = std::filesystem;
 
@@ -33,7 +28,7 @@ double now_seconds() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-// Counters shared by the shard processes, for one progress line.
+// Counters shared by the job processes, for one progress line.
 struct Progress {
   std::atomic<long> done{0}, failed{0};
   long total = 0;
@@ -54,189 +49,6 @@ void print_progress(const Progress& p, bool final) {
   std::fflush(stderr);
 }
 
-CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
-  CompareBounds b;
-  b.color = e.color;
-  b.position = e.position;
-  b.depth = e.depth;
-  // Margin from before the writer map: the colour layer now compares only pixels one primitive may
-  // write, where §3.4.1's t (and §3.5.1's barycentrics) are taken at the fragment's own centre, so
-  // 1.5 pixels of colour gradient is looser than that reading needs. Without it llvmpipe fails 64
-  // results over 33 line cases (by up to 0.043, growing with the width: §3.4.2 "replicates"
-  // fragments, which may mean each replica carries its column's data, while the reference evaluates
-  // t at every replica's centre); which reading the spec takes is open, so the margin stays.
-  b.pixelColor = e.color + 1.5 * e.gradient;
-  b.derivation = e.derivation;
-  for (const ToleranceOverride& t : s.tolerances) {
-    if (t.name == "color") { b.color = t.value; b.pixelColor = std::max(b.pixelColor, t.value); }
-    if (t.name == "position") b.position = t.value;
-    if (t.name == "depth") b.depth = t.value;
-    b.derivation += "; @tolerance " + t.name + " (" + t.reason + ")";
-  }
-  return b;
-}
-
-bool requirement_met(const std::string& req, const Outputs& gl) {
-  auto get = [&](const std::string& k) {
-    for (auto& [key, v] : gl.info) if (key == k) return v;
-    return std::string();
-  };
-  if (req.rfind("GL ", 0) == 0) {
-    double want = std::atof(req.c_str() + 3), have = std::atof(get("GL_VERSION").c_str());
-    return have + 1e-9 >= want;
-  }
-  return get("GL_EXTENSIONS").find(req) != std::string::npos;
-}
-
-// The reference the backend is judged against: the oracle's golden when present and fresh, else the
-// live reference at the chosen tier.
-RefRun reference_for(const Scene& s, const RunOptions& opt, std::string& source) {
-  if (opt.useGolden) {
-    if (auto g = load_golden(opt.root, s); g && !golden_is_stale(*g, s)) {
-      source = "golden (mpfr oracle)";
-      RefRun r{std::move(g->out), g->bounds, {}};
-      return r;
-    }
-  }
-  source = std::string("live reference, ") + std::string(tier_name(opt.tier));
-  return run_reference(s, RefOptions{opt.tier, {}, true});
-}
-
-ref::Mutant parse_mutant(const std::string& name) {
-  std::string all;
-  for (const auto& list : {std::span<const ref::Mutant>(ref::kAllMutants), std::span<const ref::Mutant>(ref::kLegalControls)})
-    for (ref::Mutant m : list) {
-      if (name == ref::mutant_name(m)) return m;
-      all += " " + std::string(ref::mutant_name(m));
-    }
-  throw std::invalid_argument("unknown mutant '" + name + "'; known:" + all);
-}
-
-// Runs the implementation under test: a real-GL worker, a reference tier, or a mutant.
-WorkerResult run_backend(const Scene& s, const std::string& backend, const RunOptions& opt) {
-  if (backend.rfind("ref:", 0) == 0 || backend.rfind("mutant:", 0) == 0 || backend == "ref") {
-    WorkerResult w;
-    double t0 = now_seconds();
-    RefOptions ro;
-    ro.tier = Tier::Double;
-    if (backend.rfind("ref:", 0) == 0) ro.tier = parse_tier(backend.substr(4));
-    if (backend.rfind("mutant:", 0) == 0) {   // a mutant plays a float32 implementation
-      ro.tier = Tier::Float;
-      ro.variants.mutant = parse_mutant(backend.substr(7));
-    }
-    w.out = run_reference(s, ro).out;
-    w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
-    w.status = WorkerStatus::Ok;
-    w.seconds = now_seconds() - t0;
-    return w;
-  }
-  return run_in_worker(s, parse_backend(backend), opt.timeoutSeconds);
-}
-
-std::string backend_label(const std::string& backend) {
-  if (backend.rfind("ref", 0) == 0 || backend.rfind("mutant:", 0) == 0) return backend;
-  return parse_backend(backend).label();
-}
-
-Verdict verdict_for_worker(WorkerStatus s) {
-  switch (s) {
-    case WorkerStatus::Ok: return Verdict::Pass;
-    case WorkerStatus::Crash: return Verdict::Crash;
-    case WorkerStatus::Timeout: return Verdict::Timeout;
-    case WorkerStatus::Unsupported: return Verdict::Unsupported;
-    case WorkerStatus::BadOutput: return Verdict::BadOutput;
-  }
-  return Verdict::BadOutput;
-}
-
-}  // namespace
-
-std::vector<std::string> discover_cases(const std::vector<std::string>& inputs) {
-  std::set<std::string> found;
-  for (const std::string& in : inputs) {
-    std::error_code ec;
-    if (fs::is_directory(in, ec)) {
-      for (auto& e : fs::recursive_directory_iterator(in))
-        if (e.is_regular_file() && e.path().extension() == ".case") found.insert(e.path().lexically_normal().string());
-    } else {
-      found.insert(fs::path(in).lexically_normal().string());   // a missing file becomes that case's error
-    }
-  }
-  return {found.begin(), found.end()};
-}
-
-CaseResult run_one(const std::string& caseFile, const std::string& backend, const RunOptions& opt, bool writeImages) {
-  CaseResult c;
-  c.file = caseFile;
-  c.caseName = scene_name_for(caseFile);
-  double t0 = now_seconds();
-  try {
-    c.backend = backend_label(backend);
-  } catch (const std::exception& e) {
-    c.backend = backend;
-    c.verdict = Verdict::Fail;
-    c.message = e.what();
-    return c;
-  }
-  Scene s;
-  try {
-    s = parse_case_file(caseFile);
-  } catch (const UserError& e) {
-    c.verdict = Verdict::Fail;
-    c.message = std::string("bad case file: ") + e.what();
-    return c;
-  }
-  c.caseName = s.name;
-  c.title = s.title;
-  c.tags = s.tags;
-  try {
-    std::string source;
-    RefRun ref = reference_for(s, opt, source);
-    c.info["reference"] = source;
-    c.bounds = bounds_for(ref.bounds, s);
-    WorkerResult w = run_backend(s, backend, opt);
-    c.signal = w.signal;
-    c.stderrTail = w.stderrTail;
-    for (auto& [k, v] : w.out.info) c.info[k] = v;
-    if (w.status != WorkerStatus::Ok) {
-      c.verdict = verdict_for_worker(w.status);
-      c.message = w.message;
-    } else {
-      for (const std::string& req : s.requires_)
-        if (!requirement_met(req, w.out)) {
-          c.verdict = Verdict::Unsupported;
-          c.message = "@requires " + req + " not met";
-          c.seconds = now_seconds() - t0;
-          return c;
-        }
-      c.cmp = compare_outputs(s, ref.out, w.out, c.bounds);
-      DeviationList devs = load_deviations(deviations_path(opt.root, c.backend));
-      const Deviation* dev = devs.find(s.name);
-      if (dev) c.deviation = *dev;
-      c.verdict = decide(s, WorkerStatus::Ok, &c.cmp, dev);
-      c.message = c.cmp.passed() ? "all layers within bounds" : "";
-      if (s.expect.noCrash && c.cmp.nanPixels > 0)   // decide()'s robustness rule, said in words
-        c.message = std::to_string(c.cmp.nanPixels) +
-                    " NaN pixel(s) in the image: a robustness case must leave defined colours (GL 2.1 §2.14.9 "
-                    "converts final colours to fixed point, which has no NaN)";
-      for (const LayerResult* l : {&c.cmp.vertices, &c.cmp.coverage, &c.cmp.color, &c.cmp.image})
-        if (l->ran && !l->pass) c.message += (c.message.empty() ? "" : "; ") + l->summary;
-      if (s.expectFail) c.message = "expect_fail case: " + c.message;
-      if (writeImages && c.verdict != Verdict::Pass) {
-        fs::path dir = fs::path(opt.outDir) / "images" / c.backend / fs::path(s.name).parent_path();
-        write_case_images(ref.out, w.out, dir.string(), fs::path(s.name).filename().string(), c);
-      }
-    }
-  } catch (const std::exception& e) {   // a defect of the suite, reported as this case's failure
-    c.verdict = Verdict::Fail;
-    c.message = std::string("internal error: ") + e.what();
-  }
-  c.seconds = now_seconds() - t0;
-  return c;
-}
-
-namespace {
-
 std::map<std::string, std::string> run_environment() {
   std::map<std::string, std::string> env;
   struct utsname u{};
@@ -248,24 +60,91 @@ std::map<std::string, std::string> run_environment() {
   return env;
 }
 
-RunResults run_shard(const std::vector<std::string>& files, const RunOptions& opt, int index, int count,
-                     Progress* progress) {
+// The policy on top of verdict_is_failure: QUALITY-WARNING under --warnings-fail.
+bool counts_as_failure(const CaseResult& c, const RunOptions& opt) {
+  return verdict_is_failure(c.verdict) || (opt.warningsFail && c.verdict == Verdict::QualityWarning);
+}
+bool backend_unavailable(const CaseResult& c) {
+  auto it = c.info.find("ffconform.unsupported");
+  return c.verdict == Verdict::Unsupported && it != c.info.end() && it->second == "backend";
+}
+bool input_error(const CaseResult& c) {
+  auto it = c.info.find("ffconform.error");
+  return it != c.info.end() && it->second == "input";
+}
+
+void print_result_line(const CaseResult& c) {
+  std::fprintf(stderr, "\r%-16s %s [%s] %s\n", std::string(verdict_name(c.verdict)).c_str(), c.caseName.c_str(),
+               c.backend.c_str(), c.message.substr(0, 240).c_str());
+}
+
+RunResults run_shard(const std::vector<std::string>& files, const RunOptions& opt, const CaseContext& ctx, int index,
+                     int count, Progress* progress) {
   RunResults r;
   for (size_t i = 0; i < files.size(); ++i) {
     if (static_cast<int>(i % count) != index) continue;
-    for (const std::string& b : opt.backends) {
-      CaseResult c = run_one(files[i], b, opt, true);
+    for (const Backend& b : opt.backends) {
+      CaseResult c = run_one(files[i], b, ctx);
       if (progress) {
         progress->done++;
-        if (verdict_is_failure(c.verdict)) progress->failed++;
+        if (counts_as_failure(c, opt)) progress->failed++;
       }
-      if (!opt.quiet && verdict_is_failure(c.verdict))
-        std::fprintf(stderr, "\r%-12s %s [%s] %s\n", std::string(verdict_name(c.verdict)).c_str(), c.caseName.c_str(),
-                     c.backend.c_str(), c.message.substr(0, 160).c_str());
+      // --quiet still names every result that is not PASS: its one line is what a CI log needs.
+      if (c.verdict != Verdict::Pass && (opt.quiet || counts_as_failure(c, opt))) print_result_line(c);
       r.cases.push_back(std::move(c));
     }
   }
   return r;
+}
+
+// One line saying where the verdicts' inputs come from.
+void print_sources(const RunOptions& opt, const CaseContext& ctx, const std::map<std::string, DeviationList>& rules) {
+  std::string line = "ffconform: root " + (ctx.root.empty() ? std::string("(none found)") : ctx.root) + "; reference: ";
+  line += ctx.liveReference ? "live " + std::string(tier_name(ctx.liveTier)) + " tier (--live-reference)"
+                            : "goldens in " + golden_dir(ctx.root) + " (missing or stale is an error)";
+  line += "; deviation rules:";
+  for (const Backend& b : opt.backends) {
+    auto it = rules.find(b.label());
+    if (it == rules.end()) continue;
+    std::error_code ec;
+    const bool exists = fs::exists(it->second.file, ec);
+    line += " " + it->second.file + (exists ? " (" + std::to_string(it->second.rules.size()) + " rules)" : " (none)");
+  }
+  std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+// The (case, backend) pairs the run selected and got no result for.
+std::vector<CaseResult> missing_results(const std::vector<std::string>& files, const RunOptions& opt,
+                                        const RunResults& got, const std::string& why) {
+  std::set<std::pair<std::string, std::string>> have;
+  for (const CaseResult& c : got.cases) have.insert({c.file, c.backend});
+  std::vector<CaseResult> out;
+  for (const std::string& f : files)
+    for (const Backend& b : opt.backends)
+      if (!have.count({f, b.label()})) {
+        CaseResult c;
+        c.file = f;
+        c.caseName = scene_name_for(f);
+        c.backend = b.label();
+        c.verdict = Verdict::BadOutput;
+        c.message = "no result: " + why;
+        c.info["ffconform.error"] = "missing";
+        out.push_back(std::move(c));
+      }
+  return out;
+}
+
+// Rules that explained no result, when the run covered the whole catalogue (a rule no case needs
+// is stale; on a subset it would only be noise).
+void warn_unused_rules(const std::map<std::string, DeviationList>& rules, const RunResults& r) {
+  std::set<std::pair<std::string, std::string>> used;
+  for (const CaseResult& c : r.cases)
+    if (c.deviation) used.insert({c.backend, c.deviation->rule});
+  for (auto& [label, list] : rules)
+    for (const Deviation& d : list.rules)
+      if (!used.count({label, d.rule}))
+        std::fprintf(stderr, "ffconform: warning: %s:%d: rule '%s' explained no result of this run\n",
+                     list.file.c_str(), d.line, d.rule.c_str());
 }
 
 }  // namespace
@@ -289,63 +168,98 @@ std::vector<std::string> backend_disagreements(const RunResults& r) {
   return out;
 }
 
-int run_cases(const RunOptions& optIn) {
+ExitStatus run_cases(const RunOptions& optIn) {
   RunOptions opt = optIn;
-  if (opt.inputs.empty()) opt.inputs = {"cases"};
-  std::vector<std::string> all = discover_cases(opt.inputs);
-  std::vector<std::string> files;   // this shard's share of the catalogue (--shard i/n)
+  if (opt.backends.empty()) opt.backends = {parse_any_backend("osmesa"), parse_any_backend("egl")};
+  CaseContext ctx;
+  std::vector<std::string> all;
+  std::map<std::string, DeviationList> rules;
+  try {
+    std::vector<std::string> inputs = opt.inputs;
+    if (inputs.empty()) {
+      const std::string r = find_project_root({}, opt.root);
+      inputs = {(fs::path(r.empty() ? "." : r) / "cases").string()};
+    }
+    all = discover_cases(inputs);
+    ctx.root = find_project_root(all, opt.root);
+    for (const Backend& b : opt.backends)
+      if (!ctx.root.empty()) rules[b.label()] = load_deviations(deviations_path(ctx.root, b.label()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform: %s\n", e.what());
+    return ExitStatus::Usage;
+  }
+  ctx.liveReference = opt.liveReference;
+  ctx.liveTier = opt.tier;
+  ctx.timeoutSeconds = opt.timeoutSeconds;
+  ctx.imagesDir = (fs::path(opt.outDir) / "images").string();
+  ctx.rules = &rules;
+
+  std::vector<std::string> files;  // this shard's share of the catalogue (--shard i/n)
   for (size_t i = 0; i < all.size(); ++i)
     if (static_cast<int>(i % opt.shardCount) == opt.shardIndex) files.push_back(all[i]);
-  fs::create_directories(opt.outDir);
-  double t0 = now_seconds();
+  if (files.empty()) {
+    std::fprintf(stderr, "ffconform: no case selected (%zu found%s); nothing was tested\n", all.size(),
+                 opt.shardCount > 1 ? (", shard " + std::to_string(opt.shardIndex) + "/" +
+                                       std::to_string(opt.shardCount)).c_str()
+                                    : "");
+    return ExitStatus::Incomplete;
+  }
+  print_sources(opt, ctx, rules);
+
+  std::unique_ptr<OutDirLock> lock;
+  try {
+    fs::create_directories(opt.outDir);
+    lock = std::make_unique<OutDirLock>(opt.outDir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform: %s\n", e.what());
+    return ExitStatus::Usage;
+  }
+  const double t0 = now_seconds();
 
   // Shared counters across the job processes.
   void* mem = mmap(nullptr, sizeof(Progress), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   Progress* progress = mem == MAP_FAILED ? nullptr : new (mem) Progress;
-  if (progress) { progress->total = static_cast<long>(files.size() * opt.backends.size()); progress->start = t0; }
+  if (progress) {
+    progress->total = static_cast<long>(files.size() * opt.backends.size());
+    progress->start = t0;
+  }
 
   RunResults results;
-  int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(files.size())));
+  std::vector<std::string> problems;
+  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(files.size())));
   if (jobs == 1) {
     pid_t ticker = -1;
     if (!opt.quiet && progress && (ticker = fork()) == 0) {
-      for (;;) { print_progress(*progress, false); usleep(500000); }
+      for (;;) {
+        print_progress(*progress, false);
+        usleep(500000);
+      }
     }
-    results = run_shard(files, opt, 0, 1, progress);
-    if (ticker > 0) { kill(ticker, SIGKILL); waitpid(ticker, nullptr, 0); }
+    results = run_shard(files, opt, ctx, 0, 1, progress);
+    if (ticker > 0) {
+      kill(ticker, SIGKILL);
+      waitpid(ticker, nullptr, 0);
+    }
   } else {
-    // One process per job, forked before any GL or thread exists; each writes its share to JSON.
-    std::vector<pid_t> kids;
-    for (int k = 0; k < jobs; ++k) {
-      pid_t pid = fork();
-      if (pid == 0) {
-        RunResults part = run_shard(files, opt, k, jobs, progress);
-        write_results_json(part, (fs::path(opt.outDir) / (".job-" + std::to_string(k) + ".json")).string());
-        _exit(0);
-      }
-      kids.push_back(pid);
-    }
-    for (;;) {
-      int alive = 0;
-      for (pid_t p : kids) if (p > 0 && waitpid(p, nullptr, WNOHANG) == 0) ++alive;
-      if (!opt.quiet && progress) print_progress(*progress, false);
-      if (alive == 0) break;
-      usleep(300000);
-    }
-    for (pid_t& p : kids) waitpid(p, nullptr, 0);
-    std::vector<RunResults> parts;
-    for (int k = 0; k < jobs; ++k) {
-      fs::path p = fs::path(opt.outDir) / (".job-" + std::to_string(k) + ".json");
-      try {
-        parts.push_back(read_results_json(p.string()));
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "ffconform: job %d lost its results (%s)\n", k, e.what());
-      }
-      fs::remove(p);
-    }
-    results = merge_results(parts);
+    // One process per job, forked before any GL or thread exists.
+    JobsOutcome j = run_jobs(
+        jobs, opt.outDir, make_run_id(), [&](int k) { return run_shard(files, opt, ctx, k, jobs, progress); },
+        [&] {
+          if (!opt.quiet && progress) print_progress(*progress, false);
+        });
+    results = std::move(j.merged);
+    problems = std::move(j.problems);
   }
   if (!opt.quiet && progress) print_progress(*progress, true);
+  for (const std::string& p : problems) std::fprintf(stderr, "ffconform: %s\n", p.c_str());
+  std::vector<CaseResult> missing =
+      missing_results(files, opt, results, problems.empty() ? "its job ended without it" : problems.front());
+  for (const CaseResult& c : missing) print_result_line(c);
+  if (!missing.empty())
+    std::fprintf(stderr, "ffconform: %zu of %zu results missing (listed above as BAD-OUTPUT)\n", missing.size(),
+                 files.size() * opt.backends.size());
+  for (CaseResult& c : missing) results.cases.push_back(std::move(c));
+
   std::sort(results.cases.begin(), results.cases.end(), [](const CaseResult& a, const CaseResult& b) {
     return std::tie(a.caseName, a.backend) < std::tie(b.caseName, b.backend);
   });
@@ -356,8 +270,6 @@ int run_cases(const RunOptions& optIn) {
   results.seconds = now_seconds() - t0;
   results.command = opt.command;
 
-  std::map<Verdict, long> counts;
-  for (const CaseResult& c : results.cases) counts[c.verdict]++;
   write_results_json(results, (fs::path(opt.outDir) / "results.json").string());
   write_junit_xml(results, (fs::path(opt.outDir) / "junit.xml").string());
   if (opt.writeReport) {
@@ -367,22 +279,41 @@ int run_cases(const RunOptions& optIn) {
     write_report_html(results, (fs::path(opt.outDir) / "report.html").string(), ro);
   }
 
-  bool ok = true;
+  bool failures = false, incomplete = !problems.empty() || !missing.empty(), inputErrors = false;
+  long unavailable = 0;
   if (opt.requireAgreement) {
-    std::vector<std::string> disagreements = backend_disagreements(results);
+    const std::vector<std::string> disagreements = backend_disagreements(results);
     for (const std::string& d : disagreements) std::fprintf(stderr, "ffconform: backends disagree: %s\n", d.c_str());
-    if (!disagreements.empty()) ok = false;
+    if (!disagreements.empty()) failures = true;
   }
+  std::map<Verdict, long> counts;
+  for (const CaseResult& c : results.cases) {
+    counts[c.verdict]++;
+    if (counts_as_failure(c, opt)) failures = true;
+    if (c.verdict == Verdict::BadOutput) incomplete = true;  // a worker's answer (or a job's) was lost
+    if (input_error(c)) inputErrors = true;
+    if (backend_unavailable(c)) ++unavailable;
+  }
+  if (unavailable && !opt.allowUnsupported) {
+    std::fprintf(stderr,
+                 "ffconform: %ld result(s) UNSUPPORTED because a requested backend could not run; the run is "
+                 "incomplete (pass --allow-unsupported to accept that)\n",
+                 unavailable);
+    incomplete = true;
+  }
+  if (results.cases.size() == files.size() * opt.backends.size() && all.size() == files.size() &&
+      !ctx.root.empty() && !opt.quiet && discover_cases({(fs::path(ctx.root) / "cases").string()}).size() == all.size())
+    warn_unused_rules(rules, results);
   std::string line;
-  for (auto& [v, n] : counts) {
-    line += " " + std::string(verdict_name(v)) + "=" + std::to_string(n);
-    if (verdict_is_failure(v)) ok = false;
-  }
-  if (!opt.quiet || !ok)
-    std::fprintf(stderr, "ffconform: %zu results in %.1fs:%s -> %s\n", results.cases.size(), results.seconds,
-                 line.c_str(), (fs::path(opt.outDir) / "report.html").string().c_str());
+  for (auto& [v, n] : counts) line += " " + std::string(verdict_name(v)) + "=" + std::to_string(n);
+  const ExitStatus status = incomplete    ? ExitStatus::Incomplete
+                            : inputErrors ? ExitStatus::Usage
+                            : failures    ? ExitStatus::Failures
+                                          : ExitStatus::Pass;
+  std::fprintf(stderr, "ffconform: %zu results in %.1fs:%s -> %s (exit %d)\n", results.cases.size(), results.seconds,
+               line.c_str(), (fs::path(opt.outDir) / "report.html").string().c_str(), exit_code(status));
   if (progress) munmap(progress, sizeof(Progress));
-  return ok ? 0 : 1;
+  return status;
 }
 
 }  // namespace ff

@@ -1,43 +1,72 @@
-// `ffconform run`: discovers cases, runs each against the reference and every backend, judges,
-// and writes results.json, junit.xml, images and report.html.
+// `ffconform run`: discovers cases, runs each against the reference and every backend, judges, and
+// writes results.json, junit.xml, images and report.html. The per-case pipeline is run_one (parse ->
+// reference -> run -> compare -> judge -> record); run_cases adds discovery, jobs, shards and the
+// exit status (harness/run/exit_status.h).
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
+#include "harness/judge/deviations.h"
+#include "harness/play/backend_spec.h"
 #include "harness/play/ref_context.h"
 #include "harness/report/results.h"
+#include "harness/run/exit_status.h"
 
 namespace ff {
 
+// What one case's pipeline needs to know, and nothing of the CLI's options.
+struct CaseContext {
+  std::string root;              // project root: golden/cases, golden/deviations ("" = none found)
+  bool liveReference = false;    // compare against the live tier; no golden required
+  Tier liveTier = Tier::Double;  // that tier
+  double timeoutSeconds = 60;
+  std::string imagesDir;         // where non-PASS images go ("" = none written)
+  // The deviation rules per backend label, loaded once per run (run_cases fills it; run_one loads
+  // a missing entry itself).
+  const std::map<std::string, DeviationList>* rules = nullptr;
+};
+
 struct RunOptions {
-  std::vector<std::string> inputs;          // case files or folders (recursive); default: cases/
-  std::vector<std::string> backends = {"osmesa", "egl"};   // also "ref:<tier>", "mutant:<name>"
+  std::vector<std::string> inputs;          // case files or folders (recursive); default: <root>/cases
+  std::vector<Backend> backends;            // parsed once by the CLI; default osmesa, egl
   std::string outDir = "out";
-  std::string root = ".";                   // repository root: golden/ and golden/deviations/ live here
+  std::string root;                         // --root; "" = the nearest folder above the cases with cases/ and golden/
   int jobs = 1;
   double timeoutSeconds = 60;
-  Tier tier = Tier::Double;                 // the live reference tier compared against
-  bool useGolden = true;                    // compare against the oracle's golden when present and fresh
+  Tier tier = Tier::Double;                 // the live reference tier (--live-reference, or --tier alone)
+  bool liveReference = false;               // no golden required: compare against the live tier
   bool quiet = false;
   bool writeReport = true;
   bool requireAgreement = false;            // the real-GL backends must give every case the same verdict
+  bool allowUnsupported = false;            // a backend that cannot run is not an incomplete run
+  bool warningsFail = false;                // QUALITY-WARNING counts as a failure
   std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
   int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
   std::string command;                      // the command line, for the record
 };
 
-// Sorted, de-duplicated list of *.case files under the inputs.
+// Sorted, de-duplicated list of *.case files under the inputs (a named file is kept as given).
 std::vector<std::string> discover_cases(const std::vector<std::string>& inputs);
 
-// Runs everything; returns the process exit status (0 only when every result is PASS,
-// KNOWN-DEVIATION or UNSUPPORTED). Never throws for a bad case: it becomes that case's result.
-int run_cases(const RunOptions& opt);
+// The project root for these case files: `explicitRoot` when given (it must hold golden/), else the
+// nearest ancestor of the first case file holding both cases/ and golden/; "" when none. Throws
+// std::invalid_argument when the cases sit under two different roots or --root lacks golden/.
+std::string find_project_root(const std::vector<std::string>& caseFiles, const std::string& explicitRoot);
+
+// Runs everything; never throws for a bad case (it becomes that case's result).
+ExitStatus run_cases(const RunOptions& opt);
 
 // "case: backend=VERDICT ..." for each case whose real-GL backends gave different verdicts.
 std::vector<std::string> backend_disagreements(const RunResults& r);
 
-// Judges one case on one backend (exposed for tests and the mutant table).
-CaseResult run_one(const std::string& caseFile, const std::string& backend, const RunOptions& opt,
-                   bool writeImages);
+// Judges one case file on one backend.
+CaseResult run_one(const std::string& caseFile, const Backend& backend, const CaseContext& ctx);
+// Judges a scene already parsed (the explore search feeds generated scene text through this).
+CaseResult run_scene(const Scene& scene, const Backend& backend, const CaseContext& ctx);
+
+// What differs, in a form that groups results by behaviour: "FAIL:vertex colours,coverage" or
+// "KNOWN-DEVIATION:spot-edge" (the explore search's novelty key); "PASS" when nothing does.
+std::string result_signature(const CaseResult& c);
 
 }  // namespace ff

@@ -1,4 +1,4 @@
-// Tests of the runner's pieces that need no GL: case discovery and the backend-agreement check.
+// Tests of the runner's pieces that need no GL: case discovery, the root, backends, the agreement check.
 // Expected values are by construction of the inputs (hand-built results).
 #include "harness/run/runner.h"
 
@@ -45,9 +45,10 @@ TEST(BackendAgreement, ReferenceAndMutantBackendsAreNotCompared) {
 // (it said "all layers within bounds"). The reference as the implementation keeps NaN: in this case
 // att = 1/0 = inf and inf * 0 = NaN where n.L = 0 (the case's own hand derivation).
 TEST(RunOne, RobustnessFailureForNaNPixelsSaysWhy) {
-  RunOptions opt;
-  opt.root = FF_SOURCE_DIR;
-  const CaseResult c = run_one(std::string(FF_SOURCE_DIR) + "/cases/extreme/attenuation_all_zero.case", "ref:double", opt, false);
+  CaseContext ctx;
+  ctx.root = FF_SOURCE_DIR;
+  const CaseResult c =
+      run_one(std::string(FF_SOURCE_DIR) + "/cases/extreme/attenuation_all_zero.case", parse_any_backend("ref:double"), ctx);
   EXPECT_EQ(c.verdict, Verdict::Fail);
   EXPECT_GT(c.cmp.nanPixels, 0);
   EXPECT_NE(c.message.find("NaN pixel(s) in the image"), std::string::npos) << c.message;
@@ -65,6 +66,38 @@ TEST(Discovery, FindsCaseFilesRecursivelySortedAndKeepsExplicitFiles) {
   EXPECT_NE(files[1].find("b/z.case"), std::string::npos);
   EXPECT_NE(files[2].find("missing.case"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// The root is the nearest folder above the case files with cases/ and golden/, wherever ffconform runs.
+TEST(Root, FoundAboveTheCaseFilesAndCheckedWhenGiven) {
+  namespace fs = std::filesystem;
+  const std::string src = fs::weakly_canonical(FF_SOURCE_DIR).string();
+  EXPECT_EQ(find_project_root({src + "/cases/clip/line_in_to_out.case"}, ""), src);
+  EXPECT_EQ(find_project_root({"/nonexistent/x.case"}, ""), "");
+  EXPECT_THROW(find_project_root({}, "/nonexistent"), std::invalid_argument);
+  fs::path other = fs::temp_directory_path() / "ff_root_test";
+  fs::create_directories(other / "cases");
+  fs::create_directories(other / "golden");
+  EXPECT_THROW(find_project_root({src + "/cases/a.case", (other / "cases/b.case").string()}, ""), std::invalid_argument);
+  fs::remove_all(other);
+}
+
+// Backends are parsed once, into the variant, with a hint for a misspelling.
+TEST(Backends, ParsedOnceWithAHint) {
+  EXPECT_EQ(parse_any_backend("egl").label(), "egl-llvmpipe");
+  EXPECT_EQ(parse_any_backend("ref").label(), "ref:double");
+  EXPECT_EQ(parse_any_backend("ref:long-double").label(), "ref:long-double");
+  EXPECT_EQ(parse_any_backend("mutant:no-normalize").label(), "mutant:no-normalize");
+  EXPECT_TRUE(parse_any_backend("osmesa:softpipe").is_gl());
+  for (auto [bad, hint] : {std::pair{"osmsea", "'osmesa'"}, std::pair{"ref:flaot", "'ref:float'"},
+                           std::pair{"mutant:no-normalise", "'mutant:no-normalize'"}}) {
+    try {
+      parse_any_backend(bad);
+      ADD_FAILURE() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("did you mean ") + hint), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,221 @@
+#include "harness/judge/deviation_rules.h"
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+namespace ff {
+namespace {
+
+constexpr PartSet kColourParts =
+    part_bit(FailurePart::VertexColor) | part_bit(FailurePart::PixelColor) | part_bit(FailurePart::Image);
+constexpr PartSet kRasterParts =
+    part_bit(FailurePart::Coverage) | part_bit(FailurePart::PixelColor) | part_bit(FailurePart::Image);
+
+bool is_colour_field(const std::string& f) { return f == "r" || f == "g" || f == "b" || f == "a"; }
+bool is_position_field(const std::string& f) { return f == "x" || f == "y" || f == "z"; }
+
+bool any_call(const Scene& s, const std::function<bool(const Call&)>& p) {
+  for (const Call& c : s.calls)
+    if (p(c)) return true;
+  return false;
+}
+
+// Calls made between Begin and End.
+bool any_call_in_begin_end(const Scene& s, const std::function<bool(const Call&)>& p) {
+  bool inside = false;
+  for (const Call& c : s.calls) {
+    if (c.op == Op::Begin) inside = true;
+    else if (c.op == Op::End) inside = false;
+    else if (inside && p(c)) return true;
+  }
+  return false;
+}
+
+bool draws(const Scene& s, std::initializer_list<gl::Enum> modes) {
+  return any_call(s, [&](const Call& c) {
+    if (c.op != Op::Begin || c.e.empty()) return false;
+    for (gl::Enum m : modes)
+      if (c.e[0] == m) return true;
+    return false;
+  });
+}
+
+bool enabled(const Scene& s, gl::Enum cap) {
+  return any_call(s, [&](const Call& c) { return c.op == Op::Enable && !c.e.empty() && c.e[0] == cap; });
+}
+
+// Every failing vertex colour row has GL below the reference (a term GL dropped).
+bool failing_colours_darker(const CompareResult& cmp) {
+  bool any = false;
+  for (const VertexRow& r : cmp.rows)
+    if (!r.pass && is_colour_field(r.field)) {
+      if (!(r.actual < r.ref)) return false;
+      any = true;
+    }
+  return any || !cmp.vertices.ran;
+}
+
+size_t primitive_count(const Outputs& o) { return o.primitives.size(); }
+
+PartSet pred_FeedbackNotFlat(const RuleInput& in) {
+  // GL 2.1 §2.14.7: with FLAT shading every vertex of a primitive takes the provoking vertex's colour,
+  // and §5.3 feedback reports the colours as they go to rasterisation.
+  const bool flat = any_call(in.scene, [](const Call& c) {
+    return c.op == Op::ShadeModel && !c.e.empty() && c.e[0] == gl::FLAT;
+  });
+  return flat ? part_bit(FailurePart::VertexColor) : 0;
+}
+
+PartSet pred_SpotEdgeUnlit(const RuleInput& in) {
+  // GL 2.1 §2.14.1: spot_i = 0 only where PV·ŝ < cos(c); a vertex with PV·ŝ = cos(c) is lit. A vertex
+  // can meet the edge exactly only where cos(c) is exact in binary32: 90° (0) or where it rounds to 1.
+  const bool edge = any_call(in.scene, [](const Call& c) {
+    if (c.op != Op::Light || c.e.size() < 2 || c.e[1] != gl::SPOT_CUTOFF || c.v.empty()) return false;
+    const double deg = c.v[0];
+    return deg == 90 || static_cast<float>(std::cos(deg * std::numbers::pi / 180)) == 1.0f;
+  });
+  return edge && failing_colours_darker(in.cmp) ? kColourParts : 0;
+}
+
+PartSet pred_PowZeroZero(const RuleInput& in) {
+  // GL 2.1 §2.1.1 fixes 0^0 = 1; (n·ĥ)^0 with n·ĥ = 0 lights the specular term fully. Only a scene with a
+  // specular material and a specular light (LIGHT0's is (1,1,1,1) unless set) can show it.
+  const Scene& s = in.scene;
+  auto rgb_nonzero = [](const Call& c) { return c.v.size() >= 3 && (c.v[0] != 0 || c.v[1] != 0 || c.v[2] != 0); };
+  const bool zero = enabled(s, gl::LIGHTING) && any_call(s, [](const Call& c) {
+                      return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SHININESS && !c.v.empty() &&
+                             c.v[0] == 0;
+                    });
+  const bool specMaterial = any_call(s, [&](const Call& c) {
+    return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
+  });
+  const bool lightSpecSet = any_call(s, [](const Call& c) {
+    return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR;
+  });
+  const bool specLight = !lightSpecSet || any_call(s, [&](const Call& c) {
+    return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
+  });
+  return zero && specMaterial && specLight && failing_colours_darker(in.cmp) ? kColourParts : 0;
+}
+
+PartSet pred_BackMaterialStale(const RuleInput& in) {
+  // GL 2.1 §2.14.2/§2.14.3: a back material set per vertex (directly or by COLOR_MATERIAL BACK) lights
+  // the back faces of that vertex with every channel of the new value.
+  const Scene& s = in.scene;
+  const bool twoSide = any_call(s, [](const Call& c) {
+    return c.op == Op::LightModel && !c.e.empty() && c.e[0] == gl::LIGHT_MODEL_TWO_SIDE && !c.v.empty() && c.v[0] != 0;
+  });
+  const bool materialPerVertex = any_call_in_begin_end(s, [](const Call& c) {
+    return c.op == Op::Material && !c.e.empty() && c.e[0] == gl::BACK;
+  });
+  const bool colorMaterialBack =
+      enabled(s, gl::COLOR_MATERIAL) &&
+      any_call(s, [](const Call& c) { return c.op == Op::ColorMaterial && !c.e.empty() && c.e[0] == gl::BACK; }) &&
+      any_call_in_begin_end(s, [](const Call& c) { return c.op == Op::Color; });
+  if (!twoSide || !(materialPerVertex || colorMaterialBack)) return 0;
+  for (const VertexRow& r : in.cmp.rows)
+    if (!r.pass && is_colour_field(r.field) && r.field != "g" && r.field != "b") return 0;
+  return kColourParts;
+}
+
+PartSet pred_FarClipDiscarded(const RuleInput& in) {
+  // GL 2.1 §2.12: a segment with one endpoint inside the clip volume keeps a clipped piece, however far
+  // the other endpoint lies (§2.1.1 admits coordinates up to 2^32).
+  if (in.clipMagnitude < 16777216.0 || primitive_count(in.gl) >= primitive_count(in.ref)) return 0;
+  return part_bit(FailurePart::VertexStructure) | kRasterParts;
+}
+
+bool any_size(const Scene& s, Op op, const std::function<bool(float)>& p) {
+  return any_call(s, [&](const Call& c) { return c.op == op && !c.v.empty() && p(c.v[0]); });
+}
+
+PartSet pred_PointSizeUnrounded(const RuleInput& in) {
+  // GL 2.1 §3.3.1: a non-antialiased point of size s covers the (rounded s)-square centred on
+  // floor(x + 1/2) for odd and floor(x) + 1/2 for even sizes.
+  const bool odd = draws(in.scene, {gl::POINTS}) && any_size(in.scene, Op::PointSize, [](float v) {
+                     return v != std::floor(v) || (v >= 2 && std::fmod(v, 2.0f) == 0);
+                   });
+  return odd ? kRasterParts : 0;
+}
+
+PartSet pred_LineWidthUnrounded(const RuleInput& in) {
+  // GL 2.1 §3.4.2: a non-antialiased wide line's width is rounded to the nearest integer.
+  const bool frac = draws(in.scene, {gl::LINES, gl::LINE_STRIP, gl::LINE_LOOP}) &&
+                    any_size(in.scene, Op::LineWidth, [](float v) { return v != std::floor(v); });
+  return frac ? kRasterParts : 0;
+}
+
+PartSet pred_LineGrazeFragment(const RuleInput& in) {
+  // GL 2.1 §3.4.1 rule 1: a segment that exits no diamond produces no fragment.
+  if (!draws(in.scene, {gl::LINES, gl::LINE_STRIP, gl::LINE_LOOP})) return 0;
+  for (Coverage c : in.ref.coverage)
+    if (c == Coverage::Near || c == Coverage::Must) return 0;
+  for (std::uint8_t m : in.cmp.coverageMask)
+    if (m == kMissing || m == kMoved) return 0;
+  return kRasterParts;
+}
+
+struct PredicateRow {
+  std::string_view name;
+  PartSet (*fn)(const RuleInput&);
+};
+
+constexpr PredicateRow kPredicates[] = {
+#define FF_X(id, name, what) {name, pred_##id},
+    FF_DEVIATION_PREDICATES(FF_X)
+#undef FF_X
+};
+
+}  // namespace
+
+bool is_deviation_predicate(std::string_view name) {
+  for (const PredicateRow& p : kPredicates)
+    if (p.name == name) return true;
+  return false;
+}
+
+std::vector<std::string> deviation_predicate_names() {
+  std::vector<std::string> out;
+  for (const PredicateRow& p : kPredicates) out.emplace_back(p.name);
+  return out;
+}
+
+PartSet failing_parts(const Scene& scene, const CompareResult& cmp) {
+  PartSet s = 0;
+  long failingRows = 0;
+  for (const VertexRow& r : cmp.rows) {
+    if (r.pass) continue;
+    ++failingRows;
+    if (is_colour_field(r.field)) s |= part_bit(FailurePart::VertexColor);
+    if (is_position_field(r.field)) s |= part_bit(FailurePart::VertexPosition);
+  }
+  if (cmp.vertices.ran && !cmp.vertices.pass && cmp.vertices.failures > failingRows)
+    s |= part_bit(FailurePart::VertexStructure);
+  if (cmp.coverage.ran && !cmp.coverage.pass) s |= part_bit(FailurePart::Coverage);
+  if (cmp.color.ran && !cmp.color.pass) s |= part_bit(FailurePart::PixelColor);
+  if (cmp.image.ran && !cmp.image.pass) s |= part_bit(FailurePart::Image);
+  if (scene.expect.noCrash && cmp.nanPixels > 0) s |= part_bit(FailurePart::NaN);
+  return s;
+}
+
+PartSet explained_parts(std::string_view name, const RuleInput& in) {
+  for (const PredicateRow& p : kPredicates)
+    if (p.name == name) return p.fn(in);
+  return 0;
+}
+
+RuleMatch match_rules(const DeviationList& list, const RuleInput& in) {
+  RuleMatch m;
+  m.failing = failing_parts(in.scene, in.cmp);
+  if (!m.failing) return m;
+  for (const Deviation& d : list.rules) {
+    const PartSet e = explained_parts(d.predicate, in) & m.failing;
+    if (!e) continue;
+    m.rules.push_back(&d);
+    m.explained |= e;
+  }
+  return m;
+}
+
+}  // namespace ff

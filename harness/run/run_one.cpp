@@ -1,0 +1,188 @@
+// One case on one backend: parse -> reference -> run -> compare -> judge -> record.
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include "harness/case/error.h"
+#include "harness/case/parser.h"
+#include "harness/golden/golden.h"
+#include "harness/judge/compare.h"
+#include "harness/judge/deviation_rules.h"
+#include "harness/judge/verdict.h"
+#include "harness/run/runner.h"
+#include "harness/worker/worker.h"
+
+namespace fs = std::filesystem;
+
+namespace ff {
+namespace {
+
+double now_seconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// A problem with the inputs (case text, golden), not with the backend: the run exits 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
+  CompareBounds b;
+  b.color = e.color;
+  b.position = e.position;
+  b.depth = e.depth;
+  // The colour layer compares only pixels one primitive may write, with §3.4.1's t (and §3.5.1's
+  // barycentrics) at the fragment's own centre. 1.5 pixels of colour gradient stays as slack because
+  // §3.4.2 "replicates" wide-line fragments, which may mean each replica carries its column's data
+  // while the reference evaluates t at every replica's centre; which reading the spec takes is open
+  // (without the slack llvmpipe fails 64 results over 33 line cases by up to 0.043).
+  b.pixelColor = e.color + 1.5 * e.gradient;
+  b.derivation = e.derivation;
+  for (const ToleranceOverride& t : s.tolerances) {
+    if (t.name == "color") { b.color = t.value; b.pixelColor = std::max(b.pixelColor, t.value); }
+    if (t.name == "position") b.position = t.value;
+    if (t.name == "depth") b.depth = t.value;
+    b.derivation += "; @tolerance " + t.name + " (" + t.reason + ")";
+  }
+  return b;
+}
+
+// The reference the backend is judged against: the oracle's fresh golden, or (with --live-reference)
+// the live tier. A missing or stale golden is an input error, never a silent fallback.
+RefRun reference_for(const Scene& s, const CaseContext& ctx, std::string& source) {
+  if (ctx.liveReference) {
+    source = "live reference, " + std::string(tier_name(ctx.liveTier));
+    return run_reference(s, RefOptions{ctx.liveTier, {}, true});
+  }
+  if (ctx.root.empty())
+    throw InputError("no project root (a folder with cases/ and golden/) above " + s.file +
+                     ", so no golden; pass --root DIR, or --live-reference to compare against a live tier");
+  std::optional<Golden> g = load_golden(ctx.root, s);
+  const std::string path = golden_path(ctx.root, s);
+  if (!g)
+    throw InputError("no golden " + path + "; bless it (ffconform bless " + s.file +
+                     "), or pass --live-reference to compare against a live tier");
+  if (golden_is_stale(*g, s))
+    throw InputError("golden " + path + " is stale: " + golden_staleness(*g, s) + "; re-bless it (ffconform bless " +
+                     s.file + "), or pass --live-reference");
+  source = "golden (" + g->tier + " oracle) " + path;
+  return RefRun{std::move(g->out), g->bounds, {}, {}};
+}
+
+// Plays the implementation under test: a real-GL worker, a reference tier, or a mutant.
+WorkerResult run_backend(const Scene& s, const Backend& backend, const CaseContext& ctx) {
+  if (const auto* gl = std::get_if<GlBackend>(&backend.kind)) return run_in_worker(s, *gl, ctx.timeoutSeconds);
+  WorkerResult w;
+  const double t0 = now_seconds();
+  RefOptions ro;
+  if (const auto* t = std::get_if<RefTierBackend>(&backend.kind)) ro.tier = t->tier;
+  if (const auto* m = std::get_if<MutantBackend>(&backend.kind)) {  // a mutant plays a float32 implementation
+    ro.tier = Tier::Float;
+    ro.variants.mutant = m->mutant;
+  }
+  w.out = run_reference(s, ro).out;
+  w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
+  w.status = WorkerStatus::Ok;
+  w.seconds = now_seconds() - t0;
+  return w;
+}
+
+const DeviationList* rules_for(const std::string& label, const CaseContext& ctx, DeviationList& local) {
+  if (ctx.rules)
+    if (auto it = ctx.rules->find(label); it != ctx.rules->end()) return &it->second;
+  if (ctx.root.empty()) return nullptr;
+  local = load_deviations(deviations_path(ctx.root, label));
+  return &local;
+}
+
+}  // namespace
+
+CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& ctx) {
+  CaseResult c;
+  c.file = s.file;
+  c.caseName = s.name;
+  c.title = s.title;
+  c.tags = s.tags;
+  c.backend = backend.label();
+  const double t0 = now_seconds();
+  try {
+    // reference
+    std::string source;
+    RefRun ref = reference_for(s, ctx, source);
+    c.info["reference"] = source;
+    c.bounds = bounds_for(ref.bounds, s);
+    // run
+    WorkerResult w = run_backend(s, backend, ctx);
+    c.signal = w.signal;
+    c.stderrTail = w.stderrTail;
+    for (auto& [k, v] : w.out.info) c.info[k] = v;
+    if (w.status == WorkerStatus::Unsupported) c.info["ffconform.unsupported"] = "backend";
+    // compare
+    const bool ok = w.status == WorkerStatus::Ok;
+    if (ok) c.cmp = compare_outputs(s, ref.out, w.out, c.bounds);
+    // judge: the magnitudes (a live double run when the reference came from a golden) only matter for
+    // a failure, where they give the loose bound and the rules' clip magnitude.
+    JudgeContext jc;
+    DeviationList local;
+    jc.ref = &ref.out;
+    jc.bounds = &c.bounds;
+    if (ok && !c.cmp.passed()) {
+      if (ref.magnitudes.extent == 0) ref.magnitudes = run_reference(s, RefOptions{Tier::Double, {}, true}).magnitudes;
+      jc.loose = ref::loose_bounds(ref.bounds, ref.magnitudes);
+      jc.clipMagnitude = ref.magnitudes.clip;
+      jc.rules = rules_for(c.backend, ctx, local);
+      c.info["loose bound"] = jc.loose->derivation;
+    }
+    const Judgement j = judge(s, WorkerOutcome{w.status, w.message, ok ? &w.out : nullptr}, ok ? &c.cmp : nullptr, jc);
+    c.verdict = j.verdict;
+    c.message = j.message;
+    c.deviation = j.deviation;
+    // record
+    if (!ctx.imagesDir.empty() && ok && c.verdict != Verdict::Pass) {
+      fs::path dir = fs::path(ctx.imagesDir) / c.backend / fs::path(s.name).parent_path();
+      write_case_images(ref.out, w.out, dir.string(), fs::path(s.name).filename().string(), c);
+    }
+  } catch (const InputError& e) {
+    c.verdict = Verdict::Fail;
+    c.message = std::string("input error: ") + e.what();
+    c.info["ffconform.error"] = "input";
+  } catch (const DeviationFileError& e) {
+    c.verdict = Verdict::Fail;
+    c.message = std::string("input error: ") + e.what();
+    c.info["ffconform.error"] = "input";
+  } catch (const std::exception& e) {  // a defect of the suite, reported as this case's failure
+    c.verdict = Verdict::Fail;
+    c.message = std::string("internal error: ") + e.what();
+  }
+  c.seconds = now_seconds() - t0;
+  return c;
+}
+
+CaseResult run_one(const std::string& caseFile, const Backend& backend, const CaseContext& ctx) {
+  Scene s;
+  try {
+    s = parse_case_file(caseFile);  // parse
+  } catch (const UserError& e) {
+    CaseResult c;
+    c.file = caseFile;
+    c.caseName = scene_name_for(caseFile);
+    c.backend = backend.label();
+    c.verdict = Verdict::Fail;
+    c.message = std::string("input error: bad case file: ") + e.what();
+    c.info["ffconform.error"] = "input";
+    return c;
+  }
+  return run_scene(s, backend, ctx);
+}
+
+std::string result_signature(const CaseResult& c) {
+  std::string sig(verdict_name(c.verdict));
+  if (c.verdict == Verdict::KnownDeviation && c.deviation) return sig + ":" + c.deviation->rule;
+  if (c.verdict == Verdict::Pass) return sig;
+  Scene none;
+  const std::string parts = describe_parts(failing_parts(none, c.cmp));
+  return parts.empty() ? sig : sig + ":" + parts;
+}
+
+}  // namespace ff
