@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -71,7 +72,8 @@ std::vector<pid_t> children_of(pid_t pid) {
   return out;
 }
 
-// Folders of cases slow enough (MPFR tier) that a job is still running when the test kills it.
+// Enough cases on a real-GL backend (a worker process per case) that a job is still running when the
+// test kills it.
 const std::string kSlowCases = kSrc + "/cases/clip " + kSrc + "/cases/raster";
 
 // Starts `ffconform run` in the background; returns its pid. Output goes to `log`.
@@ -101,13 +103,16 @@ std::string slurp(const fs::path& p) {
 // A SIGKILLed job: the run exits 3 (incomplete), names the results it lacks, and never merges the job
 // files an earlier run left in the same --out.
 TEST(Gate, KilledJobMakesTheRunIncompleteAndNamesTheMissingCases) {
+#ifndef FFCONFORM_WITH_GL
+  GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
+#endif
   const fs::path out = temp_dir("killed");
   // Files an earlier, killed run could have left: neither name may be read by this run.
   for (const char* stale : {".job-0.json", ".job-1.json"}) {
-    std::ofstream(out / stale) << R"({"cases":[{"case":"stale/from_another_run","backend":"ref:mpfr",)"
+    std::ofstream(out / stale) << R"({"cases":[{"case":"stale/from_another_run","backend":"osmesa-llvmpipe",)"
                                << R"("verdict":"PASS","file":"x.case"}],"environment":{},"seconds":0,"command":""})";
   }
-  const pid_t run = spawn_run("--backend ref:mpfr -j 2 --quiet --no-report --out " + out.string() + " " + kSlowCases,
+  const pid_t run = spawn_run("--backend osmesa -j 2 --quiet --no-report --out " + out.string() + " " + kSlowCases,
                               out / "log.txt");
   std::vector<pid_t> jobs;
   for (int i = 0; i < 200 && jobs.size() < 2; ++i) {
@@ -179,14 +184,16 @@ TEST(Gate, VerdictsDoNotDependOnTheWorkingDirectory) {
   EXPECT_EQ(fromTmp.status, fromRoot.status) << fromTmp.output;
   auto verdicts = [](const fs::path& p) {
     std::vector<std::string> v;
-    for (const json& c : read_json(p)["cases"])
+    const json r = read_json(p);
+    for (const json& c : r["cases"])
       v.push_back(c["case"].get<std::string>() + " " + c["backend"].get<std::string>() + " " +
                   c["verdict"].get<std::string>());
     return v;
   };
   const auto a = verdicts(out / "root" / "results.json"), b = verdicts(out / "tmp" / "results.json");
   EXPECT_EQ(a, b);
-  EXPECT_NE(std::find(a.begin(), a.end(), "extreme/spot_cutoff0_aligned osmesa-llvmpipe KNOWN-DEVIATION"), a.end());
+  EXPECT_NE(std::find(a.begin(), a.end(), "extreme/spot_cutoff0_aligned osmesa-llvmpipe KNOWN-DEVIATION"), a.end())
+      << testing::PrintToString(a);
   EXPECT_NE(fromTmp.output.find("golden/deviations/osmesa-llvmpipe.txt"), std::string::npos) << fromTmp.output;
   fs::remove_all(out);
 }
