@@ -1,12 +1,11 @@
-// The error model: how far a correct float32 GL implementation may be from the oracle, per term the
-// draw uses (its Features mask). Derivation (docs/error-model.md):
-//   §2.1.1 asks each floating-point operation to be accurate to about 1 part in 10^5 (ε = 1e-5) and
-//   fixes 0^0 = 1. A term computed with k dependent operations on values of magnitude M carries at
-//   most k·ε·M (first order). Exponentiation x^s multiplies a relative error δ of x by s (its
-//   condition number), so (n⊙ĥ)^s carries (s+1)·k·ε relative. The sum over lights adds the bounds.
-//   Conversion of a colour to the framebuffer may round: + ½ LSB of an 8-bit channel (§2.14.9).
-//   Window coordinates: k operations over the clip-space magnitude, scaled by the viewport, plus the
-//   subpixel snapping of 2^-bits px. Every bound is an upper bound; none is widened to absorb a
+// The error model: how far a correct float32 GL implementation may be from the oracle. Derivation
+// (docs/error-model.md): §2.1.1 asks each floating-point operation to be accurate to about 1 part in
+// 10^5 (ε = 1e-5) and fixes 0^0 = 1. A term computed with k dependent operations on values of
+// magnitude M carries at most k·ε·M (first order); a function of such a term adds its derivative
+// times that error. Each vertex's colour and window bounds come from its own values
+// (ref/vertex_bounds.h); a scene's bound is the largest over its vertices. Conversion of a colour to
+// the framebuffer may round: + ½ LSB of an 8-bit channel (§2.14.9). Window coordinates add the
+// subpixel snapping of 2^-bits px. Every bound is an upper bound; none is widened to absorb a
 //   difference the spec forbids (a decision at an exact threshold — spot edge, n·VP = 0 — is not
 //   covered and must not be).
 #pragma once
@@ -14,6 +13,7 @@
 #include <initializer_list>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "ref/features.h"
 #include "ref/scalar.h"
@@ -27,92 +27,59 @@ struct ErrorBounds {
   double depth = 0;       // window z
   double gradient = 0;    // largest colour change per pixel along a drawn primitive (for the pixel layer)
   std::string derivation;
+  // Draws with a vertex whose colour is a tie (ref/vertex_bounds.h): their colours are not compared.
+  std::vector<int> colorTieDraws;
   void merge(const ErrorBounds& o) {
     color = std::max(color, o.color);
     position = std::max(position, o.position);
     depth = std::max(depth, o.depth);
     gradient = std::max(gradient, o.gradient);
     if (derivation.find(o.derivation) == std::string::npos) derivation += (derivation.empty() ? "" : "; ") + o.derivation;
+    for (int d : o.colorTieDraws)
+      if (std::find(colorTieDraws.begin(), colorTieDraws.end(), d) == colorTieDraws.end()) colorTieDraws.push_back(d);
   }
 };
 
 namespace errmodel {
 inline constexpr double kEps = 1e-5;             // §2.1.1 per operation
 inline constexpr double kHalfLsb = 0.5 / 255.0;  // §2.14.9 conversion to an 8-bit channel
-// Operation counts (multiplies + adds + divides + square roots) along each term's dependency chain.
-inline constexpr int kOpsTransform = 14;   // 4x4 modelview (7 deep) then projection (7 deep)
-inline constexpr int kOpsNormal = 12;      // inverse-transpose 3x3 (5), rescale (3), normalise (4)
-inline constexpr int kOpsLightVec = 10;    // VP = P − V, its length and normalisation
-inline constexpr int kOpsDot = 5;
-inline constexpr int kOpsHalf = 10;        // VP̂ + VP̂_e and its normalisation
-inline constexpr int kOpsAtt = 8;          // d, d², the polynomial and its reciprocal
-inline constexpr int kOpsProduct = 2;      // material × light, × factor
+// Operation counts (multiplies + adds + divides + square roots) along each term's dependency chain;
+// the lighting terms' counts are in ref/vertex_bounds.h.
+// 4x4 modelview then projection, 24 each: the row (7) on entries that carry their construction and
+// one stack multiply (17), as ref/vertex_bounds.h's kOpsMatrixProduct.
+inline constexpr int kOpsTransform = 48;
 // A clip-generated vertex's colour a + s·(b − a) (§2.14.8) with s = d_a/(d_a − d_b): 2 distances, the
 // difference, the quotient, the lerp's subtract-multiply-add. Colours are clamped to [0,1] before
 // clipping (§2.14.6), so |b − a| <= 1 and the term is absolute. Whether a draw clips is not known when
 // its bounds are derived, so every colour bound carries it (+6e-5 = 0.015 LSB for float32 GL).
 inline constexpr int kOpsClip = 6;
 
-template <class S> double mag3(const Vec4<S>& c) {
-  return std::max({std::fabs(Traits<S>::to_double(c.x)), std::fabs(Traits<S>::to_double(c.y)),
-                   std::fabs(Traits<S>::to_double(c.z))});
-}
 }  // namespace errmodel
 
-// Colour bound for the lighting state current at a draw (one face; the larger of front and back).
-template <class S> ErrorBounds lighting_bounds(const LightingState<S>& st, const Features& f) {
+// The part of every colour bound that does not depend on the vertex: the clip lerp and the conversion
+// to 8 bits. A lit vertex adds its own lighting terms (ref/vertex_bounds.h, vertex_color_bound).
+inline ErrorBounds color_floor_bounds(const Features& f) {
   using namespace errmodel;
   ErrorBounds b;
-  if (!(f.bits & kLighting)) {
-    b.color = kOpsClip * kEps + kHalfLsb;   // unlit: the colour passes through, clip lerp and conversion only
-    b.derivation = "unlit: clip lerp 6 ops·1e-5 + ½ LSB";
-    return b;
-  }
-  double worst = 0;
-  for (int face = 0; face < ((f.bits & kTwoSide) ? 2 : 1); ++face) {
-    const MaterialState<S>& m = st.material[face];
-    // Colour material may replace a material colour by the current colour; the catalogue's colours lie
-    // in [0,1], so those terms are bounded by 1.
-    double cm = (f.bits & kColorMaterial) ? 1.0 : 0.0;
-    double e = (mag3(m.emission) + mag3(m.ambient) * mag3(st.model.ambient) + cm) * kOpsProduct * kEps;
-    for (int i = 0; i < gl::kMaxLights; ++i) {
-      if (!((f.lightMask >> i) & 1u)) continue;
-      const LightState<S>& l = st.lights[i];
-      const LightFeatures& lf = f.light[i];
-      double amb = (std::max(mag3(m.ambient), cm)) * mag3(l.ambient);
-      double dif = (std::max(mag3(m.diffuse), cm)) * mag3(l.diffuse);
-      double spe = (std::max(mag3(m.specular), cm)) * mag3(l.specular);
-      double shin = Traits<S>::to_double(m.shininess);
-      // Relative error of each factor, first order.
-      double relDot = (kOpsNormal + kOpsLightVec + kOpsDot) * kEps;
-      double relSpec = lf.specular ? (shin + 1) * (kOpsNormal + kOpsLightVec + kOpsHalf + kOpsDot) * kEps : 0;
-      double relAtt = lf.attenuated ? kOpsAtt * kEps : 0;
-      double relSpot = lf.spot ? (Traits<S>::to_double(l.spotExponent) + 1) * (kOpsLightVec + kOpsDot) * kEps : 0;
-      // The attenuation/spot factors are at most 1 (k0 ≥ 1 is not guaranteed: bound by 1/k0 when k1=k2=0).
-      double scale = 1.0;
-      if (lf.attenuated) {
-        double k0 = Traits<S>::to_double(l.constantAtt);
-        scale = k0 > 0 ? std::max(1.0, 1.0 / k0) : 1e30;
-      }
-      double sum = amb + dif + (lf.specular ? spe : 0);
-      e += scale * (amb * kOpsProduct * kEps + dif * (relDot + kOpsProduct * kEps) +
-                    (lf.specular ? spe * (relSpec + kOpsProduct * kEps) : 0) + sum * (relAtt + relSpot));
-    }
-    worst = std::max(worst, e);
-  }
-  b.color = worst + kOpsClip * kEps + kHalfLsb;
-  b.derivation = "lighting[" + f.describe() + "]: Σ terms·ops·1e-5 (§2.1.1) + clip lerp 6 ops·1e-5 + ½ LSB";
+  b.color = kOpsClip * kEps + kHalfLsb;
+  b.derivation = (f.bits & kLighting) ? "lighting[" + f.describe() + "]: per vertex, Σ_i att_i·spot_i·terms from the "
+                                        "vertex's own d, P̂V·ŝ, n·VP̂, n·ĥ (§2.1.1) + clip lerp 6 ops·1e-5 + ½ LSB"
+                                      : "unlit: clip lerp 6 ops·1e-5 + ½ LSB";
   return b;
 }
 
-// Window-coordinate bound for a vertex whose |NDC| is at most `ndcMagnitude` (§2.11.1).
+// Window-coordinate bound for a vertex that clipping generates (§2.12, §2.14.8), |NDC| at most
+// `ndcMagnitude`: its inputs are the clipped endpoints, so the magnitude bound of 51 ops (48 transform,
+// divide and viewport 3) over the viewport's half extent holds as long as the interpolation parameter
+// is well conditioned (M/D < 10, docs/error-model.md §2). Vertices inside the view volume get their
+// own bound (vertex_window_bound).
 inline ErrorBounds position_bounds(double ndcMagnitude, int viewportW, int viewportH, int subpixelBits) {
   using namespace errmodel;
   ErrorBounds b;
   double extent = 0.5 * std::max(viewportW, viewportH);
   b.position = (kOpsTransform + 3) * kEps * extent * (1 + ndcMagnitude) + std::ldexp(1.0, -subpixelBits);
   b.depth = (kOpsTransform + 3) * kEps * (1 + ndcMagnitude) + std::ldexp(1.0, -24);
-  b.derivation = "window: (14+3) ops·1e-5·(viewport/2)·(1+|ndc|) + 2^-subpixel";
+  b.derivation = "clip-generated vertices: (48+3) ops·1e-5·(viewport/2)·(1+|ndc|) + 2^-subpixel";
   return b;
 }
 
@@ -130,6 +97,7 @@ inline ErrorBounds tier_bounds(const ErrorBounds& gl, double opEps, int subpixel
   b.position = std::max(0.0, gl.position - std::ldexp(1.0, -subpixelBits)) * k;
   b.depth = std::max(0.0, gl.depth - std::ldexp(1.0, -24)) * k;
   b.gradient = gl.gradient;
+  b.colorTieDraws = gl.colorTieDraws;
   b.derivation = "tier: (" + gl.derivation + ") with 1e-5 -> " + std::to_string(opEps) + ", no conversion, no snapping";
   return b;
 }

@@ -6,6 +6,8 @@
 // It records what feedback would report (§5.3), the image, and the coverage classes.
 #pragma once
 #include <algorithm>
+#include <array>
+#include <string>
 #include <vector>
 
 #include "ref/clip.h"
@@ -18,6 +20,7 @@
 #include "ref/raster_point.h"
 #include "ref/raster_polygon.h"
 #include "ref/state.h"
+#include "ref/vertex_bounds.h"
 #include "ref/vertex_stage.h"
 #include "ref/window.h"
 
@@ -179,7 +182,11 @@ template <class S> class Machine {
     verts_.clear();
     features_ = derive_features(lighting_);
     drawFeatures_.push_back(features_);
-    bounds_.merge(lighting_bounds(lighting_, features_));
+    bounds_.merge(color_floor_bounds(features_));
+    absModelview_ = abs_matrix(modelview_.top().m);
+    absProjection_ = abs_matrix(projection_.top().m);
+    anyClipPlane_ = false;
+    for (bool on : clipPlanes_.enabled) anyClipPlane_ = anyClipPlane_ || on;
   }
 
   void vertex(float x, float y, float z, float w) { verts_.push_back(process_vertex(Vec4<S>(S(x), S(y), S(z), S(w)))); }
@@ -198,11 +205,7 @@ template <class S> class Machine {
 
   const std::vector<Features>& draw_features() const { return drawFeatures_; }
   // The error model's bounds for everything drawn so far (ref/error_model.h).
-  ErrorBounds bounds() const {
-    ErrorBounds b = bounds_;
-    b.merge(position_bounds(maxNdc_, viewport_.w, viewport_.h, opt_.variants.subpixelBits));
-    return b;
-  }
+  ErrorBounds bounds() const { return bounds_; }
   const LightingState<S>& lighting() const { return lighting_; }
 
   // Exposed for tests and the bench: the whole per-vertex stage for the current state.
@@ -211,7 +214,7 @@ template <class S> class Machine {
     PipeVertex<S> pv;
     pv.eye = mv.m * obj;
     pv.clip = projection_.top().m * pv.eye;
-    track_ndc(pv.clip);
+    const double eyeMag = track_window_bound(obj, pv);
     if (lighting_.enabled) {
       LightingInput<S> in;
       in.eyePos = eye_point(pv.eye);
@@ -227,6 +230,7 @@ template <class S> class Machine {
       if constexpr (std::is_floating_point_v<S>)
         if (opt_.specialised && opt_.variants.mutant == Mutant::None) k = specialised_kernel<S>(features_.kernel_key());
       LitColors<S> lit = k(lighting_, in, lo);
+      track_color_bound(in, eyeMag, lit);
       pv.front = clamp_color(lit.primary[0]);
       pv.back = clamp_color(lit.primary[1]);
       pv.frontSec = clamp_color(lit.secondary[0]);
@@ -275,12 +279,60 @@ template <class S> class Machine {
     return Vec4<S>(cl(c.x), cl(c.y), cl(c.z), cl(c.w));
   }
 
-  void track_ndc(const Vec4<S>& c) {
-    double w = Traits<S>::to_double(c.w);
-    if (!(w > 0)) return;
-    double m = std::max({std::fabs(Traits<S>::to_double(c.x)), std::fabs(Traits<S>::to_double(c.y)),
-                         std::fabs(Traits<S>::to_double(c.z))}) / w;
-    if (std::isfinite(m)) maxNdc_ = std::max(maxNdc_, std::min(m, 1.0));  // clipped vertices lie within |ndc| ≤ 1
+  using AbsMatrix = std::array<double, 16>;   // |m_ij|, column-major as glm
+  static AbsMatrix abs_matrix(const Mat4<S>& m) {
+    AbsMatrix a{};
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) a[c * 4 + r] = std::fabs(Traits<S>::to_double(m[c][r]));
+    return a;
+  }
+  static void abs_times(const AbsMatrix& a, const double in[4], double out[4]) {
+    for (int r = 0; r < 4; ++r) out[r] = a[r] * in[0] + a[4 + r] * in[1] + a[8 + r] * in[2] + a[12 + r] * in[3];
+  }
+
+  // The vertex's window bound (ref/vertex_bounds.h) from the magnitudes its two matrix products add
+  // up (|P|·|M|·|obj|); a vertex outside the view volume, or any vertex while a user clip plane is on,
+  // may make clipping generate vertices, which get the generated-vertex bound. Returns the eye-space
+  // magnitude over |w_e|, for the lighting bound.
+  double track_window_bound(const Vec4<S>& obj, const PipeVertex<S>& pv) {
+    const double o[4] = {std::fabs(Traits<S>::to_double(obj.x)), std::fabs(Traits<S>::to_double(obj.y)),
+                         std::fabs(Traits<S>::to_double(obj.z)), std::fabs(Traits<S>::to_double(obj.w))};
+    double me[4], mc[4];
+    abs_times(absModelview_, o, me);
+    abs_times(absProjection_, me, mc);
+    const double c[4] = {Traits<S>::to_double(pv.clip.x), Traits<S>::to_double(pv.clip.y),
+                         Traits<S>::to_double(pv.clip.z), Traits<S>::to_double(pv.clip.w)};
+    const bool inside = c[3] > 0 && std::fabs(c[0]) <= c[3] && std::fabs(c[1]) <= c[3] && std::fabs(c[2]) <= c[3];
+    const int bits = opt_.variants.subpixelBits;
+    if (inside) {
+      const WindowBound wb = vertex_window_bound(c, mc, viewport_.x, viewport_.y, viewport_.w, viewport_.h,
+                                                 Traits<S>::to_double(depthRange_.n),
+                                                 Traits<S>::to_double(depthRange_.f), bits);
+      bounds_.position = std::max(bounds_.position, wb.position);
+      bounds_.depth = std::max(bounds_.depth, wb.depth);
+    }
+    if (mode_ != gl::POINTS && (!inside || anyClipPlane_))
+      bounds_.merge(position_bounds(1.0, viewport_.w, viewport_.h, bits));
+    const double we = std::fabs(Traits<S>::to_double(pv.eye.w));
+    return std::max({me[0], me[1], me[2]}) / we;
+  }
+
+  // The lit vertex's colour bound (ref/vertex_bounds.h): the floor (clip lerp, ½ LSB) plus its own
+  // lighting terms; a tie marks the draw's colours as not compared, with the reason in the derivation.
+  void track_color_bound(const LightingInput<S>& in, double eyeMag, const LitColors<S>& lit) {
+    const double nl = std::sqrt(Traits<S>::to_double(dot(current_.normal, current_.normal)));
+    // Under SEPARATE_SPECULAR_COLOR the primary omits the specular sum the bound covers: no clamp test.
+    const bool separate = features_.bits & kSeparateSpecular;
+    const VertexBoundInput<S> vin{in.eyePos, eyeMag, in.normal, nl};
+    const VertexColorBound vb = vertex_color_bound(lighting_, features_, vin, separate ? nullptr : lit.primary);
+    if (vb.tie) {
+      ErrorBounds t;
+      t.colorTieDraws.push_back(drawIndex_);
+      t.derivation = "draw " + std::to_string(drawIndex_) + " colour a tie (" + vb.tie + "): not compared";
+      bounds_.merge(t);
+      return;
+    }
+    bounds_.color = std::max(bounds_.color, errmodel::kOpsClip * errmodel::kEps + errmodel::kHalfLsb + vb.color);
   }
 
   // Largest per-pixel colour change between two window vertices (the pixel layer's slack for the
@@ -528,7 +580,8 @@ template <class S> class Machine {
     Vec4<S> color{}, secondary{};   // its one colour (valid only when uniform)
   } lastSegment_;
   ErrorBounds bounds_;
-  double maxNdc_ = 0;
+  AbsMatrix absModelview_{}, absProjection_{};   // at the current draw's Begin (constant inside it)
+  bool anyClipPlane_ = false;
 };
 
 }  // namespace ff::ref

@@ -28,6 +28,13 @@ enum class Mutant : std::uint8_t {
   NoClampBeforeInterp,    // colours interpolated before clamping to [0,1]
   FrontColorForBack,      // back-facing polygons get the front colour under two-sided lighting
   BresenhamXOnly,         // the slide's Bresenham (|m| <= 1) on every line, steep ones too: x steps only
+  // Sensitivity mutants: the correct reference whose output is then moved by a fixed small amount
+  // (harness/sensitivity.cpp), to show that each case's bounds can see an error of that size.
+  SenseVertexColor,       // one channel of one feedback vertex's colour by 2/255
+  SenseWindowXY,          // one feedback vertex's window x by 0.25 px
+  SenseWindowZ,           // one feedback vertex's window z by 1e-4
+  SensePixelColor,        // one channel of one pixel the colour layer compares by 2/255
+  SensePixelRemoved,      // one covered pixel the coverage layer requires set to the clear colour
 };
 inline constexpr Mutant kAllMutants[] = {
     Mutant::SlideHalfVector,   Mutant::SpecularWithoutFi,  Mutant::AttenuateDirectional,
@@ -35,6 +42,8 @@ inline constexpr Mutant kAllMutants[] = {
     Mutant::LastPixelDrawn,    Mutant::ClipFromFarEndpoint, Mutant::NoClampBeforeInterp,
     Mutant::FrontColorForBack};
 inline constexpr Mutant kLegalControls[] = {Mutant::BresenhamTruncated};
+inline constexpr Mutant kSensitivityMutants[] = {Mutant::SenseVertexColor, Mutant::SenseWindowXY, Mutant::SenseWindowZ,
+                                                 Mutant::SensePixelColor, Mutant::SensePixelRemoved};
 
 constexpr std::string_view mutant_name(Mutant m) {
   switch (m) {
@@ -50,6 +59,11 @@ constexpr std::string_view mutant_name(Mutant m) {
     case Mutant::NoClampBeforeInterp: return "no-clamp-before-interp";
     case Mutant::FrontColorForBack: return "front-color-for-back";
     case Mutant::BresenhamXOnly: return "bresenham-x-only";
+    case Mutant::SenseVertexColor: return "sense-vertex-color";
+    case Mutant::SenseWindowXY: return "sense-window-xy";
+    case Mutant::SenseWindowZ: return "sense-window-z";
+    case Mutant::SensePixelColor: return "sense-pixel-color";
+    case Mutant::SensePixelRemoved: return "sense-pixel-removed";
   }
   return "?";
 }

@@ -1,9 +1,9 @@
 from common import *
 D = "extreme/"
 SL = "GL 2.1 §2.14.1 (Lighting)"
-def case(name, what, exp, title, tags, body, size=(32, 32), robust=False):
+def case(name, what, exp, title, tags, body, size=(32, 32), robust=False, tol=""):
     write(D + name + ".case", what + "\n" + ("Expected: a defined verdict only (no crash, no hang): outside the spec's ranges. " if robust else "Expected (hand calculation): ") + exp,
-          title, "extreme " + tags, body, size, "@robustness" if robust else "")
+          title, "extreme " + tags, body, size, "@robustness" if robust else tol)
 O = ortho(32, 32, -100, 100)
 LIT0 = O + dark() + "Enable LIGHTING\nEnable LIGHT0\nLightModel LIGHT_MODEL_AMBIENT 0 0 0 1\n"
 def L0(amb=(0, 0, 0, 1), dif=(0, 0, 0, 1), spec=(0, 0, 0, 1), pos=(0, 0, 1, 0)): return light(0, amb, dif, spec, pos)
@@ -13,7 +13,8 @@ def pts(normals, y=10.5): return "Begin POINTS\n" + "".join("  Normal %s\n  Vert
 cs = [1.0, 1 - 2 ** -24, 1 - 2 ** -20, 0.999]
 case("shininess128_near_one", "Shininess 128 with n.h = 1, 1-2^-24, 1-2^-20, 0.999 (h = +z exactly, so n.h is the normal's z, exact in binary32). pow is ill-conditioned here: relative error x 128. " + SL + ".",
      "1, (1-2^-24)^128 = 0.9999924, (1-2^-20)^128 = 0.9998779, 0.999^128 = 0.8798.", "shininess 128 near n.h = 1", "specular shininess",
-     LIT0 + L0(spec=(1, 1, 1, 1)) + "Material FRONT SPECULAR 1 1 1 1\nMaterial FRONT SHININESS 128\n" + pts(["%s 0 %s" % (f(math.sqrt(max(0, 1 - c * c))), "0x%s" % float(c).hex()[2:] if False else repr(c)) for c in cs]))
+     LIT0 + L0(spec=(1, 1, 1, 1)) + "Material FRONT SPECULAR 1 1 1 1\nMaterial FRONT SHININESS 128\n" + pts(["%s 0 %s" % (f(math.sqrt(max(0, 1 - c * c))), "0x%s" % float(c).hex()[2:] if False else repr(c)) for c in cs]),
+     tol="@tolerance color 0.071 the error model's own bound at n.h = 1, shininess 128: 128 x 53 ops x 1e-5 (docs/error-model.md §2.2, specular)")
 # 2: shininess x n.h grid; L = +x: h = normalize(1,0,1), n.h exactly 0 for n = (1,0,-1)
 for s, tag in [(0, "0"), (1e-6, "1e-6"), (127.99, "127.99"), (128, "128")]:
     pw = lambda x: 1.0 if s == 0 else (0.0 if x <= 0 else x ** s)
@@ -64,7 +65,8 @@ case("spot_cutoff_tiny", "Spot cutoff 0.01 deg: cos(0.01 deg) = 1 - 1.5e-8 round
      LIT0 + L0(amb=(1, 1, 1, 1), pos=(10.5, 10.5, 10, 1)) + "Light LIGHT0 SPOT_DIRECTION 0 0 -1\nLight LIGHT0 SPOT_CUTOFF 0.01\nLight LIGHT0 SPOT_EXPONENT 128\nMaterial FRONT AMBIENT 1 1 1 1\nBegin POINTS\n  Normal 0 0 1\n  Vertex 10.5 10.5 0\n  Vertex 10.5873 14.5 0\nEnd\n")
 case("spot_behind_exponent128", "Vertices behind a 45-degree spot with exponent 128: PV.s < 0, outside the cone -> spot 0 (never pow of a negative base). GL 2.1 §2.14.1.",
      "all three vertices 0; one vertex in the cone on the axis: 1.", "vertices behind a spot light", "spot",
-     LIT0 + L0(amb=(1, 1, 1, 1), pos=(16.5, 16.5, 0, 1)) + "Light LIGHT0 SPOT_DIRECTION 1 0 0\nLight LIGHT0 SPOT_CUTOFF 45\nLight LIGHT0 SPOT_EXPONENT 128\nMaterial FRONT AMBIENT 1 1 1 1\nBegin POINTS\n  Normal 0 0 1\n  Vertex 6.5 16.5 0\n  Vertex 10.5 20.5 0\n  Vertex 12.5 12.5 0\n  Vertex 26.5 16.5 0\nEnd\n")
+     LIT0 + L0(amb=(1, 1, 1, 1), pos=(16.5, 16.5, 0, 1)) + "Light LIGHT0 SPOT_DIRECTION 1 0 0\nLight LIGHT0 SPOT_CUTOFF 45\nLight LIGHT0 SPOT_EXPONENT 128\nMaterial FRONT AMBIENT 1 1 1 1\nBegin POINTS\n  Normal 0 0 1\n  Vertex 6.5 16.5 0\n  Vertex 10.5 20.5 0\n  Vertex 12.5 12.5 0\n  Vertex 26.5 16.5 0\nEnd\n",
+     tol="@tolerance color 0.22 the error model's own bound on the cone axis with spot exponent 128: 128 x the light direction's error, light 10 px away (docs/error-model.md §2.2, spot)")
 case("local_viewer_l_equals_minus_v", "Local viewer, two-sided, back face, light exactly opposite the view vector: VP + VP_e = 0 and h = normalize(0).", "any colour, no crash.",
      "half vector of zero length", "specular localviewer",
      LIT0 + "LightModel LIGHT_MODEL_LOCAL_VIEWER 1\nLightModel LIGHT_MODEL_TWO_SIDE 1\n" + L0(spec=(1, 1, 1, 1), pos=(0, 0, -20, 1)) + "Material FRONT_AND_BACK SPECULAR 1 1 1 1\nMaterial FRONT_AND_BACK SHININESS 5\nBegin POINTS\n  Normal 0 0 1\n  Vertex 0 0 -10\nEnd\n", robust=True)

@@ -338,16 +338,17 @@ for kind, args in [("sphere", "slices=12 stacks=6 radius=1"), ("torus", "slices=
 # ---------------- term-isolation ramps (SGI conform style) ----------------
 RAMP_NOTE = ("Term-isolation ramp in the manner of the SGI conformance suite: a row of POINTS each with one parameter stepped in quarter-LSB steps (1/255/4). "
              "The vertex layer checks every value against per-vertex bounds, so monotonicity, step size and saturation at 1 follow from those bounds without a separate test.")
-def ramp(name, what, exp, setup, per):
+def ramp(name, what, exp, setup, per, extra=""):
     pts = []
     for k in range(1024):
         v = k / 1020
         pts.append((per(v), 0.5 + (k % 64), 0.5 + 4 * (k // 64)))
-    case(name, RAMP_NOTE + "\n" + what, exp, name.replace("_", " "), "ramp", PRE + setup + points(pts))
+    case(name, RAMP_NOTE + "\n" + what, exp, name.replace("_", " "), "ramp", PRE + setup + points(pts), extra=extra)
 ramp("ramp_emission", "Steps the emission red channel. " + S_LIGHT + ", clamp §2.14.6.", "red = k/1020 for k = 0..1023, clamped to 1 from k = 1020; green, blue 0.", lit() + light(0), lambda v: ["Material FRONT EMISSION %s 0 0 1" % f(v)])
 ramp("ramp_ambient", "Steps the material ambient green channel against a_cs = 1. " + S_LIGHT + ".", "green = k/1020, clamped at 1.", lit(lma=(1, 1, 1, 1)) + light(0), lambda v: ["Material FRONT AMBIENT 0 %s 0 1" % f(v)])
 ramp("ramp_diffuse", "Steps the material diffuse blue channel with n.L = 1. " + S_LIGHT + ".", "blue = k/1020, clamped at 1; alpha 1.", lit() + light(0, dif=(1, 1, 1, 1)) + "Normal 0 0 1\n", lambda v: ["Material FRONT DIFFUSE 0 0 %s 1" % f(v)])
-ramp("ramp_specular", "Steps the material specular (all channels) with n.h = 1, shininess 64. " + S_LIGHT + ".", "grey = k/1020 * 1^64, clamped at 1.", lit() + light(0, spec=(1, 1, 1, 1)) + "Normal 0 0 1\nMaterial FRONT SHININESS 64\n", lambda v: ["Material FRONT SPECULAR %s %s %s 1" % (f(v), f(v), f(v))])
+ramp("ramp_specular", "Steps the material specular (all channels) with n.h = 1, shininess 64. " + S_LIGHT + ".", "grey = k/1020 * 1^64, clamped at 1.", lit() + light(0, spec=(1, 1, 1, 1)) + "Normal 0 0 1\nMaterial FRONT SHININESS 64\n", lambda v: ["Material FRONT SPECULAR %s %s %s 1" % (f(v), f(v), f(v))],
+     extra="@tolerance color 0.037 the error model's own bound at n.h = 1, shininess 64: 64 x 53 ops x 1e-5 (docs/error-model.md §2.2, specular)")
 ramp("ramp_color_material", "Steps the current colour with ColorMaterial AMBIENT_AND_DIFFUSE; a_cs = 0.5, d_cl = 0.5. GL 2.1 §2.14.3.", "grey = 0.5 c + 0.5 c = c = k/1020, clamped at 1; alpha 1.", lit(lma=(0.5, 0.5, 0.5, 1)) + light(0, dif=(0.5, 0.5, 0.5, 1)) + "Normal 0 0 1\nColorMaterial FRONT AMBIENT_AND_DIFFUSE\nEnable COLOR_MATERIAL\n", lambda v: ["Color %s %s %s 1" % (f(v), f(v), f(v))])
 ramp("ramp_diffuse_cosine", "Steps n.L itself: normal (sqrt(1-c^2), 0, c) with c = k/1020 (c > 1 gives a non-unit normal without NORMALIZE, so saturation is tested too). " + S_LIGHT + ", §2.11.3.", "red = c = k/1020, clamped at 1.", lit() + light(0, dif=(1, 0, 0, 1)) + "Material FRONT DIFFUSE 1 1 1 1\n",
      lambda v: ["Normal %s 0 %s" % (f(math.sqrt(max(0, 1 - v * v))), f(v))])

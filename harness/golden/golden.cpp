@@ -164,6 +164,9 @@ std::string golden_text(const Golden& g, const std::string& imageRecord) {
   t += std::string("bounds ") + hex_double(g.bounds.color) + " " + hex_double(g.bounds.position) + " " + hex_double(g.bounds.depth) +
        " " + hex_double(g.bounds.gradient) + "\n";
   t += std::string("derivation ") + one_line(g.bounds.derivation) + "\n";
+  t += std::string("color-ties ") + std::to_string(g.bounds.colorTieDraws.size());
+  for (int d : g.bounds.colorTieDraws) t += " " + std::to_string(d);
+  t += "\n";
   t += std::string("errors ") + std::to_string(g.out.glErrors.size());
   for (auto e : g.out.glErrors) t += std::string(" ") + std::to_string(e);
   t += std::string("\nprimitives ") + std::to_string(g.out.primitives.size()) + "\n";
@@ -235,6 +238,9 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
   g.bounds.depth = num(b[2]);
   g.bounds.gradient = num(b[3]);
   g.bounds.derivation = next("derivation");
+  auto ties = words(next("color-ties"));
+  if (ties.empty() || count(ties[0]) != ties.size() - 1) throw fail("color-ties: count does not match");
+  for (size_t i = 1; i < ties.size(); ++i) g.bounds.colorTieDraws.push_back(int(count(ties[i])));
   auto e = words(next("errors"));
   if (e.empty() || count(e[0]) != e.size() - 1) throw fail("errors: count does not match");
   for (size_t i = 1; i < e.size(); ++i) g.out.glErrors.push_back(std::uint32_t(count(e[i])));

@@ -37,8 +37,9 @@ namespace ff {
 // Bump when the reference's semantics change (any output of any case may move): every golden is
 // then stale until re-blessed. Format changes bump kGoldenFormat instead.
 // 2: line fragments are NEAR (3×3 neighbourhood, §3.4.1 rule 1), not MUST; coverage class 2 = Near, 3 = Must.
-inline constexpr std::string_view kRefVersion = "2";
-inline constexpr int kGoldenFormat = 2;   // 2: the writers record
+// 3: per-vertex error bounds (ref/vertex_bounds.h): every scene's bounds moved.
+inline constexpr std::string_view kRefVersion = "3";
+inline constexpr int kGoldenFormat = 3;   // 2: the writers record; 3: the color-ties record
 
 struct Golden {
   std::string caseName;

@@ -292,12 +292,29 @@ void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBo
     out.notes.push_back("GL primitives carry no draw index: matched with the reference as one stream");
     PrimList all;
     for (auto& [d, l] : R) all.insert(all.end(), l.begin(), l.end());
-    compare_draw(st, 0, all, A.empty() ? PrimList{} : A.begin()->second);
+    CompareBounds one = b;   // a colour tie anywhere: the one stream's colours are not compared
+    if (!b.colorTieDraws.empty()) one.color = INFINITY;
+    VertexLayerState ost{one, out, {}, 0};
+    compare_draw(ost, 0, all, A.empty() ? PrimList{} : A.begin()->second);
+    st.problems = ost.problems;
   } else {
     std::set<int> draws;
     for (auto& kv : R) draws.insert(kv.first);
     for (auto& kv : A) draws.insert(kv.first);
-    for (int d : draws) compare_draw(st, d, R[d], A[d]);
+    for (int d : draws) {
+      if (std::find(b.colorTieDraws.begin(), b.colorTieDraws.end(), d) == b.colorTieDraws.end()) {
+        compare_draw(st, d, R[d], A[d]);
+        continue;
+      }
+      // A colour tie (ref/vertex_bounds.h): positions compared, colours not (an infinite bound).
+      CompareBounds tie = b;
+      tie.color = INFINITY;
+      VertexLayerState tst{tie, out, {}, st.primCounter};
+      compare_draw(tst, d, R[d], A[d]);
+      st.primCounter = tst.primCounter;
+      st.problems.insert(st.problems.end(), tst.problems.begin(), tst.problems.end());
+      out.notes.push_back("draw " + std::to_string(d) + ": its colour is a tie under §2.1.1's precision; not compared");
+    }
   }
   if (has_secondary(ref.primitives))
     out.notes.push_back("feedback has no secondary colour: vertex colours compare the primary only; "
@@ -377,6 +394,11 @@ void compare_pixel_colors(const Outputs& ref, const Image& actual, const float c
     why = "reference coverage does not match the image size";
   if (!why.empty()) return fail_layer(out.color, why);
   if (!classes) out.notes.push_back("no reference coverage classes: colour compared where both images are covered");
+  if (!b.colorTieDraws.empty()) {   // which pixels a tie draw wrote is not recorded: the layer is skipped
+    out.notes.push_back("colour layer skipped: " + std::to_string(b.colorTieDraws.size()) +
+                        " draw(s) have a colour tie under §2.1.1's precision");
+    return;
+  }
   out.color.ran = true;
   long compared = 0, shared = 0;
   std::string worstAt;

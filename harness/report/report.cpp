@@ -526,9 +526,11 @@ void Page::case_layers(const CaseResult& c) {
        << "</td><td>" << esc(l->summary)
        << "</td></tr>\n";
   }
-  h_ << "</tbody></table>\n<p class=\"bounds\">bounds: colour " << num(c.bounds.color) << ", position "
-     << num(c.bounds.position) << " px, depth " << num(c.bounds.depth) << ", pixel colour "
-     << num(c.bounds.pixelColor);
+  h_ << "</tbody></table>\n<p class=\"bounds\">largest bounds over the vertices: vertices layer colour "
+     << num(c.bounds.color) << ", position " << num(c.bounds.position) << " px, depth " << num(c.bounds.depth)
+     << "; colour layer " << num(c.bounds.pixelColor);
+  if (!c.bounds.colorTieDraws.empty())
+    h_ << "; " << c.bounds.colorTieDraws.size() << " draw(s) with a colour tie, not compared";
   if (!c.bounds.derivation.empty()) h_ << "<br><span class=\"muted\">" << esc(c.bounds.derivation) << "</span>";
   h_ << "</p>\n";
   if (!c.cmp.notes.empty()) {

@@ -115,12 +115,12 @@ CompareResult compare_of(const json& j) {
 
 json bounds_json(const CompareBounds& b) {
   return {{"color", num(b.color)}, {"position", num(b.position)}, {"depth", num(b.depth)},
-          {"pixelColor", num(b.pixelColor)}, {"derivation", b.derivation}};
+          {"pixelColor", num(b.pixelColor)}, {"derivation", b.derivation}, {"colorTieDraws", b.colorTieDraws}};
 }
 
 CompareBounds bounds_of(const json& j) {
   return CompareBounds{num_at(j, "color"), num_at(j, "position"), num_at(j, "depth"), num_at(j, "pixelColor"),
-                       get_or<std::string>(j, "derivation", "")};
+                       get_or<std::string>(j, "derivation", ""), get_or(j, "colorTieDraws", std::vector<int>{})};
 }
 
 // ---- CaseResult <-> JSON -----------------------------------------------------------------------

@@ -21,6 +21,7 @@
 #include "harness/golden/golden.h"
 #include "harness/case/parser.h"
 #include "harness/report/report.h"
+#include "harness/judge/sensitivity.h"
 #include "harness/worker/worker.h"
 
 namespace fs = std::filesystem;
@@ -67,6 +68,7 @@ CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
   // t at every replica's centre); which reading the spec takes is open, so the margin stays.
   b.pixelColor = e.color + 1.5 * e.gradient;
   b.derivation = e.derivation;
+  b.colorTieDraws = e.colorTieDraws;
   for (const ToleranceOverride& t : s.tolerances) {
     if (t.name == "color") { b.color = t.value; b.pixelColor = std::max(b.pixelColor, t.value); }
     if (t.name == "position") b.position = t.value;
@@ -104,7 +106,8 @@ RefRun reference_for(const Scene& s, const RunOptions& opt, std::string& source)
 
 ref::Mutant parse_mutant(const std::string& name) {
   std::string all;
-  for (const auto& list : {std::span<const ref::Mutant>(ref::kAllMutants), std::span<const ref::Mutant>(ref::kLegalControls)})
+  using Span = std::span<const ref::Mutant>;
+  for (const auto& list : {Span(ref::kAllMutants), Span(ref::kLegalControls), Span(ref::kSensitivityMutants)})
     for (ref::Mutant m : list) {
       if (name == ref::mutant_name(m)) return m;
       all += " " + std::string(ref::mutant_name(m));
@@ -126,6 +129,9 @@ WorkerResult run_backend(const Scene& s, const std::string& backend, const RunOp
     }
     w.out = run_reference(s, ro).out;
     w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
+    // A sensitivity mutant is the correct reference with its outputs moved afterwards (sensitivity.h).
+    if (is_sensitivity_mutant(ro.variants.mutant))
+      w.out.info.push_back({"sensitivity", apply_sensitivity(ro.variants.mutant, s, w.out)});
     w.status = WorkerStatus::Ok;
     w.seconds = now_seconds() - t0;
     return w;
