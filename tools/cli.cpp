@@ -175,7 +175,7 @@ int cmd_mutants(const std::vector<std::string>& inputs, const std::string& out, 
     return exit_code(ExitStatus::Incomplete);
   }
   const MutantTable t = run_mutant_table(files, ctx);
-  std::printf("%s\n%s", t.killTable.c_str(), t.controlTable.c_str());
+  std::printf("%s\n%s\n%s", t.killTable.c_str(), t.controlTable.c_str(), t.sensitivityTables.c_str());
   if (!out.empty()) {
     try {
       write_file_atomic(out, mutant_table_markdown(t, out, kept_prose(read_text(out), out)));
@@ -184,7 +184,7 @@ int cmd_mutants(const std::vector<std::string>& inputs, const std::string& out, 
       return exit_code(ExitStatus::Usage);
     }
   }
-  return t.survivors || t.rejectedControls ? exit_code(ExitStatus::Failures) : 0;
+  return t.survivors || t.rejectedControls || t.unexplainedBlind ? exit_code(ExitStatus::Failures) : 0;
 }
 
 int cmd_list(const std::vector<std::string>& in) {

@@ -19,8 +19,11 @@ const GlRow kGlBackends[] = {
 #undef FF_X
 };
 
+// The mutant families: wrong references, legal controls, sensitivity mutants (ref/variant.h).
+constexpr int kMutantFamilies = 3;
 std::span<const ref::Mutant> mutant_list(int k) {
-  return k == 0 ? std::span<const ref::Mutant>(ref::kAllMutants) : std::span<const ref::Mutant>(ref::kLegalControls);
+  using Span = std::span<const ref::Mutant>;
+  return k == 0 ? Span(ref::kAllMutants) : k == 1 ? Span(ref::kLegalControls) : Span(ref::kSensitivityMutants);
 }
 
 [[noreturn]] void reject(const std::string& s, const std::vector<std::string>& valid, const std::string& what) {
@@ -46,7 +49,7 @@ std::vector<std::string> backend_spellings() {
   for (const GlRow& r : kGlBackends) out.emplace_back(r.spelling);
   out.emplace_back("ref");
   for (Tier t : kAllTiers) out.push_back("ref:" + std::string(tier_name(t)));
-  for (int k = 0; k < 2; ++k)
+  for (int k = 0; k < kMutantFamilies; ++k)
     for (ref::Mutant m : mutant_list(k)) out.push_back("mutant:" + std::string(ref::mutant_name(m)));
   return out;
 }
@@ -57,7 +60,7 @@ Backend parse_any_backend(const std::string& s) {
   if (s == "ref") return {RefTierBackend{Tier::Double}};
   for (Tier t : kAllTiers)
     if (s == "ref:" + std::string(tier_name(t))) return {RefTierBackend{t}};
-  for (int k = 0; k < 2; ++k)
+  for (int k = 0; k < kMutantFamilies; ++k)
     for (ref::Mutant m : mutant_list(k))
       if (s == "mutant:" + std::string(ref::mutant_name(m))) return {MutantBackend{m}};
   reject(s, backend_spellings(), "backend");

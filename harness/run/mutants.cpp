@@ -4,6 +4,7 @@
 
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
+#include "harness/run/sensitivity_table.h"
 
 namespace ff {
 namespace {
@@ -62,6 +63,9 @@ MutantTable run_mutant_table(const std::vector<std::string>& files, const CaseCo
     t.controlTable += "| `" + std::string(ref::mutant_name(m)) + "` | " + k.list + " | " + std::to_string(k.n) + " |\n";
     std::fprintf(stderr, "%-26s (legal control) failed by %zu case(s)\n", std::string(ref::mutant_name(m)).c_str(), k.n);
   }
+  const SensitivityTables sense = sensitivity_tables(eligible, ctx);
+  t.sensitivityTables = sense.markdown;
+  t.unexplainedBlind = sense.unexplained;
   return t;
 }
 
@@ -73,7 +77,11 @@ std::string mutant_table_markdown(const MutantTable& t, const std::string& outNa
          t.killTable +
          "\nEach legal control is an alternative the specification allows, run the same way; no case may FAIL "
          "it.\n\n" +
-         t.controlTable + std::string(kGeneratedEnd) + keptProse;
+         t.controlTable +
+         "\nEach sensitivity mutant is the correct reference with its output moved by a fixed small amount "
+         "(harness/judge/sensitivity.h); every case whose layer compares that quantity must kill it or be listed "
+         "as blind with its reason.\n\n" +
+         t.sensitivityTables + std::string(kGeneratedEnd) + keptProse;
 }
 
 std::string kept_prose(const std::string& text, const std::string& path) {

@@ -6,6 +6,7 @@
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
 #include "harness/golden/golden.h"
+#include "harness/judge/sensitivity.h"
 #include "harness/judge/compare.h"
 #include "harness/judge/deviation_rules.h"
 #include "harness/judge/verdict.h"
@@ -39,6 +40,7 @@ CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
   // (without the slack llvmpipe fails 64 results over 33 line cases by up to 0.043).
   b.pixelColor = e.color + 1.5 * e.gradient;
   b.derivation = e.derivation;
+  b.colorTieDraws = e.colorTieDraws;
   for (const ToleranceOverride& t : s.tolerances) {
     if (t.name == "color") { b.color = t.value; b.pixelColor = std::max(b.pixelColor, t.value); }
     if (t.name == "position") b.position = t.value;
@@ -83,6 +85,9 @@ WorkerResult run_backend(const Scene& s, const Backend& backend, const CaseConte
   }
   w.out = run_reference(s, ro).out;
   w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
+  // A sensitivity mutant is the correct reference with its outputs moved afterwards (sensitivity.h).
+  if (is_sensitivity_mutant(ro.variants.mutant))
+    w.out.info.push_back({"sensitivity", apply_sensitivity(ro.variants.mutant, s, w.out)});
   w.status = WorkerStatus::Ok;
   w.seconds = now_seconds() - t0;
   return w;
