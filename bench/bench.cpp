@@ -21,6 +21,7 @@
 
 #include "harness/base/atomic_file.h"
 #include "harness/play/backend_spec.h"
+#include "bench/bench_phong.h"
 #include "harness/case/parser.h"
 #include "harness/play/ref_context.h"
 #include "harness/worker/worker.h"
@@ -672,14 +673,18 @@ int bench_main(const std::vector<std::string>& args) {
     j["mesa"] = mesa_section(o, mesaRig, nMesa, bigRefNs, litOracle);
     j["mesa"]["reference_float_ns_per_vertex_same_scene"] = bigRefNs;
   }
+  std::fprintf(stderr, "bench: Gouraud against Phong...\n");
+  j["phong"] = phong_section(o.quick, o.minTime());
   j["targets"] = targets(j);
   j["seconds"] = since(t0);
   std::filesystem::create_directories(o.out);
   j["columns"] = flat_columns();
   j["rows"] = flat_rows(j);   // the speed/accuracy table the HTML report shows
   write_file_atomic(o.out + "/bench.json", j.dump(2) + "\n");
-  write_file_atomic(o.out + "/bench.svg", pareto_svg(j));
+  write_file_atomic(o.out + "/bench.svg",
+                    svg_side_by_side(pareto_svg(j), 640, phong_svg(j["phong"], 600, 420), 600, 420));
   print_tables(j);
+  print_phong_table(j["phong"]);
   std::printf("\nbench: %.1f s; wrote %s/bench.json and %s/bench.svg\n", since(t0), o.out.c_str(), o.out.c_str());
   return 0;
 }

@@ -89,6 +89,8 @@ template <class S> PipeVertex<S> lerp_vertex(const PipeVertex<S>& a, const PipeV
   r.back = l(a.back, b.back);
   r.frontSec = l(a.frontSec, b.frontSec);
   r.backSec = l(a.backSec, b.backSec);
+  r.normal = a.normal + (b.normal - a.normal) * s;
+  r.color = l(a.color, b.color);
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include "ref/features.h"
 #include "ref/lighting.h"
 #include "ref/outputs.h"
+#include "ref/phong.h"
 #include "ref/raster_line.h"
 #include "ref/raster_point.h"
 #include "ref/raster_polygon.h"
@@ -212,6 +213,7 @@ template <class S> class Machine {
     pv.eye = mv.m * obj;
     pv.clip = projection_.top().m * pv.eye;
     track_ndc(pv.clip);
+    pv.color = current_.color;
     if (lighting_.enabled) {
       LightingInput<S> in;
       in.eyePos = eye_point(pv.eye);
@@ -219,14 +221,9 @@ template <class S> class Machine {
                              lighting_.normalize, opt_.variants.mutant);
       in.material[0] = &lighting_.material[0];
       in.material[1] = &lighting_.material[1];
-      LightingOptions lo{opt_.variants.half, opt_.variants.mutant};
-      LightKernel<S> k = generic_kernel<S>(features_.kernel_key());
-      // The 128 specialisations are instantiated for the hardware tiers; __float128 and MPFR (the
-      // oracle) always take the generic all-terms path, and so do mutants (their wrong terms may sit
-      // in branches a specialisation prunes).
-      if constexpr (std::is_floating_point_v<S>)
-        if (opt_.specialised && opt_.variants.mutant == Mutant::None) k = specialised_kernel<S>(features_.kernel_key());
-      LitColors<S> lit = k(lighting_, in, lo);
+      pv.normal = in.normal;
+      if (phong_shaded()) return pv;   // lit per fragment instead (phong_fragment); its vertex colours stay unlit
+      LitColors<S> lit = kernel()(lighting_, in, LightingOptions{opt_.variants.half, opt_.variants.mutant});
       pv.front = clamp_color(lit.primary[0]);
       pv.back = clamp_color(lit.primary[1]);
       pv.frontSec = clamp_color(lit.secondary[0]);
@@ -246,21 +243,54 @@ template <class S> class Machine {
   }
   void record_error(gl::Enum e) { if (e != gl::NO_ERROR) out_.glErrors.push_back(e); }
 
+  // The lighting kernel for the draw's features: the 128 specialisations are instantiated for the
+  // hardware tiers; __float128 and MPFR (the oracle) always take the generic all-terms path, and so do
+  // mutants (their wrong terms may sit in branches a specialisation prunes).
+  LightKernel<S> kernel() const {
+    LightKernel<S> k = generic_kernel<S>(features_.kernel_key());
+    if constexpr (std::is_floating_point_v<S>)
+      if (opt_.specialised && opt_.variants.mutant == Mutant::None) k = specialised_kernel<S>(features_.kernel_key());
+    return k;
+  }
+
   // §2.14.3: while COLOR_MATERIAL is enabled the selected material parameters track the current colour.
-  void track_color_material() {
-    const ColorMaterialState& cm = lighting_.colorMaterial;
+  static void apply_color_material(const ColorMaterialState& cm, const Vec4<S>& color,
+                                   std::array<MaterialState<S>, 2>& mat) {
     for (int f = 0; f < 2; ++f) {
       if (!face_selected(cm.face, f)) continue;
-      MaterialState<S>& m = lighting_.material[f];
+      MaterialState<S>& m = mat[f];
       switch (cm.mode) {
-        case gl::EMISSION: m.emission = current_.color; break;
-        case gl::AMBIENT: m.ambient = current_.color; break;
-        case gl::DIFFUSE: m.diffuse = current_.color; break;
-        case gl::SPECULAR: m.specular = current_.color; break;
-        case gl::AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = current_.color; break;
+        case gl::EMISSION: m.emission = color; break;
+        case gl::AMBIENT: m.ambient = color; break;
+        case gl::DIFFUSE: m.diffuse = color; break;
+        case gl::SPECULAR: m.specular = color; break;
+        case gl::AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = color; break;
         default: break;
       }
     }
+  }
+  void track_color_material() { apply_color_material(lighting_.colorMaterial, current_.color, lighting_.material); }
+
+  // The Phong variant applies to lit, smooth-shaded polygons: flat ones keep the provoking vertex's
+  // colour (§2.14.7), and points and lines are lit at their vertices as GL lights them.
+  bool phong_shaded() const {
+    const bool polygon = mode_ == gl::TRIANGLES || mode_ == gl::TRIANGLE_STRIP || mode_ == gl::TRIANGLE_FAN ||
+                         mode_ == gl::QUADS || mode_ == gl::QUAD_STRIP || mode_ == gl::POLYGON;
+    return opt_.variants.shading == Shading::Phong && lighting_.enabled && !flat_ && polygon;
+  }
+
+  // The Phong variant's fragment colour (ref/phong.h): the draw's material (with the interpolated
+  // colour tracked into it under COLOR_MATERIAL), lit by the same kernel, the face chosen as the
+  // polygon's (§2.14.1), then clamped (§2.14.6) and summed (§3.10) as a lit vertex's colours are.
+  Vec4<S> phong_fragment(const PipeVertex<S>& a, const PipeVertex<S>& b, const PipeVertex<S>& c,
+                         const PolyFragment<S>& f, bool useBack) const {
+    const PhongInputs<S> p = phong_inputs(a, b, c, f.b0, f.b1, f.b2);
+    std::array<MaterialState<S>, 2> mat = lighting_.material;
+    if (lighting_.colorMaterial.enabled) apply_color_material(lighting_.colorMaterial, p.color, mat);
+    const LightingInput<S> in{p.eyePos, p.normal, {&mat[0], &mat[1]}};
+    const LitColors<S> lit = kernel()(lighting_, in, LightingOptions{opt_.variants.half, opt_.variants.mutant});
+    const int face = useBack ? 1 : 0;
+    return fragment_color(clamp_color(lit.primary[face]), clamp_color(lit.secondary[face]));
   }
 
   // §2.14.6: each colour component is clamped to [0,1] before flat shading and clipping.
@@ -487,9 +517,14 @@ template <class S> class Machine {
     for (const auto& w : win) prim.v.push_back(to_out(w));
     out_.primitives.push_back(std::move(prim));
     coverage_.begin_primitive();   // one polygon writes each pixel at most once, however it is split
+    const bool phong = phong_shaded();
     for (size_t i = 1; i + 1 < win.size(); ++i) {   // convex after clipping: a fan
       const WindowVertex<S>& a = win[0]; const WindowVertex<S>& b = win[i]; const WindowVertex<S>& c = win[i + 1];
       for (const auto& f : rasterize_triangle(a, b, c)) {
+        if (phong) {
+          write_fragment(f.x, f.y, phong_fragment(clipped[0], clipped[i], clipped[i + 1], f, useBack));
+          continue;
+        }
         Vec4<S> pri = a.color * f.b0 + b.color * f.b1 + c.color * f.b2;
         Vec4<S> sec = a.secondary * f.b0 + b.secondary * f.b1 + c.secondary * f.b2;
         write_fragment(f.x, f.y, fragment_color(pri, sec));

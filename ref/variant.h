@@ -10,6 +10,9 @@ namespace ff::ref {
 enum class LineAlgo : std::uint8_t { DiamondExit, Bresenham, Midpoint, DDA };  // GL rule: DiamondExit (§3.4.1)
 enum class PointRule : std::uint8_t { GL, Round };                            // GL: floor (§3.3.1); slide: ROUND(x)
 enum class HalfVector : std::uint8_t { Spec, SlideAverage };                  // spec: normalize(VP+VPe); slide: (l+v)/2
+// GL lights vertices and interpolates their colours (§2.14, §3.5.1); the slides' third level, Phong
+// shading, interpolates eye position and normal and lights every fragment (ref/phong.h). Not GL.
+enum class Shading : std::uint8_t { Gouraud, Phong };
 
 // Deliberately wrong references (each must be killed by at least one case of the catalogue), and
 // legal controls: alternatives the spec allows, which no case may fail (a FAIL would be the suite
@@ -60,6 +63,7 @@ struct Variants {
   HalfVector half = HalfVector::Spec;
   Mutant mutant = Mutant::None;
   int subpixelBits = 8;  // the grid diamond-exit decisions are made on (a GL backend reports GL_SUBPIXEL_BITS)
+  Shading shading = Shading::Gouraud;   // smooth-shaded lit polygons only; flat ones keep the provoking colour
 };
 
 }  // namespace ff::ref

@@ -16,6 +16,10 @@ template <class S> struct PipeVertex {
   Vec4<S> clip{0, 0, 0, 1};  // clip coordinates
   Vec4<S> front{0, 0, 0, 1}, back{0, 0, 0, 1};        // primary colour per face
   Vec4<S> frontSec{0, 0, 0, 0}, backSec{0, 0, 0, 0};  // secondary colour per face (alpha unused)
+  // What the Phong variant (ref/phong.h) lights each fragment from: the eye-space normal the vertex was
+  // lit with, and the current colour (COLOR_MATERIAL's source, §2.14.3). GL's path never reads them.
+  Vec3<S> normal{0, 0, 1};
+  Vec4<S> color{1, 1, 1, 1};
 };
 
 // After perspective division and the viewport / depth-range transform (§2.11.1).

@@ -17,6 +17,7 @@
 #include "harness/report/report.h"
 #include "harness/report/results.h"
 #include "harness/run/runner.h"
+#include "harness/report/variant_image.h"
 
 #include "bench/bench.h"
 #include "harness/golden/golden.h"
@@ -41,6 +42,8 @@ commands:
                         (PASS and KNOWN-DEVIATION only count as agreeing when the deviation is
                         listed for every backend that shows it)
       --bench-json F    bench results to embed in the report (default: out/bench/bench.json if present)
+      --variant NAME    also draw each case with a named reference variant (phong: per-fragment
+                        lighting), beside the reference and the implementation; never judged
       --quiet           only failures and the summary
   check FILES...        parse case files and report errors (file:line:column)
   bless [CASES|DIRS]    regenerate goldens from the MPFR oracle
@@ -96,7 +99,10 @@ int cmd_run(int argc, char** argv) {
     else if (a == "--no-report") o.writeReport = false;
     else if (a == "--require-agreement") o.requireAgreement = true;
     else if (a == "--bench-json") o.benchJson = need(i, argc, argv);
-    else if (a == "--shard") {
+    else if (a == "--variant") {
+      o.variant = need(i, argc, argv);
+      parse_named_variant(o.variant);   // an unknown name is a usage error (std::invalid_argument)
+    } else if (a == "--shard") {
       std::string v = need(i, argc, argv);
       if (std::sscanf(v.c_str(), "%d/%d", &o.shardIndex, &o.shardCount) != 2 || o.shardCount < 1 ||
           o.shardIndex < 0 || o.shardIndex >= o.shardCount)

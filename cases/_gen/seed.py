@@ -41,3 +41,34 @@ case("cohen_sutherland_false_candidate", C + " Codes LEFT and TOP do not share a
 case("round_point_placement", "Lecture ROUND(x) = (int)(x + 0.5) placement against GL's floor rule for size-1 points (§3.3.1): they differ for fractions >= 0.5.",
      "x = 5.25 -> GL column 5 (ROUND also 5); x = 7.75 -> GL column 7 (ROUND gives 8).", "slide: ROUND vs floor for points", "point round",
      O + "Begin POINTS\n  Vertex 5.25 5.25\n  Vertex 7.75 7.75\nEnd\n")
+
+# The lecture's three places to supply normals (per face: flat; per vertex: Gouraud; per pixel: Phong,
+# which OpenGL does not support natively): flat and Gouraud are GL cases; `ffconform run --variant
+# phong` draws the Phong picture beside each (the bench's sphere is the same, harness/bench_phong.cpp).
+SHADE = ("Seed lecture, 'Lighting and Shading' (normals per face: flat shading; per vertex: Gouraud shading; per pixel: "
+         "Phong shading, 'OpenGL does not support Phong natively'): ")
+def shade_lit(position):
+    return (dark() + "Enable LIGHTING\nEnable LIGHT0\nLightModel LIGHT_MODEL_AMBIENT 0.1 0.1 0.1 1\nLight LIGHT0 AMBIENT 0 0 0 1\n"
+            "Light LIGHT0 DIFFUSE 0.8 0.8 0.8 1\nLight LIGHT0 SPECULAR 0.5 0.5 0.5 1\nLight LIGHT0 POSITION " + position + "\n"
+            "Material FRONT AMBIENT 1 1 1 1\nMaterial FRONT DIFFUSE 0.2 0.6 1 1\nMaterial FRONT SPECULAR 1 1 1 1\n"
+            "Material FRONT SHININESS 32\n")
+SPHERE = ortho_box(-1.25, 1.25, -1.25, 1.25, -10, 10) + shade_lit("-0.4 0.5 1 0") + "Enable CULL_FACE\n"
+SPHERE_EXP = 'at the +z pole (n = (0,0,1) for every normals= rule, facing the viewer): VP = (-0.4,0.5,1)/1.18743, n.VP = 0.842152; h = normalize(VP + (0,0,1)), n.h = 0.959727, (n.h)^32 = 0.268366; colour = 0.1 + 0.8*d*0.842152 + 0.5*0.268366 = (0.3689, 0.6384, 0.9079) for d = (0.2, 0.6, 1).'
+case("shading_sphere_flat", SHADE + "this is the first, face normals (normals=face) and FLAT shading, every triangle one colour, the provoking (last) vertex's (GL 2.1 §2.14.7); the lighting is §2.14.1; back faces are culled (§3.5.1), as the suite has no depth test. `ffconform run --variant phong` draws the per-pixel picture beside it (flat polygons keep their colour there too).",
+     "each face takes its own cross-product normal, so its colour is that of the smooth sphere's formula at the face normal; e.g. for n = (0,0,1) (the smooth sphere's +z pole): VP = (-0.4,0.5,1)/1.18743, n.VP = 0.842152; h = normalize(VP + (0,0,1)), n.h = 0.959727, (n.h)^32 = 0.268366; colour = 0.1 + 0.8*d*0.842152 + 0.5*0.268366 = (0.3689, 0.6384, 0.9079) for d = (0.2, 0.6, 1).",
+     "slide: flat shading (per-face normals) on a lit sphere", "lighting shading mesh sphere",
+     SPHERE + "ShadeModel FLAT\n@mesh sphere slices=16 stacks=8 radius=1 normals=face\n", (96, 96))
+case("shading_sphere_gouraud", SHADE + 'per vertex normals with SMOOTH shading (Gouraud): each vertex lit (GL 2.1 §2.14.1), the clamped colours interpolated across each triangle (§2.14.7, §3.5.1), so the highlight is only as sharp as the mesh. Back faces are culled (§3.5.1): the suite has no depth test. `ffconform run --variant phong` draws the per-pixel (Phong, not GL) picture of the same sphere beside it; the same sphere flat is shading_sphere_flat.',
+     SPHERE_EXP, "slide: Gouraud shading (per-vertex normals) on a lit sphere", "lighting shading mesh sphere",
+     SPHERE + "ShadeModel SMOOTH\n@mesh sphere slices=16 stacks=8 radius=1 normals=average\n", (96, 96))
+TRI = ortho_box(-1, 1, -1, 1, -10, 10) + shade_lit("0 0 1 0")
+TRI_DRAW = ("Begin TRIANGLES\n  Normal 0 0.5 0.8660254\n  Vertex 0.015625 0.915625 0\n  Normal -0.4330127 -0.25 0.8660254\n"
+            "  Vertex -0.7637979 -0.434375 0\n  Normal 0.4330127 -0.25 0.8660254\n  Vertex 0.7950479 -0.434375 0\nEnd\n")
+TRI_EXP = "light and half vector (0,0,1) (directional, infinite viewer); every corner's normal leans 30 degrees from +z, so n.VP = n.h = cos 30 = 0.866025 and (n.h)^32 = (3/4)^16 = 0.010023: each corner is 0.1 + 0.8*d*0.866025 + 0.5*0.010023 = (0.2436, 0.5207, 0.7978) for d = (0.2, 0.6, 1), and so is every fragment. Phong (not GL) at the centroid, pixel (32,32): normal (0,0,1), 0.1 + 0.8*d + 0.5 = (0.76, 1.08 -> 1, 1.4 -> 1)."
+case("shading_triangle_flat", SHADE + "the large triangle of shading_triangle_gouraud with FLAT shading: the provoking (last) corner's colour everywhere (GL 2.1 §2.14.7). Its corners light alike, so flat and Gouraud agree here and both miss the highlight between the corners that per-pixel (Phong) shading finds (`ffconform run --variant phong`; flat polygons keep their colour there).",
+     TRI_EXP.replace(", and so is every fragment", ", and so is every fragment (the last corner's)"),
+     "slide: a highlight between the corners, flat shading", "lighting shading triangle",
+     TRI + "ShadeModel FLAT\n" + TRI_DRAW, (64, 64))
+case("shading_triangle_gouraud", SHADE + 'one large triangle whose specular highlight falls between its corners. GL lights the corners (GL 2.1 §2.14.1) and interpolates their colours (§3.5.1): all three corners light alike, so the triangle is one colour and the highlight is lost. `ffconform run --variant phong` draws the per-pixel (Phong, not GL) picture, where the interpolated normal reaches +z at the centroid.',
+     TRI_EXP, "slide: a highlight between the corners, Gouraud shading", "lighting shading triangle",
+     TRI + "ShadeModel SMOOTH\n" + TRI_DRAW, (64, 64))

@@ -492,11 +492,12 @@ void Page::figure(const std::string& caption, const std::string& path, const std
 
 void Page::case_images(const CaseResult& c) {
   const bool any = !c.refImagePath.empty() || !c.actualImagePath.empty() || !c.diffImagePath.empty() ||
-                   !c.maskImagePath.empty();
+                   !c.maskImagePath.empty() || !c.variantImagePath.empty();
   if (!any) return;
   h_ << "<div class=\"images\">\n";
   figure("reference", c.refImagePath, "");
   figure("actual (" + c.backend + ")", c.actualImagePath, "");
+  figure(c.variantLabel.empty() ? "variant (not GL)" : c.variantLabel, c.variantImagePath, "");
   figure("difference", c.diffImagePath,
          "<div class=\"scale\"><div class=\"magma-bar\"></div><div class=\"ticks\"><span>0</span><span>" +
              num(c.diffScale, 4) + " /255</span></div><div class=\"muted\">max over RGBA, magma</div></div>");
@@ -651,7 +652,8 @@ void write_report_html(const RunResults& r, const std::string& path, const Repor
 void resolve_image_paths(RunResults& r, const std::string& resultsDir) {
   std::error_code ec;
   for (CaseResult& c : r.cases)
-    for (std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath})
+    for (std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath,
+                           &c.variantImagePath})
       if (!p->empty() && fs::path(*p).is_relative() && !fs::exists(*p, ec) && fs::exists(fs::path(resultsDir) / *p, ec))
         *p = (fs::path(resultsDir) / *p).string();
 }

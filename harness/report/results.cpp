@@ -146,7 +146,8 @@ json case_json(const CaseResult& c) {
           {"info", c.info},
           {"images",
            {{"ref", c.refImagePath}, {"actual", c.actualImagePath}, {"diff", c.diffImagePath},
-            {"mask", c.maskImagePath}, {"diffScale", num(c.diffScale)}}}};
+            {"mask", c.maskImagePath}, {"diffScale", num(c.diffScale)}, {"variant", c.variantImagePath},
+            {"variantLabel", c.variantLabel}}}};
 }
 
 CaseResult case_of(const json& j) {
@@ -179,6 +180,8 @@ CaseResult case_of(const json& j) {
     c.diffImagePath = get_or<std::string>(im, "diff", "");
     c.maskImagePath = get_or<std::string>(im, "mask", "");
     c.diffScale = num_at(im, "diffScale");
+    c.variantImagePath = get_or<std::string>(im, "variant", "");
+    c.variantLabel = get_or<std::string>(im, "variantLabel", "");
   }
   return c;
 }
@@ -291,7 +294,8 @@ std::string system_out(const CaseResult& c) {
   dart("TestImage", c.actualImagePath);
   dart("ValidImage", c.refImagePath);
   dart("DifferenceImage2", c.diffImagePath);
-  for (const std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath})
+  for (const std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath,
+                               &c.variantImagePath})
     if (!p->empty()) o << "[[ATTACHMENT|" << *p << "]]\n";
   return o.str();
 }

@@ -30,6 +30,7 @@ struct CaseResult {
   std::map<std::string, std::string> info;  // GL_RENDERER, GL_VERSION, GL_SUBPIXEL_BITS, ...
   std::string refImagePath, actualImagePath, diffImagePath, maskImagePath;  // "" when not written
   double diffScale = 0;    // the heatmap's top colour, 1/255 units
+  std::string variantImagePath, variantLabel;  // `run --variant`: the named variant's picture (not judged)
 };
 
 struct RunResults {

@@ -77,6 +77,8 @@ CaseResult failing_case() {
   c.diffImagePath = "out/spot_edge.diff.png";
   c.maskImagePath = "out/spot_edge.mask.png";
   c.diffScale = 3;
+  c.variantImagePath = "out/spot_edge.variant.png";
+  c.variantLabel = "Phong (not GL)";
   return c;
 }
 
@@ -150,6 +152,8 @@ TEST(ResultsJson, RoundTripsEveryField) {
   EXPECT_EQ(b.info, a.info);
   EXPECT_EQ(b.maskImagePath, a.maskImagePath);
   EXPECT_EQ(b.diffScale, 3);
+  EXPECT_EQ(b.variantImagePath, a.variantImagePath);
+  EXPECT_EQ(b.variantLabel, "Phong (not GL)");
   EXPECT_EQ(back.cases[1].signal, 11);
   EXPECT_EQ(back.cases[1].verdict, Verdict::Crash);
   EXPECT_FALSE(back.cases[1].deviation);
@@ -388,7 +392,7 @@ TEST(JunitXml, WellFormedOneTestcasePerCaseAndBackend) {
       << out->text;
   EXPECT_NE(out->text.find("name=\"ValidImage\" type=\"image/png\">out/spot_edge.ref.png"), std::string::npos);
   EXPECT_NE(out->text.find("name=\"DifferenceImage2\" type=\"image/png\">out/spot_edge.diff.png"), std::string::npos);
-  for (const char* p : {"ref", "actual", "diff", "mask"})
+  for (const char* p : {"ref", "actual", "diff", "mask", "variant"})
     EXPECT_NE(out->text.find(std::string("[[ATTACHMENT|out/spot_edge.") + p + ".png]]"), std::string::npos) << p;
   const XmlElement* err = child(f, "system-err");
   ASSERT_NE(err, nullptr);

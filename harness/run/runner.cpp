@@ -21,6 +21,7 @@
 #include "harness/golden/golden.h"
 #include "harness/case/parser.h"
 #include "harness/report/report.h"
+#include "harness/report/variant_image.h"
 #include "harness/worker/worker.h"
 
 namespace fs = std::filesystem;
@@ -222,9 +223,13 @@ CaseResult run_one(const std::string& caseFile, const std::string& backend, cons
       for (const LayerResult* l : {&c.cmp.vertices, &c.cmp.coverage, &c.cmp.color, &c.cmp.image})
         if (l->ran && !l->pass) c.message += (c.message.empty() ? "" : "; ") + l->summary;
       if (s.expectFail) c.message = "expect_fail case: " + c.message;
-      if (writeImages && c.verdict != Verdict::Pass) {
+      // With --variant every case keeps its pictures, so the variant has the two to stand beside.
+      if (writeImages && (c.verdict != Verdict::Pass || !opt.variant.empty())) {
         fs::path dir = fs::path(opt.outDir) / "images" / c.backend / fs::path(s.name).parent_path();
         write_case_images(ref.out, w.out, dir.string(), fs::path(s.name).filename().string(), c);
+        if (!opt.variant.empty())
+          write_variant_image(s, parse_named_variant(opt.variant), opt.tier, dir.string(),
+                              fs::path(s.name).filename().string(), c);
       }
     }
   } catch (const std::exception& e) {   // a defect of the suite, reported as this case's failure

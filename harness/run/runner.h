@@ -22,6 +22,7 @@ struct RunOptions {
   bool writeReport = true;
   bool requireAgreement = false;            // the real-GL backends must give every case the same verdict
   std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
+  std::string variant;                      // --variant NAME: also draw that reference variant (not judged)
   int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
   std::string command;                      // the command line, for the record
 };
