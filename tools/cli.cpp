@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "harness/golden/golden.h"
 #include "harness/report/report.h"
 #include "harness/report/results.h"
+#include "harness/report/variant_image.h"
 #include "harness/run/mutants.h"
 #include "harness/run/runner.h"
 #include "tools/cli_args.h"
@@ -82,6 +84,17 @@ void add_run(CLI::App& app, RunArgs& a) {
   r->add_flag("--warnings-fail", a.o.warningsFail, "QUALITY-WARNING counts as a failure");
   r->add_option("--bench-json", a.o.benchJson, "bench results to embed in the report (if the file exists)");
   r->add_flag("--no-report", [&a](std::int64_t) { a.o.writeReport = false; }, "write no report.html");
+  r->add_option("--variant", a.o.variant,
+                "also draw each case with a named reference variant (phong: per-fragment lighting) beside the "
+                "reference and the implementation; never judged")
+      ->check([](const std::string& v) {
+        try {
+          parse_named_variant(v);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      });
   r->add_flag("--quiet", a.o.quiet, "no progress; one line per result that is not PASS, and the summary");
 }
 

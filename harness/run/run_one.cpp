@@ -7,6 +7,7 @@
 #include "harness/case/parser.h"
 #include "harness/golden/golden.h"
 #include "harness/judge/sensitivity.h"
+#include "harness/report/variant_image.h"
 #include "harness/judge/compare.h"
 #include "harness/judge/deviation_rules.h"
 #include "harness/judge/verdict.h"
@@ -144,9 +145,13 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
     c.message = j.message;
     c.deviation = j.deviation;
     // record
-    if (!ctx.imagesDir.empty() && ok && c.verdict != Verdict::Pass) {
+    // With a variant every case keeps its pictures, so the variant has the two to stand beside.
+    if (!ctx.imagesDir.empty() && ok && (c.verdict != Verdict::Pass || !ctx.variant.empty())) {
       fs::path dir = fs::path(ctx.imagesDir) / c.backend / fs::path(s.name).parent_path();
       write_case_images(ref.out, w.out, dir.string(), fs::path(s.name).filename().string(), c);
+      if (!ctx.variant.empty())
+        write_variant_image(s, parse_named_variant(ctx.variant), ctx.variantTier, dir.string(),
+                            fs::path(s.name).filename().string(), c);
     }
   } catch (const InputError& e) {
     c.verdict = Verdict::Fail;

@@ -192,6 +192,8 @@ ExitStatus run_cases(const RunOptions& optIn) {
   ctx.liveTier = opt.tier;
   ctx.timeoutSeconds = opt.timeoutSeconds;
   ctx.imagesDir = (fs::path(opt.outDir) / "images").string();
+  ctx.variant = opt.variant;
+  ctx.variantTier = opt.tier;
   ctx.rules = &rules;
 
   std::vector<std::string> files;  // this shard's share of the catalogue (--shard i/n)

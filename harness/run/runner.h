@@ -22,6 +22,8 @@ struct CaseContext {
   Tier liveTier = Tier::Double;  // that tier
   double timeoutSeconds = 60;
   std::string imagesDir;         // where non-PASS images go ("" = none written)
+  std::string variant;           // also draw this named reference variant beside the images (never judged)
+  Tier variantTier = Tier::Double;
   // The deviation rules per backend label, loaded once per run (run_cases fills it; run_one loads
   // a missing entry itself).
   const std::map<std::string, DeviationList>* rules = nullptr;
@@ -42,6 +44,7 @@ struct RunOptions {
   bool allowUnsupported = false;            // a backend that cannot run is not an incomplete run
   bool warningsFail = false;                // QUALITY-WARNING counts as a failure
   std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
+  std::string variant;                      // --variant NAME: also draw that reference variant (not judged)
   int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
   std::string command;                      // the command line, for the record
 };
