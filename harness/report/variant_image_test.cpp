@@ -1,4 +1,4 @@
-// Tests of `run --variant`'s picture (harness/variant_image.h): the names, and the image it writes for
+// Tests of `run --variant`'s picture (harness/report/variant_image.h): the names, and the image it writes for
 // the seed's large triangle. Expected values are hand calculations (shown beside each).
 #include "harness/report/variant_image.h"
 
