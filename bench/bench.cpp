@@ -2,8 +2,8 @@
 //   ns per lit vertex (kernels, specialised and generic; the whole reference pipeline), ns per line
 //   pixel per LineAlgo, clipped segments per second; the error of each tier against the MPFR oracle
 //   per term (colour per channel, window x/y, clipped endpoint) as max and 99.9th percentile, in float
-//   ULPs and in 1/255; llvmpipe (OSMesa, worker process) on the same lighting scene with its first-draw
-//   JIT apart from steady state; growth curves at the extremes. Writes a console table, bench.json
+//   ULPs and in 1/255; the SIMD tier and llvmpipe's fast path (vertex arrays), which every llvmpipe ratio
+//   uses (harness/bench_simd.cpp); llvmpipe's harness path (immediate mode, two passes); growth curves. Writes a console table, bench.json
 //   and bench.svg (time against error, the Pareto front per tier) under --out.
 #include "bench/bench.h"
 
@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/base/atomic_file.h"
+#include "bench/bench_anchor.h"
 #include "harness/play/backend_spec.h"
 #include "harness/case/parser.h"
 #include "harness/play/ref_context.h"
@@ -195,7 +196,7 @@ json pipeline_section(const Opts& o, double& floatNsPerVertex, const Scene& lit,
   Outputs clipOracle = run_reference(clip, mo).out;
   int nVerts = 0;
   for (const Call& c : lit.calls) nVerts += c.op == Op::Vertex;
-  for (Tier t : {Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128, Tier::Mpfr}) {
+  for (Tier t : {Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128, Tier::Mpfr, Tier::SimdFloat}) {
     RefOptions ro;
     ro.tier = t;
     json r;
@@ -417,9 +418,11 @@ json mesa_section(const Opts&, const LightRig& rig, int n, double refFloatNs, co
     const double steady = (tn - t1) / double(n - 1);
     m = {{"backend", be.label()}, {"vertices", n}, {"empty_s", t0}, {"one_vertex_s", t1}, {"big_s", tn},
          {"first_draw_jit_s", t1 - t0}, {"steady_ns_per_vertex", steady * 1e9},
+         {"path", "harness: immediate-mode calls, a feedback pass and a render pass (not a fast program's path; "
+                  "the llvmpipe ratios use llvmpipe_fast)"},
          {"method", "worker wall times of a no-draw, a 1-vertex and an n-vertex scene of the same state: "
                     "JIT = T1 - T0, steady = (Tn - T1)/(n - 1); each includes Mesa's two passes (feedback + render)"},
-         {"reference_float_ns_per_vertex", refFloatNs}, {"ratio_mesa_over_reference", steady * 1e9 / refFloatNs}};
+         {"reference_float_ns_per_vertex", refFloatNs}};
     for (const auto& kv : big.out.info) if (kv.first == "GL_RENDERER") m["renderer"] = kv.second;
     PipeErr e;
     collect_errors(big.out, oracle, e, true);
@@ -493,13 +496,13 @@ void print_tables(const json& j) {
     std::printf("\n== Mesa ==\n");
     if (m.contains("error")) std::printf("unavailable: %s\n", m["error"].get<std::string>().c_str());
     else
-      std::printf("%s, %d vertices: first draw (JIT) %.1f ms, steady %.1f ns/vertex; reference float %.1f ns/vertex; "
-                  "Mesa/reference = %.2f; Mesa colour err max %.3g (%.3g/255)\n",
+      std::printf("harness path (immediate mode, feedback + render pass; no ratio uses it): %s, %d vertices: first "
+                  "draw (JIT) %.1f ms, steady %.1f ns/vertex; Mesa colour err max %.3g (%.3g/255)\n",
                   m.value("renderer", m["backend"].get<std::string>()).c_str(), m["vertices"].get<int>(),
                   m["first_draw_jit_s"].get<double>() * 1e3, m["steady_ns_per_vertex"].get<double>(),
-                  m["reference_float_ns_per_vertex"].get<double>(), m["ratio_mesa_over_reference"].get<double>(),
                   m["color_err"]["max"].get<double>(), m["color_err"]["max_lsb255"].get<double>());
   }
+  print_simd_tables(j);
   std::printf("\n== targets ==\n");
   for (const auto& [k, v] : j["targets"].items()) std::printf("%-40s %s\n", k.c_str(), v.dump().c_str());
   std::printf("\n== growth at the extremes (abs error vs MPFR) ==\n");
@@ -526,10 +529,17 @@ std::string pareto_svg(const json& j) {
     const json& x = j["pipeline"][t];
     pts.push_back({t, x["ns_per_vertex"].get<double>(), std::max(1e-40, x["color_err"]["max"].get<double>())});
   }
-  if (j.contains("mesa") && j["mesa"].contains("steady_ns_per_vertex"))
-    pts.push_back({"llvmpipe", j["mesa"]["steady_ns_per_vertex"].get<double>(), std::max(1e-40, j["mesa"]["color_err"]["max"].get<double>())});
   pts.push_back({"mpfr (oracle, 0)", j["pipeline"]["mpfr"]["ns_per_vertex"].get<double>(), 1e-40});
   pts.erase(pts.begin() + 4);   // the oracle's error is 0 by definition: plotted at the floor instead
+  const json& sf = j["pipeline"]["simd-float"];
+  pts.push_back({"simd-float", sf["ns_per_vertex"].get<double>(),
+                 std::max(1e-40, sf["color_err"]["max"].get<double>())});
+  // llvmpipe: its fast path's time on the same rig (LP_NUM_THREADS=1), its colour error from the harness run.
+  if (j.contains("mesa") && j["mesa"].contains("color_err") && j.contains("llvmpipe_fast"))
+    for (const auto& r : j["llvmpipe_fast"]["rigs"])
+      if (r["rig"] == "spot-attenuated x8" && r["LP_NUM_THREADS"] == "1" && r.contains("ns_per_vertex"))
+        pts.push_back({"llvmpipe", r["ns_per_vertex"].get<double>(),
+                       std::max(1e-40, j["mesa"]["color_err"]["max"].get<double>())});
   const double W = 640, H = 420, L = 70, R = 20, T = 30, B = 50;
   double x0 = 1e9, x1 = 0, y0 = 1e9, y1 = 0;
   for (auto& p : pts) { x0 = std::min(x0, p.ns); x1 = std::max(x1, p.ns); y0 = std::min(y0, p.err); y1 = std::max(y1, p.err); }
@@ -554,7 +564,7 @@ std::string pareto_svg(const json& j) {
                   L, Y(std::pow(10, e)), W - R, Y(std::pow(10, e)), L - 4, Y(std::pow(10, e)) + 4, e);
     s += b;
   }
-  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">ns per lit vertex (whole reference pipeline; llvmpipe steady state)</text>\n", (W + L) / 2, H - 12);
+  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">ns per lit vertex (whole reference pipeline; llvmpipe fast path, spot x8)</text>\n", (W + L) / 2, H - 12);
   s += b;
   // Pareto front: sorted by time, keep points whose error is below every faster point's.
   std::vector<P> sorted = pts;
@@ -586,8 +596,6 @@ json targets(const json& j) {
         if (!r["tiers"][k]["bit_identical"].get<bool>()) return false;
     return true;
   }();
-  if (j.contains("mesa") && j["mesa"].contains("ratio_mesa_over_reference"))
-    t["llvmpipe_steady_over_reference_float"] = j["mesa"]["ratio_mesa_over_reference"];
   // FLOP count per lit vertex (numerics-and-performance.md §4): kernel only, 8 positional spot lights
   // with attenuation and specular, one face: 113 per light.
   const json& s8 = j["lighting"][8]["tiers"]["float"];
@@ -672,7 +680,11 @@ int bench_main(const std::vector<std::string>& args) {
     j["mesa"] = mesa_section(o, mesaRig, nMesa, bigRefNs, litOracle);
     j["mesa"]["reference_float_ns_per_vertex_same_scene"] = bigRefNs;
   }
+  std::fprintf(stderr, "bench: simd-float tier...\n");
+  j["simd"] = simd_section(o.quick, o.minTime());
+  if (o.mesa) j["llvmpipe_fast"] = anchor_section(o.quick);
   j["targets"] = targets(j);
+  j["targets"].update(simd_targets(j));
   j["seconds"] = since(t0);
   std::filesystem::create_directories(o.out);
   j["columns"] = flat_columns();

@@ -179,9 +179,15 @@ constexpr std::array<LightKernel<S>, sizeof...(K)> make_kernel_table(std::index_
 }
 }  // namespace detail
 
-// The specialised kernel for a Features kernel key (128 instantiations per tier).
+// The specialised kernel for a Features kernel key (128 instantiations per tier). A key with all four
+// term bits prunes nothing at compile time, and its per-light run-time checks (attenuation constants,
+// cutoff, s_cm·s_cli) only cost where every light uses every term, as on the spot rigs, where they
+// made it slower than the generic kernel. Such a key takes the generic kernel (the same terms,
+// bit-identical), so the specialised choice is never the slower one.
 template <class S> LightKernel<S> specialised_kernel(std::uint32_t key) {
   static constexpr auto table = detail::make_kernel_table<S>(std::make_index_sequence<kKernelBits + 1>{});
+  constexpr std::uint32_t allTerms = kAnyPositional | kAnyAttenuated | kAnySpot | kAnySpecular;
+  if ((key & allTerms) == allTerms) return generic_kernel<S>(key);
   return table[key & kKernelBits];
 }
 

@@ -17,6 +17,7 @@
 #include "ref/raster_line.h"
 #include "ref/raster_point.h"
 #include "ref/raster_polygon.h"
+#include "ref/simd_machine.h"
 #include "ref/state.h"
 #include "ref/vertex_stage.h"
 #include "ref/window.h"
@@ -26,6 +27,8 @@ namespace ff::ref {
 struct MachineOptions {
   Variants variants;
   bool specialised = true;   // specialised lighting kernel (false: the generic all-terms path)
+  simd::RunFn batch = nullptr;   // float only: the SIMD batch tier does the per-vertex path (ref/simd_machine.h)
+  int batchThreads = 1;
 };
 
 template <class S> class Machine {
@@ -177,14 +180,31 @@ template <class S> class Machine {
   void begin(gl::Enum mode) {
     mode_ = mode;
     verts_.clear();
+    batch_.reset();
     features_ = derive_features(lighting_);
     drawFeatures_.push_back(features_);
     bounds_.merge(lighting_bounds(lighting_, features_));
   }
 
-  void vertex(float x, float y, float z, float w) { verts_.push_back(process_vertex(Vec4<S>(S(x), S(y), S(z), S(w)))); }
+  void vertex(float x, float y, float z, float w) {
+    const Vec4<S> obj = Vec4<S>(S(x), S(y), S(z), S(w));
+    if (batch_.active(opt_.batch)) { batch_.add(obj, current_); verts_.emplace_back(); return; }
+    verts_.push_back(process_vertex(obj));
+  }
+
+  // The batch tier: processes the vertices recorded since the last flush with the current state (the
+  // caller flushes before any call that changes per-vertex state inside Begin/End).
+  void flush_batch() {
+    if constexpr (std::is_same_v<S, float>) {
+      if (!batch_.has_pending()) return;
+      const simd::BatchState st =
+          simd::make_state(lighting_, features_, modelview_.top(), projection_.top().m, viewport_, depthRange_);
+      batch_.flush(opt_.batch, opt_.batchThreads, st, verts_, [&](const Vec4<S>& c) { track_ndc(c); });
+    }
+  }
 
   void end() {
+    flush_batch();
     assemble_and_draw();
     verts_.clear();
     ++drawIndex_;
@@ -369,7 +389,7 @@ template <class S> class Machine {
     auto line = [&](size_t a, size_t b) { draw_line(v[a], v[b]); };
     auto tri = [&](size_t a, size_t b, size_t c, size_t prov) { draw_polygon({v[a], v[b], v[c]}, prov == a ? 0 : prov == b ? 1 : 2); };
     switch (mode_) {
-      case gl::POINTS: for (size_t i = 0; i < n; ++i) draw_point(v[i]); break;
+      case gl::POINTS: for (size_t i = 0; i < n; ++i) draw_point(v[i], i); break;
       case gl::LINES: for (size_t i = 0; i + 1 < n; i += 2) line(i, i + 1); break;
       case gl::LINE_STRIP: for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1); break;
       case gl::LINE_LOOP:
@@ -397,9 +417,13 @@ template <class S> class Machine {
   WindowVertex<S> window(const PipeVertex<S>& p, bool back) const { return to_window(p, viewport_, depthRange_, back); }
 
   // §2.12 points are clipped by their centre; §3.3 rasterized whole.
-  void draw_point(const PipeVertex<S>& p) {
-    if (!clip_point(p, clipPlanes_)) return;
-    WindowVertex<S> w = window(p, false);
+  // The batch tier's window vertex serves a point the frustum accepts whole (ref/simd_machine.h).
+  void draw_point(const PipeVertex<S>& p, size_t index) {
+    const auto& on = clipPlanes_.enabled;
+    const bool userPlanes = std::find(on.begin(), on.end(), true) != on.end();
+    const WindowVertex<S>* pre = batch_.window_for(index, userPlanes);
+    if (!pre && !clip_point(p, clipPlanes_)) return;
+    WindowVertex<S> w = pre ? *pre : window(p, false);
     out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
     const PixelBox fb{0, 0, out_.image.width, out_.image.height};   // loops clamped to the framebuffer
@@ -516,6 +540,7 @@ template <class S> class Machine {
   float clearColor_[4] = {0, 0, 0, 0};
   gl::Enum mode_ = gl::POINTS;
   std::vector<PipeVertex<S>> verts_;
+  simd::Batcher<S> batch_;
   int drawIndex_ = 0;
   Outputs out_;
   CoverageMap coverage_;

@@ -29,6 +29,7 @@ namespace fs = std::filesystem;
 double tier_epsilon(Tier t) {
   switch (t) {
     case Tier::Float: return std::ldexp(1.0, -23);
+    case Tier::SimdFloat: return std::ldexp(1.0, -23);   // docs/error-model.md §6: the float tier's budget holds
     case Tier::Double: return std::ldexp(1.0, -52);
     case Tier::LongDouble: return std::ldexp(1.0, -63);
     case Tier::Float128: return std::ldexp(1.0, -112);
@@ -159,7 +160,8 @@ TEST_P(TierVsOracle, EveryCaseWithinItsOwnBound) {
   int checked = 0, skipped = 0;
   for (const auto& f : files) {
     // float at the extremes: reported by the bench (docs/bench.md), not asserted here.
-    if (tier == Tier::Float && f.find("/cases/extreme/") != std::string::npos) { ++skipped; continue; }
+    const bool float32 = tier == Tier::Float || tier == Tier::SimdFloat;
+    if (float32 && f.find("/cases/extreme/") != std::string::npos) { ++skipped; continue; }
     Scene s;
     try { s = parse_case_file(f); } catch (const std::exception& e) { mm.add(f + ": does not parse: " + e.what()); continue; }
     const Oracle& o = oracle_for(s);
@@ -167,7 +169,7 @@ TEST_P(TierVsOracle, EveryCaseWithinItsOwnBound) {
     opt.tier = tier;
     RefRun r = run_reference(s, opt);
     const ref::ErrorBounds b = ref::tier_bounds(o.bounds, opEps, opt.variants.subpixelBits);
-    compare(s, r.out, o, b, opEps, tier != Tier::Float, mm);
+    compare(s, r.out, o, b, opEps, !float32, mm);
     ++checked;
   }
   std::string all;
@@ -178,7 +180,8 @@ TEST_P(TierVsOracle, EveryCaseWithinItsOwnBound) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, TierVsOracle,
-                         ::testing::Values(Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128),
+                         ::testing::Values(Tier::Float, Tier::SimdFloat, Tier::Double, Tier::LongDouble,
+                                           Tier::Float128),
                          [](const auto& info) {
                            std::string n(tier_name(info.param));
                            n.erase(std::remove(n.begin(), n.end(), '-'), n.end());

@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build pkg-config git
       libglm-dev libgtest-dev libgmock-dev libbenchmark-dev
-      libmpfr-dev libgmp-dev libboost-dev nlohmann-json3-dev
+      libmpfr-dev libgmp-dev libboost-dev nlohmann-json3-dev libsleef-dev
       libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
       libopenimageio-dev openimageio-tools
       clang libclang-rt-14-dev)

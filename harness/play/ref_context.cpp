@@ -7,6 +7,15 @@ namespace ff {
 std::unique_ptr<RefContext> make_ref_context_float(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_double(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_long_double(const RefOptions&);
+#ifndef FF_NO_SIMD_TIER
+std::unique_ptr<RefContext> make_ref_context_simd_float(const RefOptions&);
+#else
+// The Clang fuzz build (CMakeLists.txt "fuzzing") compiles its harness sources without ffref's SIMD
+// kernels (ref/simd_isa_*.cpp); asking it for the batch tier is a caller's error.
+std::unique_ptr<RefContext> make_ref_context_simd_float(const RefOptions&) {
+  throw std::invalid_argument("tier 'simd-float' is not built (FF_NO_SIMD_TIER)");
+}
+#endif
 #ifndef FF_NO_EXTENDED_TIERS
 std::unique_ptr<RefContext> make_ref_context_float128(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&);
@@ -28,14 +37,15 @@ std::string_view tier_name(Tier t) {
     case Tier::LongDouble: return "long-double";
     case Tier::Float128: return "float128";
     case Tier::Mpfr: return "mpfr";
+    case Tier::SimdFloat: return "simd-float";
   }
   return "?";
 }
 
 Tier parse_tier(const std::string& s) {
-  for (Tier t : {Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128, Tier::Mpfr})
+  for (Tier t : {Tier::Float, Tier::Double, Tier::LongDouble, Tier::Float128, Tier::Mpfr, Tier::SimdFloat})
     if (s == tier_name(t)) return t;
-  throw std::invalid_argument("unknown tier '" + s + "' (float, double, long-double, float128, mpfr)");
+  throw std::invalid_argument("unknown tier '" + s + "' (float, double, long-double, float128, mpfr, simd-float)");
 }
 
 std::unique_ptr<RefContext> make_ref_context(const RefOptions& o) {
@@ -45,6 +55,7 @@ std::unique_ptr<RefContext> make_ref_context(const RefOptions& o) {
     case Tier::LongDouble: return make_ref_context_long_double(o);
     case Tier::Float128: return make_ref_context_float128(o);
     case Tier::Mpfr: return make_ref_context_mpfr(o);
+    case Tier::SimdFloat: return make_ref_context_simd_float(o);
   }
   return make_ref_context_double(o);
 }

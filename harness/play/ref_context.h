@@ -10,9 +10,10 @@
 
 namespace ff {
 
-enum class Tier { Float, Double, LongDouble, Float128, Mpfr };
+// SimdFloat: the SIMD batch tier (ref/simd_batch.h), float32 with its own error bound (docs/error-model.md §6).
+enum class Tier { Float, Double, LongDouble, Float128, Mpfr, SimdFloat };
 std::string_view tier_name(Tier t);
-Tier parse_tier(const std::string& s);   // "float" "double" "long-double" "float128" "mpfr"; throws std::invalid_argument
+Tier parse_tier(const std::string& s);   // "float" "double" "long-double" "float128" "mpfr" "simd-float"; throws std::invalid_argument
 
 struct RefOptions {
   Tier tier = Tier::Double;

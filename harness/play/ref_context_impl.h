@@ -9,14 +9,20 @@ namespace ff {
 
 template <class S> class RefContextT final : public RefContext {
  public:
-  explicit RefContextT(const RefOptions& o) : opt_(o) {}
+  explicit RefContextT(const RefOptions& o, ref::simd::RunFn batch = nullptr, int threads = 1)
+      : opt_(o), batch_(batch), threads_(threads) {}
 
   void begin_scene(int w, int h) override {
-    machine_.emplace(w, h, ref::MachineOptions{opt_.variants, opt_.specialised});
+    machine_.emplace(w, h, ref::MachineOptions{opt_.variants, opt_.specialised, batch_, threads_});
   }
 
   void call(const Call& c) override {
     ref::Machine<S>& m = *machine_;
+    // The batch tier's pending vertices are lit with the state they were given under: flush before
+    // anything but a vertex attribute (a colour too, while colour material makes it a material change).
+    if (batch_ && !(c.op == Op::Vertex || c.op == Op::Normal || c.op == Op::SecondaryColor ||
+                    (c.op == Op::Color && !m.lighting().colorMaterial.enabled)))
+      m.flush_batch();
     const float* v = c.v.data();
     auto e = [&](size_t i) { return i < c.e.size() ? c.e[i] : gl::Enum(0); };
     auto f = [&](size_t i, float def) { return i < c.v.size() ? c.v[i] : def; };
@@ -83,6 +89,8 @@ template <class S> class RefContextT final : public RefContext {
     return pad;
   }
   RefOptions opt_;
+  ref::simd::RunFn batch_ = nullptr;
+  int threads_ = 1;
   std::optional<ref::Machine<S>> machine_;
   ref::ErrorBounds bounds_;
   std::vector<ref::Features> features_;
