@@ -7,6 +7,15 @@ namespace ff {
 std::unique_ptr<RefContext> make_ref_context_float(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_double(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_long_double(const RefOptions&);
+#ifndef FF_NO_SIMD_TIER
+std::unique_ptr<RefContext> make_ref_context_simd_float(const RefOptions&);
+#else
+// The Clang fuzz build (CMakeLists.txt "fuzzing") compiles its harness sources without ffref's SIMD
+// kernels (ref/simd_isa_*.cpp); asking it for the batch tier is a caller's error.
+std::unique_ptr<RefContext> make_ref_context_simd_float(const RefOptions&) {
+  throw std::invalid_argument("tier 'simd-float' is not built (FF_NO_SIMD_TIER)");
+}
+#endif
 #ifndef FF_NO_EXTENDED_TIERS
 std::unique_ptr<RefContext> make_ref_context_float128(const RefOptions&);
 std::unique_ptr<RefContext> make_ref_context_mpfr(const RefOptions&);
@@ -28,6 +37,7 @@ std::unique_ptr<RefContext> make_ref_context(const RefOptions& o) {
     case Tier::LongDouble: return make_ref_context_long_double(o);
     case Tier::Float128: return make_ref_context_float128(o);
     case Tier::Mpfr: return make_ref_context_mpfr(o);
+    case Tier::SimdFloat: return make_ref_context_simd_float(o);
   }
   return make_ref_context_double(o);
 }

@@ -13,7 +13,8 @@ namespace ff {
   X(Double, "double")            \
   X(LongDouble, "long-double")   \
   X(Float128, "float128")        \
-  X(Mpfr, "mpfr")
+  X(Mpfr, "mpfr")                \
+  X(SimdFloat, "simd-float")  /* the SIMD batch tier (ref/simd_batch.h): float32, its own bound */
 
 enum class Tier {
 #define FF_X(id, name) id,
