@@ -1,7 +1,7 @@
 # Whole-system tests: hostile inputs, determinism across -j, the tiers against the oracle, the report
 # fixture, real GL contexts.
 ff_unit_tests(ff_run hostile_test.cpp determinism_test.cpp tiers_test.cpp report_fixture_test.cpp
-              gl_context_test.cpp)
+              gl_context_test.cpp containment_test.cpp)
 
 # Conformance: every case file is one ctest test, discovered at configure time, labelled by folder.
 # Adding a file under cases/ adds a test the next time CMake runs; no C++ change.

@@ -16,6 +16,7 @@
 #include "harness/case/parser.h"
 #include "harness/report/report.h"
 #include "harness/report/results.h"
+#include "harness/run/discover.h"
 #include "harness/run/runner.h"
 
 #include "bench/bench.h"
@@ -33,6 +34,10 @@ commands:
       --out DIR         results.json, junit.xml, report.html, images/  (default: out)
       -j N              parallel jobs (processes)                     (default: 1)
       --timeout S       per-case worker timeout in seconds            (default: 60)
+                        (the reference's child and each backend's have it)
+      --max-memory M    per-case memory limit of every child, in MiB or with a G/M suffix
+                        (default: physical memory / (2 x jobs), at least 1G); over it: RESOURCE-LIMIT
+      --isolate         one GL process per case (default: one per backend and job, reused)
       --tier T          live reference tier when no fresh golden: float double long-double float128 mpfr
       --no-golden       always compare against the live reference tier
       --shard I/N       run shard I of N (also GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS)
@@ -76,6 +81,18 @@ std::string need(int& i, int argc, char** argv) {
   return argv[++i];
 }
 
+// "4096" (MiB), "512M", "4G" -> bytes; a usage error otherwise.
+std::size_t parse_memory(const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  const std::string unit = end ? end : "";
+  const double mib = 1024.0 * 1024;
+  const double scale = unit.empty() || unit == "M" || unit == "m" ? mib : unit == "G" || unit == "g" ? 1024 * mib : -1;
+  if (end == v.c_str() || scale < 0 || !(x >= 1) || x * scale > 1e18)
+    usage_error("--max-memory wants a size such as 4096, 512M or 4G, got '" + v + "'");
+  return static_cast<std::size_t>(x * scale);
+}
+
 int cmd_run(int argc, char** argv) {
   RunOptions o;
   for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(argv[i]);
@@ -91,6 +108,8 @@ int cmd_run(int argc, char** argv) {
     else if (a == "--timeout") o.timeoutSeconds = std::atof(need(i, argc, argv).c_str());
     else if (a == "--tier") o.tier = parse_tier(need(i, argc, argv));
     else if (a == "--no-golden") o.useGolden = false;
+    else if (a == "--isolate") o.isolate = true;
+    else if (a == "--max-memory") o.maxMemoryBytes = parse_memory(need(i, argc, argv));
     else if (a == "--root") o.root = need(i, argc, argv);
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--no-report") o.writeReport = false;
@@ -115,6 +134,11 @@ int cmd_check(int argc, char** argv) {
   int bad = 0;
   auto files = discover_cases(in);
   for (const std::string& f : files) {
+    if (std::string why = entry_problem(f); !why.empty()) {   // a loop, FIFO, device, dangling link
+      std::fprintf(stderr, "%s: error: %s\n", f.c_str(), why.c_str());
+      ++bad;
+      continue;
+    }
     try {
       parse_case_file(f);
     } catch (const UserError& e) {
@@ -245,8 +269,16 @@ int cmd_list(int argc, char** argv) {
   std::vector<std::string> in;
   for (int i = 1; i < argc; ++i) in.push_back(argv[i]);
   if (in.empty()) in = {"cases"};
-  for (const std::string& f : discover_cases(in)) std::printf("%s\t%s\n", scene_name_for(f).c_str(), f.c_str());
-  return 0;
+  int bad = 0;
+  for (const std::string& f : discover_cases(in)) {
+    if (std::string why = entry_problem(f); !why.empty()) {
+      std::fprintf(stderr, "%s: error: %s\n", f.c_str(), why.c_str());
+      ++bad;
+    } else {
+      std::printf("%s\t%s\n", scene_name_for(f).c_str(), f.c_str());
+    }
+  }
+  return bad ? 1 : 0;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "harness/base/excerpt.h"
 #include "harness/case/scene.h"
 
 namespace ff {
@@ -15,9 +16,10 @@ struct UserError : std::runtime_error {
   SourceLoc loc;
   std::string token, hint;
   UserError(SourceLoc where, std::string msg, std::string tok = {}, std::string hnt = {})
-      : std::runtime_error(format(where, msg, tok, hnt)),
+      : std::runtime_error(
+            format(where, excerpt(msg, 4 * kExcerptBytes), excerpt(tok), excerpt(hnt, 12 * kExcerptBytes))),
         loc(std::move(where)),
-        token(std::move(tok)),
+        token(excerpt(tok)),   // a hostile token is quoted, not echoed (harness/base/excerpt.h)
         hint(std::move(hnt)) {}
 
   // Builds what(): location, message, then the token and hint lines when present.

@@ -8,11 +8,13 @@
 
 namespace ff {
 
-// How much geometry one `@mesh` may generate. Each triangle becomes six calls (Normal, Vertex x3), so
-// the defaults keep a case under ~200 MB; the catalogue's largest mesh has 256 triangles. Over a
-// limit is a UserError at the @mesh line that says which key to lower.
+// How much geometry one `@mesh` may generate. Each triangle becomes six calls (Normal, Vertex x3), and
+// a run holds the calls, two sets of outputs and one comparison row per value: at 2^15 triangles that
+// is about 170 MB over a small case's in the run's process (measured, docs/hardening.md), so the
+// defaults keep a case under ~200 MB; the catalogue's largest mesh has 256 triangles. Over a limit is
+// a UserError at the @mesh line that says which key to lower.
 struct ParseLimits {
-  long maxMeshTriangles = 1L << 18;   // sphere/ellipsoid/torus: counted before tessellating;
+  long maxMeshTriangles = 1L << 15;   // sphere/ellipsoid/torus: counted before tessellating;
                                       // implicit: the polygonized result
   long maxImplicitCells = 128L * 128 * 128;   // implicit: grid^3 lattice cells (grid <= 128)
 };

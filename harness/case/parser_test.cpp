@@ -589,9 +589,9 @@ TEST(ParserError, MeshUnknownKindKeyAndValue) {
 // Hand counts: a sphere has 2*slices*(stacks-1) triangles (slices=1024 stacks=1024: 2,095,104), a
 // torus 2*slices*stacks; "at most" is inclusive.
 TEST(ParserError, MeshOverItsSizeLimitNamesTheKeyToLower) {
-  UserError e = error_of("@mesh sphere slices=1024 stacks=1024\n");   // default limit 262,144
+  UserError e = error_of("@mesh sphere slices=1024 stacks=1024\n");   // default limit 32,768
   EXPECT_ERROR_AT(e, 1, 14);
-  EXPECT_THAT(e.what(), HasSubstr("2095104 triangles; at most 262144"));
+  EXPECT_THAT(e.what(), HasSubstr("2095104 triangles; at most 32768"));
   EXPECT_THAT(e.hint, HasSubstr("slices= or stacks="));
   ParseLimits small;
   small.maxMeshTriangles = 8;                                          // sphere 4x2: exactly 8

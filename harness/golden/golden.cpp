@@ -3,10 +3,12 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cctype>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +16,8 @@
 #include <type_traits>
 
 #include "harness/base/atomic_file.h"
+#include "harness/base/excerpt.h"
+#include "harness/base/read_file.h"
 
 namespace ff {
 namespace fs = std::filesystem;
@@ -34,7 +38,7 @@ double parse_double(const std::string& tok, const std::string& where, int line) 
   char* end = nullptr;
   double d = std::strtod(tok.c_str(), &end);
   if (tok.empty() || *end != '\0')
-    throw std::runtime_error(where + ":" + std::to_string(line) + ": bad number '" + tok + "'");
+    throw std::runtime_error(where + ":" + std::to_string(line) + ": bad number '" + excerpt(tok) + "'");
   return d;
 }
 
@@ -112,6 +116,17 @@ void write_exr(const Image& img, const std::string& path) {
 }
 
 void read_exr(const std::string& path, Image& img) {
+  // Regular files only, and no bigger than the float image itself could need (plus headers): a
+  // link to /dev/zero or a FIFO in golden/ must not reach the decoder.
+  const std::string kind = file_kind(path);
+  if (kind != "regular file")
+    throw std::runtime_error(path + ": " +
+                             (kind.empty() ? std::string("cannot open") : "not a regular file (a " + kind + ")"));
+  const std::uintmax_t limit = std::uintmax_t(img.width) * img.height * 16 * 2 + (1u << 20);
+  if (fs::file_size(path) > limit)
+    throw std::runtime_error(path + ": " + std::to_string(fs::file_size(path)) + " bytes, over the limit of " +
+                             std::to_string(limit) + " bytes for a " + std::to_string(img.width) + "x" +
+                             std::to_string(img.height) + " image");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw std::runtime_error(path + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
@@ -126,11 +141,17 @@ void read_exr(const std::string& path, Image& img) {
   in->close();
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+// The golden's bytes before any parsing: no BOM, NUL or carriage return (the writer makes none),
+// each refused with its line.
+void check_plain_text(const std::string& text, const std::string& where) {
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0)
+    throw std::runtime_error(where + ":1: byte-order mark (not written by bless)");
+  int line = 1;
+  for (char c : text) {
+    if (c == '\n') ++line;
+    if (c == '\0') throw std::runtime_error(where + ":" + std::to_string(line) + ": NUL byte");
+    if (c == '\r') throw std::runtime_error(where + ":" + std::to_string(line) + ": carriage return (CRLF line ends?)");
+  }
 }
 
 }  // namespace
@@ -192,17 +213,16 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
   auto fail = [&](const std::string& why) -> std::runtime_error {
     return std::runtime_error(where + ":" + std::to_string(line) + ": " + why);
   };
+  check_plain_text(text, where);
+  // Strict: the key at the very start of the line, then one space and the value, or nothing.
   auto next = [&](const char* key) {
     if (!std::getline(in, lineText)) throw fail(std::string("truncated: expected '") + key + "'");
     ++line;
-    std::istringstream ls(lineText);
-    std::string k;
-    ls >> k;
-    if (k != key) throw fail(std::string("expected '") + key + "', found '" + k + "'");
-    std::string rest;
-    std::getline(ls, rest);
-    if (!rest.empty() && rest[0] == ' ') rest.erase(0, 1);
-    return rest;
+    const std::size_t n = std::strlen(key);
+    if (lineText.compare(0, n, key) != 0 || (lineText.size() > n && lineText[n] != ' '))
+      throw fail(std::string("expected '") + key + "', found '" + excerpt(lineText.substr(0, lineText.find(' '))) +
+                 "'");
+    return lineText.size() > n ? lineText.substr(n + 1) : std::string();
   };
   auto words = [](const std::string& s) {
     std::vector<std::string> w;
@@ -214,7 +234,8 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
   auto count = [&](const std::string& t) {
     char* end = nullptr;
     long long v = std::strtoll(t.c_str(), &end, 10);
-    if (t.empty() || *end || v < 0 || v > (1ll << 40)) throw fail(std::string("bad count '") + t + "'");
+    if (t.empty() || !std::isdigit(static_cast<unsigned char>(t[0])) || *end || v < 0 || v > (1ll << 40))
+      throw fail(std::string("bad count '") + excerpt(t) + "'");
     return static_cast<size_t>(v);
   };
   if (next("ffconform-golden") != std::to_string(kGoldenFormat)) throw fail("unsupported golden format");
@@ -224,8 +245,11 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
   g.tier = next("tier");
   auto sz = words(next("size"));
   if (sz.size() != 2) throw fail("size needs 2 numbers");
-  g.out.image.width = int(count(sz[0]));
-  g.out.image.height = int(count(sz[1]));
+  const size_t w = count(sz[0]), h = count(sz[1]);
+  if (w < 1 || w > kMaxGoldenSide || h < 1 || h > kMaxGoldenSide)
+    throw fail("size " + sz[0] + "x" + sz[1] + " outside 1.." + std::to_string(kMaxGoldenSide) + " (the @size range)");
+  g.out.image.width = int(w);
+  g.out.image.height = int(h);
   const size_t pixels = size_t(g.out.image.width) * g.out.image.height;
   g.out.image.rgba.assign(pixels * 4, 0.0f);
   auto b = words(next("bounds"));
@@ -281,6 +305,9 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
   if (im.empty()) throw fail("image needs none|exr|hex");
   if (im[0] == "exr") {
     if (im.size() != 2) throw fail("image exr needs a file name");
+    // Only the golden's own <stem>.exr beside it: no other path is ever opened.
+    const std::string own = fs::path(where).stem().string() + ".exr";
+    if (im[1] != own) throw fail("image exr names '" + excerpt(im[1]) + "', not this golden's own '" + own + "'");
     if (exrName) *exrName = im[1];
   } else if (im[0] == "hex") {
     if (im.size() != 2) throw fail("image hex needs a count");
@@ -299,14 +326,18 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
     throw fail("image must be none, exr or hex");
   }
   next("end");
+  if (std::getline(in, lineText)) throw fail("text after 'end'");
   return g;
 }
 
 std::optional<Golden> load_golden(const std::string& root, const Scene& s) {
   const std::string path = golden_path(root, s);
-  if (!fs::exists(path)) return std::nullopt;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec))) return std::nullopt;   // a dangling link is not "absent"
   std::string exr;
-  Golden g = parse_golden_text(read_text(path), path, &exr);
+  Golden g = parse_golden_text(read_regular_file(path, kMaxGoldenBytes), path, &exr);
+  if (g.caseName != s.name)
+    throw std::runtime_error(path + ":2: golden of case '" + excerpt(g.caseName) + "', not '" + s.name + "'");
   if (!exr.empty()) read_exr((fs::path(path).parent_path() / exr).string(), g.out.image);
   return g;
 }

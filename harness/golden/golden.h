@@ -39,6 +39,10 @@ namespace ff {
 // 2: line fragments are NEAR (3×3 neighbourhood, §3.4.1 rule 1), not MUST; coverage class 2 = Near, 3 = Must.
 inline constexpr std::string_view kRefVersion = "2";
 inline constexpr int kGoldenFormat = 2;   // 2: the writers record
+// Limits on what is read back: the text file's size (a golden of the documented mesh maximum, about
+// 790,000 vertices of ~280 bytes, is ~220 MB) and the image side (the parser's @size range).
+inline constexpr std::size_t kMaxGoldenBytes = std::size_t{256} << 20;
+inline constexpr std::size_t kMaxGoldenSide = 4096;
 
 struct Golden {
   std::string caseName;
@@ -55,7 +59,10 @@ std::string case_input_hash(const Scene& s);
 std::string golden_dir(const std::string& root);                  // root + "/golden/cases"
 std::string golden_path(const std::string& root, const Scene& s);  // golden_dir/<name>.golden
 
-// nullopt when absent; throws std::runtime_error naming the file and line when malformed.
+// nullopt when absent; throws std::runtime_error naming the file and line when malformed, when it
+// is not a regular file (FIFO, device, folder, dangling link), over kMaxGoldenBytes, or a golden of
+// another case. Strict syntax: no BOM, NUL or CR, each key at the start of its line, nothing after
+// "end", an EXR only under the golden's own name.
 std::optional<Golden> load_golden(const std::string& root, const Scene& s);
 
 // True when the input hash (case text + expanded calls) or kRefVersion differs from what the golden was made from.

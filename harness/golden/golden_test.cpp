@@ -12,6 +12,7 @@
 #include <limits>
 #include <thread>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -242,6 +243,82 @@ TEST(Golden, MalformedGoldenNamesFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("demo/x.golden:"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_golden_text(text.substr(0, text.size() / 2), "half"), std::runtime_error);
+}
+
+// Issue 15 item 10: a golden is read as a regular file of bounded size with strict syntax; each
+// refusal names the file (and the line, for syntax). Before, a FIFO hung the run, /dev/zero grew
+// the process without bound, a folder read as an empty file, and the edits below were accepted.
+std::string load_error(const fs::path& root, const Scene& s) {
+  try {
+    load_golden(root.string(), s);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "<accepted>";
+}
+
+TEST(Golden, OnlyARegularFileOfBoundedSizeIsRead) {
+  const fs::path root = temp_root("kinds");
+  Scene s = parse_case_text(kCase, (root / "cases" / "demo" / "k.case").string());
+  const fs::path g = golden_path(root.string(), s);
+  fs::create_directories(g.parent_path());
+  fs::create_symlink("/dev/zero", g);
+  EXPECT_NE(load_error(root, s).find("not a regular file (a character device)"), std::string::npos);
+  fs::remove(g);
+  ASSERT_EQ(mkfifo(g.c_str(), 0600), 0);
+  EXPECT_NE(load_error(root, s).find("not a regular file (a FIFO)"), std::string::npos);
+  fs::remove(g);
+  fs::create_directory(g);
+  EXPECT_NE(load_error(root, s).find("not a regular file (a directory)"), std::string::npos);
+  fs::remove(g);
+  fs::create_symlink("nowhere.golden", g);
+  EXPECT_NE(load_error(root, s).find("cannot open"), std::string::npos);   // dangling: not "absent"
+  fs::remove(g);
+  {
+    std::ofstream(g) << "ffconform-golden 2\n";
+  }
+  fs::resize_file(g, kMaxGoldenBytes + 1);   // sparse: refused by its size before any byte is read
+  EXPECT_NE(load_error(root, s).find("over the limit of " + std::to_string(kMaxGoldenBytes)), std::string::npos);
+  fs::remove_all(root);
+}
+
+TEST(Golden, StrictSyntaxNamesTheLine) {
+  const fs::path root = temp_root("strict");
+  Scene s = parse_case_text(kCase, (root / "cases" / "demo" / "lit_line.case").string());
+  RefOptions opt;
+  opt.tier = Tier::Double;
+  write_golden(root.string(), s, run_reference(s, opt), Tier::Double);
+  const fs::path g = golden_path(root.string(), s);
+  std::string good;
+  {
+    std::ifstream f(g, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  ASSERT_EQ(load_error(root, s), "<accepted>");
+  auto edited = [&](const std::string& text) {
+    std::ofstream(g, std::ios::binary | std::ios::trunc) << text;
+    return load_error(root, s);
+  };
+  auto crlf = good;
+  for (std::size_t at = 0; (at = crlf.find('\n', at)) != std::string::npos; at += 2) crlf.insert(at, "\r");
+  EXPECT_NE(edited(crlf).find(":1: carriage return"), std::string::npos) << edited(crlf);
+  EXPECT_NE(edited("\xEF\xBB\xBF" + good).find(":1: byte-order mark"), std::string::npos);
+  std::string nul = good;
+  nul.insert(nul.find("\ncase") + 1, std::string(1, '\0'));
+  EXPECT_NE(edited(nul).find(":2: NUL byte"), std::string::npos) << edited(nul);
+  std::string indented = good;
+  indented.insert(indented.find("\ncase") + 1, " ");
+  EXPECT_NE(edited(indented).find(":2: expected 'case'"), std::string::npos) << edited(indented);
+  EXPECT_NE(edited(good + "p 0 0 0\n").find("text after 'end'"), std::string::npos);
+  std::string other = good;
+  other.replace(other.find("case demo/lit_line"), 18, "case demo/lit_lin2");
+  EXPECT_NE(edited(other).find(":2: golden of case 'demo/lit_lin2', not 'demo/lit_line'"), std::string::npos)
+      << edited(other);
+  std::string exr = good;
+  exr.replace(exr.find("\nimage "), exr.find('\n', exr.find("\nimage ") + 1) - exr.find("\nimage "),
+              "\nimage exr ../../../../etc/passwd");
+  EXPECT_NE(edited(exr).find("not this golden's own 'lit_line.exr'"), std::string::npos) << edited(exr);
+  fs::remove_all(root);
 }
 
 TEST(Golden, CommittedGoldensAreFresh) {

@@ -6,7 +6,7 @@
 namespace ff {
 namespace {
 
-constexpr std::array<std::pair<Verdict, std::string_view>, 8> kNames{{
+constexpr std::array<std::pair<Verdict, std::string_view>, 9> kNames{{
     {Verdict::Pass, "PASS"},
     {Verdict::Fail, "FAIL"},
     {Verdict::KnownDeviation, "KNOWN-DEVIATION"},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<Verdict, std::string_view>, 8> kNames{{
     {Verdict::Timeout, "TIMEOUT"},
     {Verdict::Unsupported, "UNSUPPORTED"},
     {Verdict::BadOutput, "BAD-OUTPUT"},
+    {Verdict::ResourceLimit, "RESOURCE-LIMIT"},
 }};
 
 Verdict from_worker(WorkerStatus w) {
@@ -23,6 +24,7 @@ Verdict from_worker(WorkerStatus w) {
     case WorkerStatus::Timeout: return Verdict::Timeout;
     case WorkerStatus::Unsupported: return Verdict::Unsupported;
     case WorkerStatus::BadOutput: return Verdict::BadOutput;
+    case WorkerStatus::ResourceLimit: return Verdict::ResourceLimit;
     case WorkerStatus::Ok: break;
   }
   return Verdict::Pass;
@@ -50,7 +52,7 @@ std::optional<Verdict> verdict_from_name(std::string_view s) {
 
 bool verdict_is_failure(Verdict v) {
   return v == Verdict::Fail || v == Verdict::UnexpectedPass || v == Verdict::Crash || v == Verdict::Timeout ||
-         v == Verdict::BadOutput;
+         v == Verdict::BadOutput || v == Verdict::ResourceLimit;
 }
 
 Verdict decide(const Scene& scene, WorkerStatus worker, const CompareResult* cmp, const Deviation* dev) {

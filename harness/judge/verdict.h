@@ -11,13 +11,14 @@
 
 namespace ff {
 
-enum class Verdict { Pass, Fail, KnownDeviation, UnexpectedPass, Crash, Timeout, Unsupported, BadOutput };
+enum class Verdict { Pass, Fail, KnownDeviation, UnexpectedPass, Crash, Timeout, Unsupported, BadOutput, ResourceLimit };
 
-// "PASS","FAIL","KNOWN-DEVIATION","UNEXPECTED-PASS","CRASH","TIMEOUT","UNSUPPORTED","BAD-OUTPUT"
+// "PASS","FAIL","KNOWN-DEVIATION","UNEXPECTED-PASS","CRASH","TIMEOUT","UNSUPPORTED","BAD-OUTPUT",
+// "RESOURCE-LIMIT" (a child went over the per-case memory limit, --max-memory)
 std::string_view verdict_name(Verdict);
 std::optional<Verdict> verdict_from_name(std::string_view);
 
-// Whether CI should count it as a failure: FAIL, UNEXPECTED-PASS, CRASH, TIMEOUT, BAD-OUTPUT.
+// Whether CI should count it as a failure: FAIL, UNEXPECTED-PASS, CRASH, TIMEOUT, BAD-OUTPUT, RESOURCE-LIMIT.
 bool verdict_is_failure(Verdict);
 
 // How the worker process ended (the caller knows; decide() cannot tell a crash from a timeout).

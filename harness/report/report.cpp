@@ -31,7 +31,7 @@ using nlohmann::json;
 
 constexpr Verdict kAllVerdicts[] = {Verdict::Pass,     Verdict::Fail,    Verdict::KnownDeviation,
                                     Verdict::UnexpectedPass, Verdict::Crash, Verdict::Timeout,
-                                    Verdict::Unsupported, Verdict::BadOutput};
+                                    Verdict::Unsupported, Verdict::BadOutput, Verdict::ResourceLimit};
 
 // ---- small text helpers ------------------------------------------------------------------------
 
@@ -103,7 +103,9 @@ const char* signal_name(int sig) {
 
 // ---- per-case figures --------------------------------------------------------------------------
 
-bool crash_like(Verdict v) { return v == Verdict::Crash || v == Verdict::Timeout || v == Verdict::BadOutput; }
+bool crash_like(Verdict v) {
+  return v == Verdict::Crash || v == Verdict::Timeout || v == Verdict::BadOutput || v == Verdict::ResourceLimit;
+}
 
 // The smallest margin to tolerance over the layers that ran (negative: failed by that much).
 // No layer ran: −∞ for a case that died (sorts first), +∞ otherwise. A NaN margin counts as −∞.

@@ -308,6 +308,7 @@ void outcome_element(std::ostringstream& x, const CaseResult& c) {
     case Verdict::Crash:
     case Verdict::Timeout:
     case Verdict::BadOutput:
+    case Verdict::ResourceLimit:
       x << "      <error type=\"" << type << "\" message=\"" << xml_escape(msg) << "\">"
         << xml_escape(failure_text(c)) << "</error>\n";
       break;
@@ -391,7 +392,8 @@ std::string results_to_junit(const RunResults& r) {
   long failures = 0, errors = 0, skipped = 0;
   for (const CaseResult& c : r.cases) {
     failures += c.verdict == Verdict::Fail || c.verdict == Verdict::UnexpectedPass;
-    errors += c.verdict == Verdict::Crash || c.verdict == Verdict::Timeout || c.verdict == Verdict::BadOutput;
+    errors += c.verdict == Verdict::Crash || c.verdict == Verdict::Timeout || c.verdict == Verdict::BadOutput ||
+              c.verdict == Verdict::ResourceLimit;
     skipped += c.verdict == Verdict::Unsupported;
   }
   std::ostringstream counts;

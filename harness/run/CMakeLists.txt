@@ -1,3 +1,3 @@
-add_library(ff_run STATIC runner.cpp)
+add_library(ff_run STATIC runner.cpp discover.cpp output.cpp lifetime.cpp budget.cpp)
 target_link_libraries(ff_run PUBLIC ff_report ff_golden ff_judge PRIVATE ff_warnings)
-ff_unit_tests(ff_run runner_test.cpp)
+ff_unit_tests(ff_run runner_test.cpp discover_test.cpp output_test.cpp budget_test.cpp)

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -21,7 +22,13 @@
 #include "harness/golden/golden.h"
 #include "harness/case/parser.h"
 #include "harness/report/report.h"
+#include "harness/run/budget.h"
+#include "harness/run/discover.h"
+#include "harness/run/lifetime.h"
+#include "harness/run/output.h"
+#include "harness/worker/contained_reference.h"
 #include "harness/worker/worker.h"
+#include "harness/worker/worker_pool.h"
 
 namespace fs = std::filesystem;
 
@@ -113,10 +120,12 @@ ref::Mutant parse_mutant(const std::string& name) {
 }
 
 // Runs the implementation under test: a real-GL worker, a reference tier, or a mutant.
+WorkerLimits limits_for(const RunOptions& opt) {
+  return WorkerLimits{opt.timeoutSeconds, opt.maxMemoryBytes ? opt.maxMemoryBytes : default_max_memory(opt.jobs)};
+}
+
 WorkerResult run_backend(const Scene& s, const std::string& backend, const RunOptions& opt) {
   if (backend.rfind("ref:", 0) == 0 || backend.rfind("mutant:", 0) == 0 || backend == "ref") {
-    WorkerResult w;
-    double t0 = now_seconds();
     RefOptions ro;
     ro.tier = Tier::Double;
     if (backend.rfind("ref:", 0) == 0) ro.tier = parse_tier(backend.substr(4));
@@ -124,19 +133,33 @@ WorkerResult run_backend(const Scene& s, const std::string& backend, const RunOp
       ro.tier = Tier::Float;
       ro.variants.mutant = parse_mutant(backend.substr(7));
     }
-    w.out = run_reference(s, ro).out;
-    w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
-    w.status = WorkerStatus::Ok;
-    w.seconds = now_seconds() - t0;
+    RefRun run;
+    std::string note;
+    WorkerResult w = run_reference_contained([&](std::string&) { return run_reference(s, ro); }, limits_for(opt),
+                                             run, note);
+    w.out = std::move(run.out);
+    if (w.status == WorkerStatus::Ok)
+      w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
     return w;
   }
-  return run_in_worker(s, parse_backend(backend), opt.timeoutSeconds);
+  if (opt.isolate) return run_in_worker(s, parse_backend(backend), limits_for(opt));
+  return WorkerPool::process_pool().run(s, parse_backend(backend), limits_for(opt));
+}
+
+// The reference's own fate, when it did not answer, as this case's verdict: its timeout and memory
+// limit are the case's; a crash or garbage of the reference is the suite's defect, so FAIL.
+Verdict verdict_for_reference(WorkerStatus s) {
+  if (s == WorkerStatus::Timeout) return Verdict::Timeout;
+  if (s == WorkerStatus::ResourceLimit) return Verdict::ResourceLimit;
+  if (s == WorkerStatus::Unsupported) return Verdict::Unsupported;
+  return Verdict::Fail;
 }
 
 std::string backend_label(const std::string& backend) {
   if (backend.rfind("ref", 0) == 0 || backend.rfind("mutant:", 0) == 0) return backend;
   return parse_backend(backend).label();
 }
+std::string backend_label_of(const std::string& backend) { return backend_label(backend); }
 
 Verdict verdict_for_worker(WorkerStatus s) {
   switch (s) {
@@ -145,6 +168,7 @@ Verdict verdict_for_worker(WorkerStatus s) {
     case WorkerStatus::Timeout: return Verdict::Timeout;
     case WorkerStatus::Unsupported: return Verdict::Unsupported;
     case WorkerStatus::BadOutput: return Verdict::BadOutput;
+    case WorkerStatus::ResourceLimit: return Verdict::ResourceLimit;
   }
   return Verdict::BadOutput;
 }
@@ -152,17 +176,9 @@ Verdict verdict_for_worker(WorkerStatus s) {
 }  // namespace
 
 std::vector<std::string> discover_cases(const std::vector<std::string>& inputs) {
-  std::set<std::string> found;
-  for (const std::string& in : inputs) {
-    std::error_code ec;
-    if (fs::is_directory(in, ec)) {
-      for (auto& e : fs::recursive_directory_iterator(in))
-        if (e.is_regular_file() && e.path().extension() == ".case") found.insert(e.path().lexically_normal().string());
-    } else {
-      found.insert(fs::path(in).lexically_normal().string());   // a missing file becomes that case's error
-    }
-  }
-  return {found.begin(), found.end()};
+  std::vector<std::string> files;
+  for (DiscoveredInput& d : discover_inputs(inputs)) files.push_back(std::move(d.path));
+  return files;
 }
 
 CaseResult run_one(const std::string& caseFile, const std::string& backend, const RunOptions& opt, bool writeImages) {
@@ -178,6 +194,11 @@ CaseResult run_one(const std::string& caseFile, const std::string& backend, cons
     c.message = e.what();
     return c;
   }
+  if (std::string why = entry_problem(caseFile); !why.empty()) {
+    c.verdict = Verdict::Fail;
+    c.message = "input error: " + caseFile + ": " + why;
+    return c;
+  }
   Scene s;
   try {
     s = parse_case_file(caseFile);
@@ -191,7 +212,16 @@ CaseResult run_one(const std::string& caseFile, const std::string& backend, cons
   c.tags = s.tags;
   try {
     std::string source;
-    RefRun ref = reference_for(s, opt, source);
+    RefRun ref;
+    WorkerResult rw = run_reference_contained([&](std::string& note) { return reference_for(s, opt, note); },
+                                              limits_for(opt), ref, source);
+    if (rw.status != WorkerStatus::Ok) {
+      c.verdict = verdict_for_reference(rw.status);
+      c.message = "reference: " + rw.message;
+      c.stderrTail = rw.stderrTail;
+      c.seconds = now_seconds() - t0;
+      return c;
+    }
     c.info["reference"] = source;
     c.bounds = bounds_for(ref.bounds, s);
     WorkerResult w = run_backend(s, backend, opt);
@@ -222,11 +252,16 @@ CaseResult run_one(const std::string& caseFile, const std::string& backend, cons
       for (const LayerResult* l : {&c.cmp.vertices, &c.cmp.coverage, &c.cmp.color, &c.cmp.image})
         if (l->ran && !l->pass) c.message += (c.message.empty() ? "" : "; ") + l->summary;
       if (s.expectFail) c.message = "expect_fail case: " + c.message;
+      apply_row_budget(c);
       if (writeImages && c.verdict != Verdict::Pass) {
         fs::path dir = fs::path(opt.outDir) / "images" / c.backend / fs::path(s.name).parent_path();
         write_case_images(ref.out, w.out, dir.string(), fs::path(s.name).filename().string(), c);
       }
     }
+  } catch (const std::bad_alloc&) {   // judging in this process: the outputs were too big to compare
+    c.verdict = Verdict::ResourceLimit;
+    c.message = "out of memory while judging the outputs";
+    c.cmp = CompareResult{};
   } catch (const std::exception& e) {   // a defect of the suite, reported as this case's failure
     c.verdict = Verdict::Fail;
     c.message = std::string("internal error: ") + e.what();
@@ -292,11 +327,27 @@ std::vector<std::string> backend_disagreements(const RunResults& r) {
 int run_cases(const RunOptions& optIn) {
   RunOptions opt = optIn;
   if (opt.inputs.empty()) opt.inputs = {"cases"};
-  std::vector<std::string> all = discover_cases(opt.inputs);
+  const std::vector<DiscoveredInput> found = discover_inputs(opt.inputs);
+  std::vector<std::string> all;
+  for (const DiscoveredInput& d : found) all.push_back(d.path);
   std::vector<std::string> files;   // this shard's share of the catalogue (--shard i/n)
   for (size_t i = 0; i < all.size(); ++i)
     if (static_cast<int>(i % opt.shardCount) == opt.shardIndex) files.push_back(all[i]);
-  fs::create_directories(opt.outDir);
+  // Refused before any case runs: results that would collide, an output folder that cannot take them.
+  for (const std::string& clash : {duplicate_backends(opt.backends, backend_label_of), duplicate_case_names(found)})
+    if (!clash.empty()) {
+      std::fprintf(stderr, "ffconform: %s\n", clash.c_str());
+      return 2;
+    }
+  std::optional<OutputDir> outDir;
+  try {
+    outDir.emplace(opt.outDir, static_cast<long>(files.size() * opt.backends.size()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform: %s\n", e.what());
+    return 2;
+  }
+  HelperGuard helpers;
+  const pid_t runPid = getpid();
   double t0 = now_seconds();
 
   // Shared counters across the job processes.
@@ -309,20 +360,26 @@ int run_cases(const RunOptions& optIn) {
   if (jobs == 1) {
     pid_t ticker = -1;
     if (!opt.quiet && progress && (ticker = fork()) == 0) {
+      die_with_parent(runPid);
       for (;;) { print_progress(*progress, false); usleep(500000); }
     }
+    if (ticker > 0) helpers.add(ticker);
     results = run_shard(files, opt, 0, 1, progress);
-    if (ticker > 0) { kill(ticker, SIGKILL); waitpid(ticker, nullptr, 0); }
+    WorkerPool::process_pool().stop_all();
+    if (ticker > 0) { kill(ticker, SIGKILL); waitpid(ticker, nullptr, 0); helpers.remove(ticker); }
   } else {
     // One process per job, forked before any GL or thread exists; each writes its share to JSON.
     std::vector<pid_t> kids;
     for (int k = 0; k < jobs; ++k) {
       pid_t pid = fork();
       if (pid == 0) {
+        die_with_parent(runPid);
         RunResults part = run_shard(files, opt, k, jobs, progress);
+        WorkerPool::process_pool().stop_all();
         write_results_json(part, (fs::path(opt.outDir) / (".job-" + std::to_string(k) + ".json")).string());
         _exit(0);
       }
+      if (pid > 0) helpers.add(pid);
       kids.push_back(pid);
     }
     for (;;) {
@@ -358,13 +415,22 @@ int run_cases(const RunOptions& optIn) {
 
   std::map<Verdict, long> counts;
   for (const CaseResult& c : results.cases) counts[c.verdict]++;
-  write_results_json(results, (fs::path(opt.outDir) / "results.json").string());
-  write_junit_xml(results, (fs::path(opt.outDir) / "junit.xml").string());
+  // The three files together or none (harness/run/output.h).
+  std::vector<OutputFile> outputs = {
+      {"results.json", [&](const std::string& p) { write_results_json(results, p); }},
+      {"junit.xml", [&](const std::string& p) { write_junit_xml(results, p); }}};
   if (opt.writeReport) {
     ReportOptions ro;
     std::error_code ec;
     if (!opt.benchJson.empty() && fs::exists(opt.benchJson, ec)) ro.benchJsonPath = opt.benchJson;
-    write_report_html(results, (fs::path(opt.outDir) / "report.html").string(), ro);
+    outputs.push_back({"report.html", [&, ro](const std::string& p) { write_report_html(results, p, ro); }});
+  }
+  try {
+    publish_together(opt.outDir, outputs);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform: %s\n", e.what());
+    if (progress) munmap(progress, sizeof(Progress));
+    return 1;
   }
 
   bool ok = true;

@@ -15,7 +15,9 @@ struct RunOptions {
   std::string outDir = "out";
   std::string root = ".";                   // repository root: golden/ and golden/deviations/ live here
   int jobs = 1;
-  double timeoutSeconds = 60;
+  double timeoutSeconds = 60;               // per child: the reference's, then each backend's
+  std::size_t maxMemoryBytes = 0;           // per child (RLIMIT_AS); 0: default_max_memory(jobs)
+  bool isolate = false;                     // one GL process per case instead of one per backend and job
   Tier tier = Tier::Double;                 // the live reference tier compared against
   bool useGolden = true;                    // compare against the oracle's golden when present and fresh
   bool quiet = false;
@@ -26,7 +28,8 @@ struct RunOptions {
   std::string command;                      // the command line, for the record
 };
 
-// Sorted, de-duplicated list of *.case files under the inputs.
+// Sorted, de-duplicated list of *.case files under the inputs, and every entry that cannot be read
+// (each becomes that entry's error when run or checked: harness/run/discover.h).
 std::vector<std::string> discover_cases(const std::vector<std::string>& inputs);
 
 // Runs everything; returns the process exit status (0 only when every result is PASS,

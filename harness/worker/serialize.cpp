@@ -177,7 +177,108 @@ void check_header(const std::string& bytes, std::uint64_t& bodyLen) {
   if (bodyLen + 8 != have) throw Malformed(std::to_string(have - 8 - bodyLen) + " stray bytes after the checksum");
 }
 
+// A frame of another kind of payload: 4-byte magic, u64 body length, body, u64 FNV-1a of the body.
+std::string framed(const char (&magic)[4], const std::string& body) {
+  Writer w;
+  w.bytes().append(magic, 4);
+  w.u64(body.size());
+  w.bytes() += body;
+  w.u64(fnv1a(body.data(), body.size()));
+  return std::move(w.bytes());
+}
+
+// The body of a frame made by framed(); throws Malformed.
+std::string unframed(const char (&magic)[4], const std::string& bytes) {
+  if (bytes.size() < 20 || std::memcmp(bytes.data(), magic, 4) != 0)
+    throw Malformed("bad magic or truncated (" + std::to_string(bytes.size()) + " bytes)");
+  Reader r(bytes.data() + 4, 8);
+  const std::uint64_t n = r.u64();
+  if (n != bytes.size() - 20) throw Malformed("body length " + std::to_string(n) + " does not match the frame");
+  Reader tail(bytes.data() + 12 + n, 8);
+  if (tail.u64() != fnv1a(bytes.data() + 12, n)) throw Malformed("checksum mismatch (corrupted payload)");
+  return bytes.substr(12, n);
+}
+
+constexpr char kSceneMagic[4] = {'F', 'F', 'S', '1'};
+constexpr char kRefMagic[4] = {'F', 'F', 'R', '1'};
+
 }  // namespace
+
+std::string serialize_scene(const Scene& s) {
+  Writer w;
+  w.str(s.file);
+  w.str(s.name);
+  w.i32(s.width);
+  w.i32(s.height);
+  w.u32(static_cast<std::uint32_t>(s.calls.size()));
+  for (const Call& c : s.calls) {
+    w.u8(static_cast<std::uint8_t>(c.op));
+    w.u32(static_cast<std::uint32_t>(c.e.size()));
+    for (gl::Enum e : c.e) w.u32(static_cast<std::uint32_t>(e));
+    w.u32(static_cast<std::uint32_t>(c.v.size()));
+    for (float f : c.v) w.f32(f);
+    w.i32(c.line);
+    w.i32(c.column);
+  }
+  return framed(kSceneMagic, w.bytes());
+}
+
+bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err) {
+  try {
+    const std::string body = unframed(kSceneMagic, bytes);
+    Reader r(body.data(), body.size());
+    s = Scene{};
+    s.file = r.str();
+    s.name = r.str();
+    s.width = r.i32();
+    s.height = r.i32();
+    const std::uint32_t n = r.count(17, "calls");   // op + two counts + line + column
+    s.calls.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      Call c;
+      c.op = static_cast<Op>(r.u8());
+      const std::uint32_t ne = r.count(4, "enum arguments");
+      for (std::uint32_t k = 0; k < ne; ++k) c.e.push_back(static_cast<gl::Enum>(r.u32()));
+      const std::uint32_t nv = r.count(4, "numeric arguments");
+      for (std::uint32_t k = 0; k < nv; ++k) c.v.push_back(r.f32());
+      c.line = r.i32();
+      c.column = r.i32();
+      s.calls.push_back(std::move(c));
+    }
+    if (r.left() != 0) throw Malformed(std::to_string(r.left()) + " stray bytes after the scene");
+    return true;
+  } catch (const Malformed& e) {
+    err = e.what();
+    return false;
+  }
+}
+
+std::string serialize_ref_answer(const Outputs& out, const ref::ErrorBounds& b, const std::string& note) {
+  Writer w;
+  for (double d : {b.color, b.position, b.depth, b.gradient}) w.f64(d);
+  w.str(b.derivation);
+  w.str(note);
+  w.bytes() += serialize(out);
+  return framed(kRefMagic, w.bytes());
+}
+
+bool deserialize_ref_answer(const std::string& bytes, Outputs& out, ref::ErrorBounds& b, std::string& note,
+                            std::string& err) {
+  try {
+    const std::string body = unframed(kRefMagic, bytes);
+    Reader r(body.data(), body.size());
+    b.color = r.f64();
+    b.position = r.f64();
+    b.depth = r.f64();
+    b.gradient = r.f64();
+    b.derivation = r.str();
+    note = r.str();
+    return deserialize(body.substr(body.size() - r.left()), out, err);
+  } catch (const Malformed& e) {
+    err = e.what();
+    return false;
+  }
+}
 
 std::string serialize(const Outputs& out) {
   Writer body;

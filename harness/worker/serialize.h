@@ -5,6 +5,8 @@
 #pragma once
 #include <string>
 
+#include "harness/case/scene.h"
+#include "ref/error_model.h"
 #include "ref/outputs.h"
 
 namespace ff {
@@ -17,5 +19,16 @@ std::string serialize(const Outputs& out);
 // count is checked against the bytes that remain. On failure returns false, leaves `out` unspecified
 // and says what was wrong in `err` (e.g. "truncated: body needs 812 bytes, 400 left").
 bool deserialize(const std::string& bytes, Outputs& out, std::string& err);
+
+// A scene's name, file, size and calls (what play() needs), for a long-lived worker's requests.
+// Frame: "FFS1", u64 body length, body, u64 FNV-1a of the body. Same checks as deserialize().
+std::string serialize_scene(const Scene& s);
+bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err);
+
+// The reference's answer from its contained child: Outputs, error bounds and a one-line note
+// (where it came from). Frame "FFR1" as above.
+std::string serialize_ref_answer(const Outputs& out, const ref::ErrorBounds& b, const std::string& note);
+bool deserialize_ref_answer(const std::string& bytes, Outputs& out, ref::ErrorBounds& b, std::string& note,
+                            std::string& err);
 
 }  // namespace ff

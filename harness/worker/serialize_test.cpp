@@ -132,5 +132,37 @@ TEST(Serialize, RejectsHugeCountsWithValidChecksum) {
   EXPECT_NE(err.find("exceeds"), std::string::npos) << err;
 }
 
+// The long-lived worker's request: a scene's name, file, size and calls come back exactly (NaN
+// argument bits included); truncation and a flipped byte are refused.
+TEST(Serialize, SceneRoundTripAndCorruption) {
+  Scene s;
+  s.file = "cases/x/y.case";
+  s.name = "x/y";
+  s.width = 17;
+  s.height = 3;
+  s.calls = {Call{Op::Light, {gl::LIGHT0, gl::POSITION}, {0, 1, -0.f, std::nanf("0x123")}, 4, 2},
+             Call{Op::End, {}, {}, 0, 0}};
+  const std::string bytes = serialize_scene(s);
+  Scene back;
+  std::string err;
+  ASSERT_TRUE(deserialize_scene(bytes, back, err)) << err;
+  EXPECT_EQ(back.file, s.file);
+  EXPECT_EQ(back.name, s.name);
+  EXPECT_EQ(back.width, 17);
+  EXPECT_EQ(back.height, 3);
+  ASSERT_EQ(back.calls.size(), 2u);
+  EXPECT_EQ(back.calls[0].op, Op::Light);
+  EXPECT_EQ(back.calls[0].e, s.calls[0].e);
+  EXPECT_EQ(back.calls[0].line, 4);
+  EXPECT_EQ(back.calls[0].column, 2);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(std::memcmp(&back.calls[0].v[k], &s.calls[0].v[k], sizeof(float)), 0) << k;
+  EXPECT_FALSE(deserialize_scene(bytes.substr(0, bytes.size() - 1), back, err));
+  std::string flipped = bytes;
+  flipped[20] ^= 0x40;
+  EXPECT_FALSE(deserialize_scene(flipped, back, err));
+  EXPECT_NE(err.find("checksum"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace ff
