@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -28,7 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kBin = std::string(FF_BINARY_DIR) + "/tools/ffconform";
+// FF_CONTAINMENT_BIN runs these tests against another ffconform (an older build, to see them fail).
+const std::string kBin = std::getenv("FF_CONTAINMENT_BIN") ? std::getenv("FF_CONTAINMENT_BIN")
+                                                           : std::string(FF_BINARY_DIR) + "/tools/ffconform";
 const std::string kSrc = FF_SOURCE_DIR;
 
 fs::path scratch(const std::string& name) {

@@ -21,6 +21,7 @@
 #include <tuple>
 
 #include "harness/base/atomic_file.h"
+#include "harness/base/read_file.h"
 #include "harness/report/report_assets.h"
 
 namespace ff {
@@ -35,12 +36,14 @@ constexpr Verdict kAllVerdicts[] = {Verdict::Pass,     Verdict::Fail,    Verdict
 
 // ---- small text helpers ------------------------------------------------------------------------
 
+// Regular files only, at most 64 MiB: a results entry may name a FIFO or /dev/zero (discovery
+// reports those as input errors), which must not hang or fill the report.
 std::optional<std::string> read_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return std::nullopt;
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+  try {
+    return read_regular_file(path, std::size_t{64} << 20);
+  } catch (const std::runtime_error&) {
+    return std::nullopt;
+  }
 }
 
 std::string esc(std::string_view s) { return html_escape(s); }

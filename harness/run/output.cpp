@@ -55,9 +55,9 @@ std::string space_problem(const std::string& dir, std::uint64_t freeBytes, long 
 
 OutputDir::OutputDir(const std::string& dir, long results) : dir_(dir) {
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw out_error(dir, "not a folder");
   fs::create_directories(dir, ec);
   if (ec) throw out_error(dir, "cannot create it: " + ec.message());
-  if (!fs::is_directory(dir, ec)) throw out_error(dir, "not a folder");
   const std::string lock = (fs::path(dir) / ".ffconform.lock").string();
   lockFd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lockFd_ < 0) throw out_error(dir, std::string("not writable (") + std::strerror(errno) + ")");

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -59,7 +60,15 @@ void prepare_child(int errFd, std::size_t maxMemoryBytes) {
   const rlimit noCore{0, 0};
   setrlimit(RLIMIT_CORE, &noCore);
   if (maxMemoryBytes > 0) {
-    const rlimit as{maxMemoryBytes, maxMemoryBytes};
+    // The limit is on what the case adds: the forked image (libraries mapped by the parent, such as
+    // LLVM's and Mesa's, hundreds of MB of address space) is not the case's.
+    std::size_t pages = 0;
+    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+      if (std::fscanf(f, "%zu", &pages) != 1) pages = 0;
+      std::fclose(f);
+    }
+    const std::size_t now = pages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const rlimit as{now + maxMemoryBytes, now + maxMemoryBytes};
     setrlimit(RLIMIT_AS, &as);
   }
 }

@@ -28,7 +28,8 @@ void write_all(int fd, const char* p, std::size_t n);
 int answer_exception(int fd);
 
 // In the child after fork: stderr/stdout to errFd, no core files, SIGKILL when the parent dies,
-// the address-space limit (RLIMIT_AS) when maxMemoryBytes > 0, default signal dispositions.
+// the address-space limit (RLIMIT_AS: the size at fork plus maxMemoryBytes) when maxMemoryBytes > 0,
+// default signal dispositions.
 void prepare_child(int errFd, std::size_t maxMemoryBytes);
 
 Clock::time_point deadline_after(double seconds);

@@ -25,8 +25,8 @@ struct WorkerResult {
   double seconds = 0;       // fork to reap, wall clock
 };
 
-// What one child may use: wall-clock seconds, and bytes of address space (RLIMIT_AS; 0 = no
-// limit). An answer larger than the memory limit is refused as RESOURCE-LIMIT too.
+// What one child may use: wall-clock seconds, and bytes of address space beyond what it had when
+// forked (RLIMIT_AS; 0 = no limit). An answer larger than the memory limit is RESOURCE-LIMIT too.
 struct WorkerLimits {
   double timeoutSeconds = 60;
   std::size_t maxMemoryBytes = 0;

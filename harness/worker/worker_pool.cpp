@@ -256,27 +256,24 @@ WorkerResult WorkerPool::run(const Scene& scene, const BackendSpec& backend, con
   if (slot.isolate) return run_in_worker(scene, backend, limits);
   if (!slot.worker) slot.worker = std::make_unique<PersistentWorker>(backend);
   PersistentWorker& w = *slot.worker;
-  const Scene check = check_scene();
-  auto check_answer = [&]() -> std::string {
-    WorkerResult c = w.run(check, limits);
-    return c.status == WorkerStatus::Ok ? serialize(c.out) : std::string();
-  };
-  const bool fresh = !w.alive();
-  if (fresh && slot.baseline.empty()) {
-    slot.baseline = check_answer();   // the check scene in a brand-new child: GL's default state
-    if (slot.baseline.empty()) slot.checkedStart = -1;   // no baseline (unsupported, crash): no check
-  }
-  WorkerResult r = w.run(scene, limits);
-  if (slot.checkedStart == 0 && w.alive() && r.status == WorkerStatus::Ok) {
-    slot.checkedStart = w.starts();
-    if (check_answer() != slot.baseline) {
+  // The reset check, once per backend and process, when a child is about to serve its second case
+  // (a run of one case per backend pays nothing): the check scene in this used child against the
+  // same scene in a brand-new process.
+  if (!slot.checked && w.alive()) {
+    slot.checked = true;
+    const WorkerResult used = w.run(check_scene(), limits);
+    const WorkerResult fresh = run_in_worker(check_scene(), backend, limits);
+    if (used.status == WorkerStatus::Ok && fresh.status == WorkerStatus::Ok &&
+        serialize(used.out) != serialize(fresh.out)) {
       slot.isolate = true;
-      std::fprintf(stderr, "ffconform: %s: the check scene's answer changed after a case in the same worker; "
-                   "GL state may leak between cases, so every case of this backend now runs in its own "
-                   "process\n", backend.label().c_str());
+      w.stop();
+      std::fprintf(stderr, "ffconform: %s: the check scene's answer differs in a reused worker; GL state may "
+                   "leak between cases, so every case of this backend now runs in its own process\n",
+                   backend.label().c_str());
+      return run_in_worker(scene, backend, limits);
     }
   }
-  return r;
+  return w.run(scene, limits);
 }
 
 }  // namespace ff

@@ -3,10 +3,10 @@
 //
 // State between cases: the child's GLContext (harness/play/gl/gl_context.h) replays every scene into
 // fresh GL contexts (one for the feedback pass, one for the render pass) and pins the suite's state
-// on each, so no GL state survives from one case to the next. The pool checks that once per child: a
-// check scene (check_scene()) is played right after the child starts and again after its first case,
-// and the two answers must be byte-identical; if they differ, the backend falls back to one process
-// per case for the rest of the run, with a warning.
+// on each, so no GL state survives from one case to the next. The pool checks that once per backend
+// and process, before a child serves its second case: the check scene (check_scene()) played in that
+// used child and in a brand-new process must give byte-identical answers; if they differ, the
+// backend falls back to one process per case for the rest of the run, with a warning.
 //
 // A child that crashed, timed out, answered garbage, ran out of memory or found its backend
 // unsupported is gone (or killed); the next case starts a new one. Isolation for every case is
@@ -65,8 +65,7 @@ class WorkerPool {
  private:
   struct Slot {
     std::unique_ptr<PersistentWorker> worker;
-    std::string baseline;   // the check scene's answer from a fresh child
-    int checkedStart = 0;   // the child start whose reset was checked
+    bool checked = false;   // the reset check ran
     bool isolate = false;   // the reset check failed: one process per case from now on
   };
   void adopt_if_forked();
