@@ -142,7 +142,8 @@ TEST(Containment, ABadTokenIsQuotedAsAnExcerpt) {
     FAIL() << "accepted";
   } catch (const UserError& e) {
     EXPECT_LT(std::string(e.what()).size(), 2000u);
-    EXPECT_NE(std::string(e.what()).find("(10000000 bytes)"), std::string::npos) << std::string(e.what()).substr(0, 300);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("(10000000 bytes)"), std::string::npos) << what.substr(0, 300);
   }
 }
 
@@ -156,7 +157,8 @@ TEST(Containment, UnreadableEntriesAreInputErrorsAndTheRestRuns) {
   fs::create_symlink("gone.case", d / "cases" / "dangling.case");
   fs::create_symlink("/dev/zero", d / "cases" / "zero.case");
   ASSERT_EQ(mkfifo((d / "cases" / "fifo.case").c_str(), 0600), 0);
-  const Ran r = ffconform("run --quiet --backend ref:double --out " + (d / "out").string() + " " + (d / "cases").string());
+  const Ran r =
+      ffconform("run --quiet --backend ref:double --out " + (d / "out").string() + " " + (d / "cases").string());
   EXPECT_EQ(r.rc, 1) << r.err;
   const RunResults res = read_results_json((d / "out" / "results.json").string());
   std::map<std::string, const CaseResult*> by;
@@ -248,28 +250,45 @@ int reap_orphans(double waitSeconds) {
 
 // Item 9: SIGTERM to a run's parent, with stderr on a terminal (the progress ticker runs) and a
 // worker hanging: every helper (ticker, job processes, workers, the reference's child) ends with it.
+// As from a shell: the run is not the terminal's session leader (whose death would SIGHUP its
+// group) but a process of its own group under a shell-like parent that outlives it.
 void expect_no_helper_survives(int jobs) {
   ASSERT_EQ(prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  int pids[2];
+  ASSERT_EQ(pipe(pids), 0);
   int master = -1;
-  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    setenv("FFCONFORM_WORKER_HOOK", "hang", 1);
-    const std::string out = (fs::temp_directory_path() / ("ff_containment_sig_" + std::to_string(getppid()))).string();
-    const std::string j = std::to_string(jobs);
-    execl(kBin.c_str(), kBin.c_str(), "run", "--backend", "osmesa", "--timeout", "60", "-j", j.c_str(), "--out",
-          out.c_str(), (kSrc + "/cases/seed").c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+  const pid_t shell = forkpty(&master, nullptr, nullptr, nullptr);
+  ASSERT_GE(shell, 0);
+  if (shell == 0) {
+    const pid_t run = fork();
+    if (run == 0) {
+      setpgid(0, 0);
+      setenv("FFCONFORM_WORKER_HOOK", "hang", 1);
+      const std::string out =
+          (fs::temp_directory_path() / ("ff_containment_sig_" + std::to_string(getppid()))).string();
+      const std::string j = std::to_string(jobs);
+      execl(kBin.c_str(), kBin.c_str(), "run", "--backend", "osmesa", "--timeout", "60", "-j", j.c_str(), "--out",
+            out.c_str(), (kSrc + "/cases/seed").c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    if (write(pids[1], &run, sizeof run) != sizeof run) _exit(1);
+    int st = 0;
+    waitpid(run, &st, 0);
+    _exit(WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 1);
   }
+  close(pids[1]);
+  pid_t run = -1;
+  ASSERT_EQ(read(pids[0], &run, sizeof run), static_cast<ssize_t>(sizeof run));
+  close(pids[0]);
   std::thread drain([master] {   // read the terminal so the ticker never blocks on it
     char buf[4096];
     while (read(master, buf, sizeof buf) > 0) {}
   });
   std::this_thread::sleep_for(std::chrono::seconds(4));
-  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  ASSERT_EQ(kill(run, SIGTERM), 0);
   int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  ASSERT_EQ(waitpid(shell, &status, 0), shell);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGTERM) << status;
   EXPECT_EQ(reap_orphans(3.0), 0) << "helpers outlived the run (-j " << jobs << ")";
   close(master);
   drain.join();

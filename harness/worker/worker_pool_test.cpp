@@ -17,7 +17,9 @@
 namespace ff {
 namespace {
 
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) { return Call{o, std::move(e), std::move(v), 0, 0}; }
+Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
+  return Call{o, std::move(e), std::move(v), 0, 0};
+}
 
 // One point at window (10.25, 20.75) under Ortho 0..64 (as in worker_test).
 Scene point_scene(const std::string& name) {
