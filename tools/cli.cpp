@@ -18,6 +18,7 @@
 #include "harness/report/report.h"
 #include "harness/report/results.h"
 #include "harness/report/variant_image.h"
+#include "harness/run/discover.h"
 #include "harness/run/mutants.h"
 #include "harness/run/runner.h"
 #include "tools/cli_args.h"
@@ -59,8 +60,19 @@ void shard_from_environment(RunOptions& o) {
 struct RunArgs {
   RunOptions o;
   std::vector<std::string> backends;
-  std::string tier = "double", shard;
+  std::string tier = "double", shard, maxMemory;
 };
+
+// "4096" (MiB), "512M", "4G" -> bytes; 0 when the text is not such a size.
+std::size_t parse_memory(const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  const std::string unit = end ? end : "";
+  const double mib = 1024.0 * 1024;
+  const double scale = unit.empty() || unit == "M" || unit == "m" ? mib : unit == "G" || unit == "g" ? 1024 * mib : -1;
+  if (end == v.c_str() || scale < 0 || !(x >= 1) || x * scale > 1e18) return 0;
+  return static_cast<std::size_t>(x * scale);
+}
 
 void add_run(CLI::App& app, RunArgs& a) {
   CLI::App* r = app.add_subcommand("run", "run cases against backends and judge them");
@@ -73,6 +85,13 @@ void add_run(CLI::App& app, RunArgs& a) {
       ->check(cli::seconds(86400));
   r->add_option("--tier", a.tier, "the live reference tier for --live-reference: " + join_names(tier_names()))
       ->check(cli::tier_name_check());
+  r->add_option("--max-memory", a.maxMemory,
+                "per-case memory limit of every child (the reference's and each backend's), in MiB or with a G/M "
+                "suffix; default: physical memory / (2 x jobs), at least 1G; over it: RESOURCE-LIMIT")
+      ->check([](const std::string& v) {
+        return parse_memory(v) ? std::string() : "--max-memory wants a size such as 4096, 512M or 4G, got '" + v + "'";
+      });
+  r->add_flag("--isolate", a.o.isolate, "one GL process per case (default: one per backend and job, reused)");
   r->add_flag("--live-reference,--no-golden", a.o.liveReference,
               "compare against the live reference tier; no golden required");
   r->add_option("--shard", a.shard, "run shard I of N (also GTEST_SHARD_INDEX / GTEST_TOTAL_SHARDS)");
@@ -110,6 +129,7 @@ int cmd_run(RunArgs& a, int argc, char** argv) {
   }
   for (const std::string& b : a.backends) a.o.backends.push_back(parse_any_backend(b));
   a.o.tier = parse_tier(a.tier);
+  if (!a.maxMemory.empty()) a.o.maxMemoryBytes = parse_memory(a.maxMemory);
   return exit_code(run_cases(a.o));
 }
 
@@ -117,6 +137,11 @@ int cmd_check(const std::vector<std::string>& in) {
   int bad = 0;
   const auto files = discover_cases(in.empty() ? std::vector<std::string>{"cases"} : in);
   for (const std::string& f : files) {
+    if (std::string why = entry_problem(f); !why.empty()) {  // a loop, FIFO, device, dangling link
+      std::fprintf(stderr, "%s: error: %s\n", f.c_str(), why.c_str());
+      ++bad;
+      continue;
+    }
     try {
       parse_case_file(f);
     } catch (const UserError& e) {
@@ -202,8 +227,17 @@ int cmd_mutants(const std::vector<std::string>& inputs, const std::string& out, 
 
 int cmd_list(const std::vector<std::string>& in) {
   const auto files = discover_cases(in.empty() ? std::vector<std::string>{"cases"} : in);
-  for (const std::string& f : files) std::printf("%s\t%s\n", scene_name_for(f).c_str(), f.c_str());
-  return files.empty() ? exit_code(ExitStatus::Incomplete) : 0;
+  int bad = 0;
+  for (const std::string& f : files) {
+    if (std::string why = entry_problem(f); !why.empty()) {
+      std::fprintf(stderr, "%s: error: %s\n", f.c_str(), why.c_str());
+      ++bad;
+    } else {
+      std::printf("%s\t%s\n", scene_name_for(f).c_str(), f.c_str());
+    }
+  }
+  if (files.empty()) return exit_code(ExitStatus::Incomplete);
+  return bad ? exit_code(ExitStatus::Usage) : 0;
 }
 
 }  // namespace

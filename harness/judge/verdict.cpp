@@ -25,6 +25,7 @@ Verdict from_worker(WorkerStatus w) {
     case WorkerStatus::Timeout: return Verdict::Timeout;
     case WorkerStatus::Unsupported: return Verdict::Unsupported;
     case WorkerStatus::BadOutput: return Verdict::BadOutput;
+    case WorkerStatus::ResourceLimit: return Verdict::ResourceLimit;
     case WorkerStatus::Ok: break;
   }
   return Verdict::Pass;

@@ -24,7 +24,8 @@ namespace ff {
   X(Crash, "CRASH", true)                      \
   X(Timeout, "TIMEOUT", true)                  \
   X(Unsupported, "UNSUPPORTED", false)         \
-  X(BadOutput, "BAD-OUTPUT", true)
+  X(BadOutput, "BAD-OUTPUT", true)              \
+  X(ResourceLimit, "RESOURCE-LIMIT", true)  /* a child went over the per-case memory limit (--max-memory) */
 
 enum class Verdict {
 #define FF_X(id, name, failure) id,
@@ -41,7 +42,7 @@ inline constexpr Verdict kAllVerdicts[] = {
 std::string_view verdict_name(Verdict);
 std::optional<Verdict> verdict_from_name(std::string_view);
 
-// Whether CI counts it as a failure: FAIL, UNEXPECTED-PASS, CRASH, TIMEOUT, BAD-OUTPUT. QUALITY-WARNING
+// Whether CI counts it as a failure: FAIL, UNEXPECTED-PASS, CRASH, TIMEOUT, BAD-OUTPUT, RESOURCE-LIMIT. QUALITY-WARNING
 // is a failure only under --warnings-fail and UNSUPPORTED only without --allow-unsupported (the runner's
 // policy, harness/run/exit_status.h).
 bool verdict_is_failure(Verdict);

@@ -21,6 +21,7 @@
 #include <tuple>
 
 #include "harness/base/atomic_file.h"
+#include "harness/base/read_file.h"
 #include "harness/report/report_assets.h"
 
 namespace ff {
@@ -32,12 +33,14 @@ using nlohmann::json;
 
 // ---- small text helpers ------------------------------------------------------------------------
 
+// Regular files only, at most 64 MiB: a results entry may name a FIFO or /dev/zero (discovery
+// reports those as input errors), which must not hang or fill the report.
 std::optional<std::string> read_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return std::nullopt;
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
+  try {
+    return read_regular_file(path, std::size_t{64} << 20);
+  } catch (const std::runtime_error&) {
+    return std::nullopt;
+  }
 }
 
 std::string esc(std::string_view s) { return html_escape(s); }
@@ -100,7 +103,9 @@ const char* signal_name(int sig) {
 
 // ---- per-case figures --------------------------------------------------------------------------
 
-bool crash_like(Verdict v) { return v == Verdict::Crash || v == Verdict::Timeout || v == Verdict::BadOutput; }
+bool crash_like(Verdict v) {
+  return v == Verdict::Crash || v == Verdict::Timeout || v == Verdict::BadOutput || v == Verdict::ResourceLimit;
+}
 
 // The smallest margin to tolerance over the layers that ran (negative: failed by that much).
 // No layer ran: −∞ for a case that died (sorts first), +∞ otherwise. A NaN margin counts as −∞.

@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "harness/run/discover.h"
 #include "harness/run/runner.h"
 
 namespace fs = std::filesystem;
@@ -29,17 +30,11 @@ fs::path root_above(const std::string& file) {
 }  // namespace
 
 std::vector<std::string> discover_cases(const std::vector<std::string>& inputs) {
-  std::set<std::string> found;
-  for (const std::string& in : inputs) {
-    std::error_code ec;
-    if (fs::is_directory(in, ec)) {
-      for (auto& e : fs::recursive_directory_iterator(in))
-        if (e.is_regular_file() && e.path().extension() == ".case") found.insert(e.path().lexically_normal().string());
-    } else {
-      found.insert(fs::path(in).lexically_normal().string());  // a missing file becomes that case's error
-    }
-  }
-  return {found.begin(), found.end()};
+  // Unreadable entries (a FIFO, a device, a link loop) stay in the list: each becomes its own input
+  // error when run or checked (harness/run/discover.h), and the rest of the run goes on.
+  std::vector<std::string> files;
+  for (DiscoveredInput& d : discover_inputs(inputs)) files.push_back(std::move(d.path));
+  return files;
 }
 
 std::string find_project_root(const std::vector<std::string>& caseFiles, const std::string& explicitRoot) {

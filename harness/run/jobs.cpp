@@ -18,27 +18,6 @@ namespace fs = std::filesystem;
 
 namespace ff {
 
-OutDirLock::OutDirLock(const std::string& outDir) : path_((fs::path(outDir) / ".ffconform.lock").string()) {
-  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error("cannot open " + path_ + ": " + std::strerror(errno));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    char buf[32] = {};
-    const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
-    ::close(fd_);
-    fd_ = -1;
-    throw std::runtime_error("another ffconform run" + (n > 0 ? " (pid " + std::string(buf, n) + ")" : std::string()) +
-                             " is writing into " + outDir + "; wait for it or give this run another --out");
-  }
-  const std::string pid = std::to_string(::getpid());
-  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
-    // The pid is only a courtesy for the other run's message; the lock itself is held.
-  }
-}
-
-OutDirLock::~OutDirLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing releases the flock; the file stays (removing it would race)
-}
-
 std::string make_run_id() {
   std::random_device rd;
   const auto t = std::chrono::system_clock::now().time_since_epoch().count();

@@ -1,5 +1,5 @@
 // Parallel jobs of one run: forked processes, each writing its share to a file private to this run.
-// A run owns <out>/.ffconform.lock (flock) while it writes into <out>, so a second run into the same
+// A run owns <out>/.ffconform.lock (OutputDir, harness/run/output.h) while it writes into <out>, so a second run into the same
 // folder refuses rather than interleaving; its job files live in <out>/.run-<run id>/, which only this
 // run reads and which it removes at its end, so files of a killed earlier run are never merged.
 #pragma once
@@ -10,20 +10,6 @@
 #include "harness/report/results.h"
 
 namespace ff {
-
-// Holds the output folder's lock for the lifetime of the object.
-class OutDirLock {
- public:
-  // Throws std::runtime_error "another ffconform run (pid N) is writing into DIR" when held.
-  explicit OutDirLock(const std::string& outDir);
-  ~OutDirLock();
-  OutDirLock(const OutDirLock&) = delete;
-  OutDirLock& operator=(const OutDirLock&) = delete;
-
- private:
-  int fd_ = -1;
-  std::string path_;
-};
 
 // A unique id for this run: "<pid>-<time>-<random>".
 std::string make_run_id();

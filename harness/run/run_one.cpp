@@ -8,6 +8,10 @@
 #include "harness/golden/golden.h"
 #include "harness/judge/sensitivity.h"
 #include "harness/report/variant_image.h"
+#include "harness/run/budget.h"
+#include "harness/run/discover.h"
+#include "harness/worker/contained_reference.h"
+#include "harness/worker/worker_pool.h"
 #include "harness/judge/compare.h"
 #include "harness/judge/deviation_rules.h"
 #include "harness/judge/verdict.h"
@@ -73,24 +77,40 @@ RefRun reference_for(const Scene& s, const CaseContext& ctx, std::string& source
   return RefRun{std::move(g->out), g->bounds, {}, {}};
 }
 
-// Plays the implementation under test: a real-GL worker, a reference tier, or a mutant.
+WorkerLimits limits_for(const CaseContext& ctx) {
+  return WorkerLimits{ctx.timeoutSeconds, ctx.maxMemoryBytes ? ctx.maxMemoryBytes : default_max_memory(1)};
+}
+
+// The reference's own fate, when it did not answer, as this case's verdict: its timeout and memory
+// limit are the case's; a crash or garbage of the reference is the suite's defect, so FAIL.
+Verdict verdict_for_reference(WorkerStatus s) {
+  if (s == WorkerStatus::Timeout) return Verdict::Timeout;
+  if (s == WorkerStatus::ResourceLimit) return Verdict::ResourceLimit;
+  if (s == WorkerStatus::Unsupported) return Verdict::Unsupported;
+  return Verdict::Fail;
+}
+
+// Plays the implementation under test: a real-GL worker (kept alive across cases unless --isolate), or
+// a reference tier or mutant in a contained child of its own.
 WorkerResult run_backend(const Scene& s, const Backend& backend, const CaseContext& ctx) {
-  if (const auto* gl = std::get_if<GlBackend>(&backend.kind)) return run_in_worker(s, *gl, ctx.timeoutSeconds);
-  WorkerResult w;
-  const double t0 = now_seconds();
+  if (const auto* gl = std::get_if<GlBackend>(&backend.kind))
+    return ctx.isolate ? run_in_worker(s, *gl, limits_for(ctx)) : WorkerPool::process_pool().run(s, *gl, limits_for(ctx));
   RefOptions ro;
   if (const auto* t = std::get_if<RefTierBackend>(&backend.kind)) ro.tier = t->tier;
   if (const auto* m = std::get_if<MutantBackend>(&backend.kind)) {  // a mutant plays a float32 implementation
     ro.tier = Tier::Float;
     ro.variants.mutant = m->mutant;
   }
-  w.out = run_reference(s, ro).out;
+  RefRun run;
+  std::string note;
+  WorkerResult w = run_reference_contained([&](std::string&) { return run_reference(s, ro); }, limits_for(ctx), run,
+                                           note);
+  w.out = std::move(run.out);
+  if (w.status != WorkerStatus::Ok) return w;
   w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
   // A sensitivity mutant is the correct reference with its outputs moved afterwards (sensitivity.h).
   if (is_sensitivity_mutant(ro.variants.mutant))
     w.out.info.push_back({"sensitivity", apply_sensitivity(ro.variants.mutant, s, w.out)});
-  w.status = WorkerStatus::Ok;
-  w.seconds = now_seconds() - t0;
   return w;
 }
 
@@ -115,7 +135,23 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
   try {
     // reference
     std::string source;
-    RefRun ref = reference_for(s, ctx, source);
+    RefRun ref;
+    // A golden is read here (bounded by kMaxGoldenBytes; its problems are input errors, exit 2); a live
+    // reference is computed in a contained child, under the case's timeout and memory limit.
+    WorkerResult rw;
+    rw.status = WorkerStatus::Ok;
+    if (ctx.liveReference)
+      rw = run_reference_contained([&](std::string& note) { return reference_for(s, ctx, note); }, limits_for(ctx), ref,
+                                   source);
+    else
+      ref = reference_for(s, ctx, source);
+    if (rw.status != WorkerStatus::Ok) {
+      c.verdict = verdict_for_reference(rw.status);
+      c.message = "reference: " + rw.message;
+      c.stderrTail = rw.stderrTail;
+      c.seconds = now_seconds() - t0;
+      return c;
+    }
     c.info["reference"] = source;
     c.bounds = bounds_for(ref.bounds, s);
     // run
@@ -134,7 +170,14 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
     jc.ref = &ref.out;
     jc.bounds = &c.bounds;
     if (ok && !c.cmp.passed()) {
-      if (ref.magnitudes.extent == 0) ref.magnitudes = run_reference(s, RefOptions{Tier::Double, {}, true}).magnitudes;
+      if (ref.magnitudes.extent == 0) {  // a golden holds no magnitudes: a live double run, contained too
+        RefRun live;
+        std::string note;
+        if (run_reference_contained([&](std::string&) { return run_reference(s, RefOptions{Tier::Double, {}, true}); },
+                                    limits_for(ctx), live, note)
+                .status == WorkerStatus::Ok)
+          ref.magnitudes = live.magnitudes;
+      }
       jc.loose = ref::loose_bounds(ref.bounds, ref.magnitudes);
       jc.clipMagnitude = ref.magnitudes.clip;
       jc.rules = rules_for(c.backend, ctx, local);
@@ -144,6 +187,7 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
     c.verdict = j.verdict;
     c.message = j.message;
     c.deviation = j.deviation;
+    apply_row_budget(c);  // PASS keeps summaries and worst margins, not every row
     // record
     // With a variant every case keeps its pictures, so the variant has the two to stand beside.
     if (!ctx.imagesDir.empty() && ok && (c.verdict != Verdict::Pass || !ctx.variant.empty())) {
@@ -153,6 +197,10 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
         write_variant_image(s, parse_named_variant(ctx.variant), ctx.variantTier, dir.string(),
                             fs::path(s.name).filename().string(), c);
     }
+  } catch (const std::bad_alloc&) {  // judging in this process: the outputs were too big to compare
+    c.verdict = Verdict::ResourceLimit;
+    c.message = "out of memory while judging the outputs";
+    c.cmp = CompareResult{};
   } catch (const InputError& e) {
     c.verdict = Verdict::Fail;
     c.message = std::string("input error: ") + e.what();
@@ -170,6 +218,16 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
 }
 
 CaseResult run_one(const std::string& caseFile, const Backend& backend, const CaseContext& ctx) {
+  if (std::string why = entry_problem(caseFile); !why.empty()) {  // a FIFO, a device, a link loop
+    CaseResult c;
+    c.file = caseFile;
+    c.caseName = scene_name_for(caseFile);
+    c.backend = backend.label();
+    c.verdict = Verdict::Fail;
+    c.message = "input error: " + caseFile + ": " + why;
+    c.info["ffconform.error"] = "input";
+    return c;
+  }
   Scene s;
   try {
     s = parse_case_file(caseFile);  // parse

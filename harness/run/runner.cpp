@@ -11,12 +11,17 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "harness/case/parser.h"
 #include "harness/golden/golden.h"
 #include "harness/report/report.h"
+#include "harness/run/discover.h"
 #include "harness/run/jobs.h"
+#include "harness/run/lifetime.h"
+#include "harness/run/output.h"
+#include "harness/worker/worker_pool.h"
 
 namespace fs = std::filesystem;
 
@@ -191,6 +196,8 @@ ExitStatus run_cases(const RunOptions& optIn) {
   ctx.liveReference = opt.liveReference;
   ctx.liveTier = opt.tier;
   ctx.timeoutSeconds = opt.timeoutSeconds;
+  ctx.maxMemoryBytes = opt.maxMemoryBytes ? opt.maxMemoryBytes : default_max_memory(opt.jobs);
+  ctx.isolate = opt.isolate;
   ctx.imagesDir = (fs::path(opt.outDir) / "images").string();
   ctx.variant = opt.variant;
   ctx.variantTier = opt.tier;
@@ -208,14 +215,26 @@ ExitStatus run_cases(const RunOptions& optIn) {
   }
   print_sources(opt, ctx, rules);
 
-  std::unique_ptr<OutDirLock> lock;
+  // Refused before any case runs: results that would collide, an output folder that cannot take them
+  // (not writable, too little space, another run writing there).
+  std::vector<std::string> labels;
+  for (const Backend& b : opt.backends) labels.push_back(b.label());
+  const std::string clashes[] = {duplicate_backends(labels, [](const std::string& l) { return l; }),
+                                 duplicate_case_names(discover_inputs(files))};
+  for (const std::string& clash : clashes)
+    if (!clash.empty()) {
+      std::fprintf(stderr, "ffconform: %s\n", clash.c_str());
+      return ExitStatus::Usage;
+    }
+  std::optional<OutputDir> outDir;
   try {
-    fs::create_directories(opt.outDir);
-    lock = std::make_unique<OutDirLock>(opt.outDir);
+    outDir.emplace(opt.outDir, static_cast<long>(files.size() * opt.backends.size()));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ffconform: %s\n", e.what());
     return ExitStatus::Usage;
   }
+  HelperGuard helpers;  // a signal to the run ends the ticker and the job processes with it
+  const pid_t runPid = getpid();
   const double t0 = now_seconds();
 
   // Shared counters across the job processes.
@@ -232,20 +251,29 @@ ExitStatus run_cases(const RunOptions& optIn) {
   if (jobs == 1) {
     pid_t ticker = -1;
     if (!opt.quiet && progress && (ticker = fork()) == 0) {
+      die_with_parent(runPid);
       for (;;) {
         print_progress(*progress, false);
         usleep(500000);
       }
     }
+    if (ticker > 0) helpers.add(ticker);
     results = run_shard(files, opt, ctx, 0, 1, progress);
+    WorkerPool::process_pool().stop_all();
     if (ticker > 0) {
       kill(ticker, SIGKILL);
       waitpid(ticker, nullptr, 0);
+      helpers.remove(ticker);
     }
   } else {
     // One process per job, forked before any GL or thread exists.
     JobsOutcome j = run_jobs(
-        jobs, opt.outDir, make_run_id(), [&](int k) { return run_shard(files, opt, ctx, k, jobs, progress); },
+        jobs, opt.outDir, make_run_id(), [&](int k) {
+          die_with_parent(runPid);
+          RunResults part = run_shard(files, opt, ctx, k, jobs, progress);
+          WorkerPool::process_pool().stop_all();
+          return part;
+        },
         [&] {
           if (!opt.quiet && progress) print_progress(*progress, false);
         });
@@ -272,13 +300,22 @@ ExitStatus run_cases(const RunOptions& optIn) {
   results.seconds = now_seconds() - t0;
   results.command = opt.command;
 
-  write_results_json(results, (fs::path(opt.outDir) / "results.json").string());
-  write_junit_xml(results, (fs::path(opt.outDir) / "junit.xml").string());
+  // The three files together or none (harness/run/output.h).
+  std::vector<OutputFile> outputs = {
+      {"results.json", [&](const std::string& p) { write_results_json(results, p); }},
+      {"junit.xml", [&](const std::string& p) { write_junit_xml(results, p); }}};
   if (opt.writeReport) {
     ReportOptions ro;
     std::error_code ec;
     if (!opt.benchJson.empty() && fs::exists(opt.benchJson, ec)) ro.benchJsonPath = opt.benchJson;
-    write_report_html(results, (fs::path(opt.outDir) / "report.html").string(), ro);
+    outputs.push_back({"report.html", [&, ro](const std::string& p) { write_report_html(results, p, ro); }});
+  }
+  try {
+    publish_together(opt.outDir, outputs);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform: %s\n", e.what());
+    if (progress) munmap(progress, sizeof(Progress));
+    return ExitStatus::Incomplete;
   }
 
   bool failures = false, incomplete = !problems.empty() || !missing.empty(), inputErrors = false;

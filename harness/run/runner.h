@@ -20,7 +20,9 @@ struct CaseContext {
   std::string root;              // project root: golden/cases, golden/deviations ("" = none found)
   bool liveReference = false;    // compare against the live tier; no golden required
   Tier liveTier = Tier::Double;  // that tier
-  double timeoutSeconds = 60;
+  double timeoutSeconds = 60;     // per child: the reference's, then the backend's
+  std::size_t maxMemoryBytes = 0; // per child (RLIMIT_AS); 0: default_max_memory(1)
+  bool isolate = false;           // one GL process per case instead of one kept per backend and job
   std::string imagesDir;         // where non-PASS images go ("" = none written)
   std::string variant;           // also draw this named reference variant beside the images (never judged)
   Tier variantTier = Tier::Double;
@@ -35,7 +37,9 @@ struct RunOptions {
   std::string outDir = "out";
   std::string root;                         // --root; "" = the nearest folder above the cases with cases/ and golden/
   int jobs = 1;
-  double timeoutSeconds = 60;
+  double timeoutSeconds = 60;               // per child: the reference's, then each backend's
+  std::size_t maxMemoryBytes = 0;           // per child (RLIMIT_AS); 0: default_max_memory(jobs)
+  bool isolate = false;                     // one GL process per case instead of one per backend and job
   Tier tier = Tier::Double;                 // the live reference tier (--live-reference, or --tier alone)
   bool liveReference = false;               // no golden required: compare against the live tier
   bool quiet = false;
@@ -49,7 +53,8 @@ struct RunOptions {
   std::string command;                      // the command line, for the record
 };
 
-// Sorted, de-duplicated list of *.case files under the inputs (a named file is kept as given).
+// Sorted, de-duplicated list of *.case files under the inputs, and every entry that cannot be read
+// (each becomes that entry's error when run or checked: harness/run/discover.h).
 std::vector<std::string> discover_cases(const std::vector<std::string>& inputs);
 
 // The project root for these case files: `explicitRoot` when given (it must hold golden/), else the
