@@ -1,6 +1,7 @@
 // The ffconform command: run, check, bless, bench, report, mutants, list.
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "harness/case/parser.h"
 #include "harness/report/report.h"
 #include "harness/report/results.h"
+#include "harness/report/run_compare.h"
 #include "harness/run/runner.h"
 
 #include "bench/bench.h"
@@ -45,7 +47,9 @@ commands:
   check FILES...        parse case files and report errors (file:line:column)
   bless [CASES|DIRS]    regenerate goldens from the MPFR oracle
   bench [--quick]       speed/accuracy table per tier, side by side with Mesa
-  report RESULTS.json... [--out report.html] [--bench-json F]   merge shards and write one report
+  report RESULTS.json... [--out report.html] [--bench-json F] [--baseline OLD/results.json]
+                        merge shards and write one report; with --baseline, print the regressions,
+                        fixes, new/removed results and moved margins, and exit 1 on a regression
   mutants [CASES|DIRS]  run every mutant reference over the catalogue; print the kill table
                         and the legal controls (must pass every case) [--out FILE.md];
                         exit 1 if a mutant survives or a control fails
@@ -128,28 +132,42 @@ int cmd_check(int argc, char** argv) {
 
 int cmd_report(int argc, char** argv) {
   std::vector<RunResults> shards;
-  std::string out = "report.html";
+  std::vector<std::string> roots;
+  std::string out = "report.html", baselinePath;
   ReportOptions ro;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--out") out = need(i, argc, argv);
     else if (a == "--bench-json") ro.benchJsonPath = need(i, argc, argv);
+    else if (a == "--baseline") baselinePath = need(i, argc, argv);
     else {
-      shards.push_back(read_results_json(a));
-      resolve_image_paths(shards.back(), std::filesystem::path(a).parent_path().string());
+      shards.push_back(read_results_json(a));   // a malformed file: InputFileError, exit 2
+      const std::string dir = std::filesystem::path(a).parent_path().string();
+      resolve_image_paths(shards.back(), dir);
+      roots.push_back(dir.empty() ? "." : dir);
     }
   }
   if (shards.empty()) usage_error("report needs at least one results.json");
   RunResults merged = merge_shards(shards);   // a (case, backend) in two shards is an error
+  ro.resultRoots = roots;
+  std::optional<RunResults> baseline;
+  if (!baselinePath.empty()) {
+    baseline = read_results_json(baselinePath);
+    ro.baseline = &*baseline;
+  }
   write_report_html(merged, out, ro);
   std::filesystem::path dir = std::filesystem::path(out).parent_path();
   if (shards.size() > 1) {
     write_results_json(merged, (dir / "results.merged.json").string());
     write_junit_xml(merged, (dir / "junit.merged.xml").string());
   }
+  if (std::getenv("DASHBOARD_TEST_FROM_CTEST")) std::fputs(dart_measurements(merged).c_str(), stdout);
   std::fprintf(stderr, "ffconform report: %zu results from %zu file(s) -> %s\n", merged.cases.size(), shards.size(),
                out.c_str());
-  return 0;
+  if (!baseline) return 0;
+  const RunComparison cmp = compare_runs(*baseline, merged, ro.marginThreshold);
+  std::fputs(comparison_text(cmp).c_str(), stdout);
+  return cmp.regressions ? 1 : 0;   // CI gates on "no new failures"
 }
 
 // Runs every mutant over the catalogue: a mutant is killed by each case it FAILS.

@@ -29,9 +29,13 @@ unsigned char to_unorm8(float c) {
 }
 
 // Writes an 8-bit buffer given top row first, through a temporary renamed into place.
+// The bytes are stored as given: "oiio:UnassociatedAlpha" tells OpenImageIO's PNG writer that the
+// buffer is not premultiplied, so it does not divide by alpha (PNG's alpha is unassociated, W3C
+// PNG §12.8, and so is GL's framebuffer: colour and alpha are stored side by side, §4.1.8).
 void write_rgb8(const std::vector<unsigned char>& px, int width, int height, int channels,
                 const std::string& path, const std::string& description) {
   oiio::ImageSpec spec(width, height, channels, oiio::TypeDesc::UINT8);
+  spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!description.empty()) spec.attribute("ImageDescription", description);
   oiio::ImageBuf buf(spec);
   buf.set_pixels(oiio::ROI::All(), oiio::TypeDesc::UINT8, px.data());
@@ -105,22 +109,17 @@ void write_png(const Image& img, const std::string& path) {
   write_rgb8(px, img.width, img.height, 4, path, "");
 }
 
-double write_diff_heatmap(const Image& diff, const std::string& path, double scale) {
+double write_diff_heatmap(const Image& diff, const std::string& path, double bound) {
   if (!has_pixels(diff)) throw std::invalid_argument("write_diff_heatmap: empty image for " + path);
-  if (scale <= 0) {
-    float m = 0;
-    for (int y = 0; y < diff.height; ++y)
-      for (int x = 0; x < diff.width; ++x) {
-        float v = max_channel(diff.at(x, y));
-        if (!std::isnan(v)) m = std::max(m, v);
-      }
-    scale = m > 0 ? m : 1.0 / 255.0;
-  }
+  // Fixed against the bound, never against the image's own maximum: the same colour means the
+  // same fraction of the tolerance in every case. bound <= 0 or NaN: one 8-bit step.
+  if (!(bound > 0)) bound = 1.0 / 255.0;
+  const double top = kHeatmapRange * bound;
   oiio::ImageBuf grey(oiio::ImageSpec(diff.width, diff.height, 1, oiio::TypeDesc::FLOAT));
   for (int y = 0; y < diff.height; ++y)
     for (int x = 0; x < diff.width; ++x) {
       float v = max_channel(diff.at(x, y));
-      float t = std::isnan(v) ? 1.0f : std::clamp(static_cast<float>(v / scale), 0.0f, 1.0f);
+      float t = std::isnan(v) ? 1.0f : std::clamp(static_cast<float>(v / top), 0.0f, 1.0f);
       grey.setpixel(x, diff.height - 1 - y, &t, 1);
     }
   oiio::ImageBuf rgb = oiio::ImageBufAlgo::color_map(grey, 0, "magma");
@@ -130,8 +129,29 @@ double write_diff_heatmap(const Image& diff, const std::string& path, double sca
   std::vector<unsigned char> px(f.size());
   for (size_t i = 0; i < f.size(); ++i) px[i] = to_unorm8(f[i]);
   write_rgb8(px, diff.width, diff.height, 3, path,
-             "magma 0.." + std::to_string(scale * 255.0) + " (1/255 units, max over RGBA)");
-  return scale;
+             "magma 0.." + std::to_string(top * 255.0) + " (1/255 units, max over RGBA; bound " +
+                 std::to_string(bound * 255.0) + " at the middle)");
+  return bound;
+}
+
+long write_excess_mask(const Image& diff, double bound, const std::string& path) {
+  if (!has_pixels(diff)) throw std::invalid_argument("write_excess_mask: empty image for " + path);
+  if (!(bound >= 0)) bound = 0;
+  std::vector<unsigned char> px(static_cast<size_t>(diff.width) * diff.height * 3, 0);
+  long over = 0;
+  for (int y = 0; y < diff.height; ++y)
+    for (int x = 0; x < diff.width; ++x) {
+      const float v = max_channel(diff.at(x, y));
+      unsigned char* o = &px[(static_cast<size_t>(diff.height - 1 - y) * diff.width + x) * 3];
+      // Strict: a difference equal to the bound is within it (margin 0 passes, compare.h).
+      if (std::isnan(v)) o[0] = 255, o[1] = 0, o[2] = 255, ++over;   // NaN: magenta
+      else if (v > bound) o[0] = 255, o[1] = 255, o[2] = 255, ++over;  // beyond the bound: white
+      else if (v > 0) o[0] = o[1] = o[2] = 64;                          // within, not exact: grey
+    }
+  write_rgb8(px, diff.width, diff.height, 3, path,
+             "excess over " + std::to_string(bound * 255.0) + "/255: white beyond, grey within, black exact, "
+             "magenta NaN");
+  return over;
 }
 
 void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height,

@@ -31,13 +31,21 @@ Image abs_diff(const Image& ref, const Image& actual);
 // Pixels with a NaN in any channel.
 long nan_pixels(const Image& img);
 
-// RGBA clamped to [0,1], quantised to 8 bits (round to nearest; NaN written as 0). Atomic.
+// RGBA clamped to [0,1], quantised to 8 bits (round to nearest; NaN written as 0), stored
+// unassociated: a float (0.5, 0.25, 0, 0.25) is the PNG pixel (128, 64, 0, 64). Atomic.
 void write_png(const Image& img, const std::string& path);
 
-// Heatmap of max-over-channels of `diff`, magma palette, value/scale clamped to [0,1] (NaN shows
-// as the top colour). scale <= 0 picks the image's own maximum (1/255 when all is zero). The scale
-// is stored in the PNG's ImageDescription ("magma 0..S", S in 1/255 units) and returned. Atomic.
-double write_diff_heatmap(const Image& diff, const std::string& path, double scale = 0);
+// Heatmap of max-over-channels of `diff`, magma palette, scaled against the case's bound (colour
+// units): 0 is black, the bound sits at the middle of the palette, kHeatmapRange × bound and
+// beyond (and NaN) are the top colour. bound <= 0 (or NaN) means one 8-bit step. The range is
+// stored in the PNG's ImageDescription; the bound used is returned. Atomic.
+inline constexpr double kHeatmapRange = 2.0;
+double write_diff_heatmap(const Image& diff, const std::string& path, double bound);
+
+// Thresholded error mask of `diff` against `bound`: white where some channel differs by more than
+// the bound (strictly), magenta for NaN, grey where it differs within the bound, black where equal.
+// Returns the number of pixels beyond the bound. Atomic.
+long write_excess_mask(const Image& diff, double bound, const std::string& path);
 
 // Coverage error mask (values as CompareResult::coverageMask): 0 ok-empty black, 1 ok-covered
 // green, 2 extra red, 3 missing purple, 4 MAY yellow, 5 moved by one unit blue. Atomic.

@@ -1,3 +1,4 @@
-add_library(ff_report STATIC results.cpp report.cpp markup.cpp)
+add_library(ff_report STATIC results.cpp report.cpp report_data.cpp markup.cpp json_input.cpp severity.cpp
+            run_compare.cpp sha256.cpp)
 target_link_libraries(ff_report PUBLIC ff_judge PRIVATE ff_warnings)
 ff_unit_tests(ff_report results_test.cpp report_test.cpp)

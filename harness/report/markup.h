@@ -6,8 +6,12 @@
 
 namespace ff {
 
-// Length of the valid UTF-8 sequence at s[i], or 0 when there is none.
+// Length of the well-formed UTF-8 sequence at s[i] (RFC 3629 §4: no overlong form, no surrogate,
+// nothing above U+10FFFF), or 0 when there is none (also for i past the end).
 std::size_t utf8_len(std::string_view s, std::size_t i);
+
+// `s` with each byte that starts no well-formed sequence replaced by U+FFFD (one per byte).
+std::string valid_utf8(std::string_view s);
 
 enum class Markup { Html, Xml };
 // Markup characters escaped; invalid UTF-8 and control characters (other than tab and newline;

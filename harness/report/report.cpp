@@ -1,7 +1,5 @@
 #include "harness/report/report.h"
 
-#include "harness/report/markup.h"
-
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -21,17 +19,19 @@
 #include <tuple>
 
 #include "harness/base/atomic_file.h"
+#include "harness/report/json_input.h"
+#include "harness/report/markup.h"
 #include "harness/report/report_assets.h"
+#include "harness/report/report_data.h"
+#include "harness/report/run_compare.h"
+#include "harness/report/severity.h"
+#include "harness/report/sha256.h"
 
 namespace ff {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr Verdict kAllVerdicts[] = {Verdict::Pass,     Verdict::Fail,    Verdict::KnownDeviation,
-                                    Verdict::UnexpectedPass, Verdict::Crash, Verdict::Timeout,
-                                    Verdict::Unsupported, Verdict::BadOutput};
 
 // ---- small text helpers ------------------------------------------------------------------------
 
@@ -54,12 +54,12 @@ std::string num(double v, int digits = 6) {
   return buf;
 }
 
-// A number JavaScript's parseFloat reads back exactly (data-margin).
+// A number for JavaScript's parseFloat (data-margin, data-badness), nine significant digits.
 std::string js_num(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
 
@@ -82,53 +82,23 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return o;
 }
 
-const char* signal_name(int sig) {
-  switch (sig) {
-    case 1: return "SIGHUP";
-    case 2: return "SIGINT";
-    case 3: return "SIGQUIT";
-    case 4: return "SIGILL";
-    case 5: return "SIGTRAP";
-    case 6: return "SIGABRT";
-    case 7: return "SIGBUS";
-    case 8: return "SIGFPE";
-    case 9: return "SIGKILL";
-    case 11: return "SIGSEGV";
-    case 13: return "SIGPIPE";
-    case 14: return "SIGALRM";
-    case 15: return "SIGTERM";
-    default: return "signal";
-  }
+std::string join(const std::set<std::string>& v, const char* sep) {
+  return join(std::vector<std::string>(v.begin(), v.end()), sep);
 }
 
-// ---- per-case figures --------------------------------------------------------------------------
-
-bool crash_like(Verdict v) { return v == Verdict::Crash || v == Verdict::Timeout || v == Verdict::BadOutput; }
-
-// The smallest margin to tolerance over the layers that ran (negative: failed by that much).
-// No layer ran: −∞ for a case that died (sorts first), +∞ otherwise. A NaN margin counts as −∞.
-double worst_margin(const CaseResult& c) {
-  double m = INFINITY;
-  bool any = false;
-  for (const LayerResult* l : {&c.cmp.vertices, &c.cmp.coverage, &c.cmp.color, &c.cmp.image}) {
-    if (!l->ran) continue;
-    any = true;
-    m = std::isnan(l->worstMargin) ? -INFINITY : std::min(m, l->worstMargin);
-  }
-  if (!any && crash_like(c.verdict)) return -INFINITY;
-  return m;
+// A JSON value as the text of a <script type="application/json">: "<" written as \u003c so
+// nothing in it can close the element or open a comment (HTML §4.12.1.3).
+std::string script_json(const json& j) {
+  const std::string d = j.dump(-1, ' ', false, json::error_handler_t::replace);
+  std::string o;
+  o.reserve(d.size());
+  for (char ch : d) o += ch == '<' ? std::string("\\u003c") : std::string(1, ch);
+  return o;
 }
 
-// A path from the results, looked up as given, then under baseDir. "" when found nowhere.
-std::string locate(const std::string& path, const std::string& baseDir) {
-  if (path.empty()) return "";
-  std::error_code ec;
-  if (fs::exists(path, ec)) return path;
-  if (fs::path(path).is_relative() && !baseDir.empty()) {
-    const fs::path p = fs::path(baseDir) / path;
-    if (fs::exists(p, ec)) return p.string();
-  }
-  return "";
+std::string base64_sha256(std::string_view text) {
+  const auto h = sha256(text);
+  return base64_encode(std::string_view(reinterpret_cast<const char*>(h.data()), h.size()));
 }
 
 // ---- the magma scale bar -----------------------------------------------------------------------
@@ -166,74 +136,78 @@ std::string magma_bar_uri() {
   return "data:image/png;base64," + base64_encode(encode_png_rgb8(px, n, 1));
 }
 
-// ---- page sections -----------------------------------------------------------------------------
+// ---- the page ----------------------------------------------------------------------------------
 
 struct Counts {
-  std::map<std::string, long> byVerdict;
+  std::map<Verdict, long> byVerdict;
   long total = 0;
-  void add(Verdict v) { ++byVerdict[vname(v)], ++total; }
+  void add(Verdict v) { ++byVerdict[v], ++total; }
   long of(Verdict v) const {
-    auto it = byVerdict.find(vname(v));
+    auto it = byVerdict.find(v);
     return it == byVerdict.end() ? 0 : it->second;
   }
 };
 
 class Page {
  public:
-  Page(const RunResults& r, const ReportOptions& o) : r_(r), o_(o) {}
+  Page(const RunResults& r, const ReportOptions& o) : r_(r), o_(o), rules_(file_rules(o)) {}
   std::string build();
 
  private:
-  void head();
+  void head(const std::string& script);
   void header();
-  void summary();
-  void breakdown(const char* title, const char* idPrefix, const std::map<std::string, Counts>& groups);
+  void cards();
+  void filters();
+  void problems(const std::vector<size_t>& order);
+  void changes();
+  void deviations();
+  void rest(const std::vector<size_t>& order);
   void environment();
   void bench();
   void bench_table(const json& j);
-  void bench_svg(const json& j, const fs::path& jsonPath);
-  void filters();
-  void case_table();
-  void case_row(size_t i, const CaseResult& c);
-  void case_detail(size_t i, const CaseResult& c);
-  void case_layers(const CaseResult& c);
-  void case_deviation(const CaseResult& c);
-  void case_crash(const CaseResult& c);
-  void case_images(const CaseResult& c);
-  void figure(const std::string& caption, const std::string& path, const std::string& extra);
-  void case_stats(const CaseResult& c);
-  void case_vertices(const CaseResult& c);
-  void case_text(const CaseResult& c);
-  std::string case_attrs(const CaseResult& c) const;
+  void bench_plot(const json& j, const fs::path& jsonPath);
+  void row(size_t i);
+  std::string data();
 
   const RunResults& r_;
   const ReportOptions& o_;
+  const FileRules rules_;
   std::ostringstream h_;
 };
 
 std::string Page::build() {
-  head();
+  const std::vector<size_t> order = severity_order(r_.cases);
+  std::ostringstream body;
   h_ << "<body data-ready=\"0\">\n<header class=\"top\"><h1>" << esc(o_.title) << "</h1>";
   header();
-  h_ << "</header>\n<main>\n";
-  summary();
+  h_ << "</header>\n<main>\n<section id=\"overview\">\n";
+  cards();
+  filters();
+  problems(order);
+  h_ << "</section>\n";
+  changes();
+  deviations();
+  rest(order);
   environment();
   bench();
-  filters();
-  case_table();
   h_ << "<section id=\"details\"><h2>Cases</h2>\n<p id=\"focus-note\" class=\"muted\">One case shown. "
-     << "<a class=\"goto\" id=\"focus-all\">Show the whole report</a></p>\n";
-  for (size_t i = 0; i < r_.cases.size(); ++i) case_detail(i, r_.cases[i]);
-  h_ << "</section>\n</main>\n<script>\n" << kReportScript << "</script>\n</body>\n</html>\n";
-  return h_.str();
+     << "<a class=\"goto\" id=\"focus-all\">Show the whole report</a></p>\n<div id=\"panels\"></div></section>\n"
+     << "</main>\n<script type=\"application/json\" id=\"report-data\">" << data() << "</script>\n";
+  const std::string script = kReportScript;
+  h_ << "<script>" << script << "</script>\n</body>\n</html>\n";
+  const std::string bodyText = h_.str();
+  h_.str("");
+  head(script);
+  return h_.str() + bodyText;
 }
 
-void Page::head() {
+void Page::head(const std::string& script) {
+  // The one script by its hash (CSP 3 §8.3): an injected <script> or on* attribute cannot run.
   h_ << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
      << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
      << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
-        "style-src 'unsafe-inline'; script-src 'unsafe-inline'\">\n"
-     << "<title>" << esc(o_.title) << "</title>\n<style>\n"
+        "style-src 'unsafe-inline'; script-src 'sha256-"
+     << base64_sha256(script) << "'\">\n<title>" << esc(o_.title) << "</title>\n<style>\n"
      << kReportStyle << ".magma-bar{background-image:url(" << magma_bar_uri()
      << ");background-size:100% 100%}\n</style>\n</head>\n";
 }
@@ -241,76 +215,198 @@ void Page::head() {
 void Page::header() {
   std::set<std::string> backends;
   for (const CaseResult& c : r_.cases) backends.insert(c.backend);
-  h_ << "<div class=\"sub\"><span>" << r_.cases.size() << " results</span><span>backends: "
-     << esc(join(std::vector<std::string>(backends.begin(), backends.end()), ", ")) << "</span><span>"
-     << num(r_.seconds, 4) << " s</span>";
+  h_ << "<div class=\"sub\"><span>" << r_.cases.size() << " results</span><span>backends: " << esc(join(backends, ", "))
+     << "</span><span>" << num(r_.seconds, 4) << " s</span>";
   if (!r_.command.empty()) h_ << "<code>" << esc(r_.command) << "</code>";
   h_ << "</div>";
 }
 
-void Page::summary() {
+void Page::cards() {
   Counts all;
-  std::map<std::string, Counts> byFolder, byBackend;
+  for (const CaseResult& c : r_.cases) all.add(c.verdict);
+  h_ << "<div class=\"cards\">\n<button class=\"card total\" data-verdict=\"\"><span class=\"n\" id=\"count-total\">"
+     << all.total << "</span><span class=\"l\">total</span></button>\n";
+  for (Verdict v : verdicts_in_report_order())
+    h_ << "<button class=\"card v-" << lower(vname(v)) << (all.of(v) ? "" : " zero") << "\" data-verdict=\"" << vname(v)
+       << "\"><span class=\"n\" id=\"count-" << vname(v) << "\">" << all.of(v) << "</span><span class=\"l\">"
+       << vname(v) << "</span></button>\n";
+  h_ << "</div>\n";
+}
+
+void Page::filters() {
+  std::set<std::string> folders, tags, backends;
   for (const CaseResult& c : r_.cases) {
-    all.add(c.verdict);
-    byFolder[folder_of(c.caseName)].add(c.verdict);
-    byBackend[c.backend].add(c.verdict);
+    folders.insert(folder_of(c.caseName));
+    tags.insert(c.tags.begin(), c.tags.end());
+    backends.insert(c.backend);
   }
-  h_ << "<section id=\"summary\"><div class=\"cards\">\n";
-  h_ << "<button class=\"card total\" data-verdict=\"\"><span class=\"n\" id=\"count-total\">" << all.total
-     << "</span><span class=\"l\">total</span></button>\n";
-  for (Verdict v : kAllVerdicts)
-    h_ << "<button class=\"card v-" << lower(vname(v)) << (all.of(v) ? "" : " zero") << "\" data-verdict=\""
-       << vname(v) << "\"><span class=\"n\" id=\"count-" << vname(v) << "\">" << all.of(v)
-       << "</span><span class=\"l\">" << vname(v) << "</span></button>\n";
-  h_ << "</div>\n<div class=\"breakdowns\">\n";
-  breakdown("By folder", "folder", byFolder);
-  breakdown("By backend", "backend", byBackend);
-  h_ << "</div></section>\n";
+  auto select = [&](const char* name, const std::set<std::string>& values) {
+    h_ << "<label>" << name << " <select id=\"filter-" << name << "\"><option value=\"\">all</option>";
+    for (const std::string& v : values) h_ << "<option>" << esc(v) << "</option>";
+    h_ << "</select></label>\n";
+  };
+  h_ << "<div class=\"filters\">\n<label>verdict <select id=\"filter-verdict\"><option value=\"\">all</option>"
+     << "<option value=\"problems\">not PASS</option><option value=\"failures\">failures (CI)</option>";
+  for (Verdict v : verdicts_in_report_order()) h_ << "<option>" << vname(v) << "</option>";
+  h_ << "</select></label>\n";
+  select("backend", backends);
+  select("folder", folders);
+  select("tag", tags);
+  h_ << "<label>search <input id=\"filter-text\" type=\"search\" placeholder=\"name, title, message, reason\">"
+     << "</label>\n<span class=\"muted\"><span id=\"count-visible\">" << r_.cases.size() << "</span> of "
+     << r_.cases.size() << " shown</span></div>\n";
 }
 
-// One table: a row per group, a column per verdict present anywhere in the run.
-void Page::breakdown(const char* title, const char* idPrefix, const std::map<std::string, Counts>& groups) {
-  std::vector<Verdict> present;
-  for (Verdict v : kAllVerdicts)
-    if (std::any_of(groups.begin(), groups.end(), [&](auto& g) { return g.second.of(v) > 0; })) present.push_back(v);
-  h_ << "<div class=\"breakdown\"><h3>" << title << "</h3><table id=\"by-" << idPrefix
-     << "\" class=\"grid\"><thead><tr><th></th>";
-  for (Verdict v : present) h_ << "<th class=\"v-" << lower(vname(v)) << "\">" << vname(v) << "</th>";
-  h_ << "<th>total</th></tr></thead><tbody>\n";
-  for (auto& [name, c] : groups) {
-    h_ << "<tr data-" << idPrefix << "=\"" << esc(name) << "\"><th>" << esc(name) << "</th>";
-    for (Verdict v : present) h_ << "<td" << (c.of(v) ? "" : " class=\"zero\"") << ">" << c.of(v) << "</td>";
-    h_ << "<td>" << c.total << "</td></tr>\n";
-  }
-  h_ << "</tbody></table></div>\n";
+constexpr const char* kRowHead =
+    "<thead><tr><th>verdict</th><th>case</th><th>backend</th><th>title</th><th>message / reason</th>"
+    "<th class=\"sortable\" data-sort=\"badness\" title=\"how badly it failed over all layers: per failed layer 1 + "
+    "log10(1 + overshoot in bounds); 0 when every layer passed\">badness</th><th class=\"sortable\" "
+    "data-sort=\"margin\" title=\"smallest bound - |difference| over the layers that ran; negative: failed by "
+    "that much\">margin</th></tr></thead>";
+
+void Page::problems(const std::vector<size_t>& order) {
+  long n = 0;
+  for (size_t i : order) n += verdict_is_problem(r_.cases[i].verdict);
+  h_ << "<h2>Not PASS <span class=\"muted\">(" << n << "; worst first)</span></h2>\n"
+     << "<div class=\"scroll\"><table id=\"problems\" class=\"grid cases\">" << kRowHead << "<tbody>\n";
+  for (size_t i : order)
+    if (verdict_is_problem(r_.cases[i].verdict)) row(i);
+  h_ << "<tr id=\"problems-empty\" class=\"empty-note\"" << (n ? " hidden" : "") << "><td colspan=\"7\">"
+     << (n ? "No result matches the filters." : "Every result passed (or is UNSUPPORTED): nothing to show here.")
+     << "</td></tr>\n</tbody></table></div>\n";
 }
 
+void Page::row(size_t i) {
+  const CaseResult& c = r_.cases[i];
+  const double m = worst_margin(c), b = badness(c);
+  const std::string shown = c.deviation ? c.deviation->reason : c.message;
+  h_ << "<tr class=\"case-row\" data-index=\"" << i << "\" data-verdict=\"" << vname(c.verdict) << "\" data-backend=\""
+     << esc(c.backend) << "\" data-folder=\"" << esc(folder_of(c.caseName)) << "\" data-tags=\"" << esc(join(c.tags, " "))
+     << "\" data-case=\"" << esc(c.caseName) << "\"" << (verdict_is_failure(c.verdict) ? " data-failure=\"1\"" : "")
+     << " data-rank=\"" << verdict_rank(c.verdict)
+     << "\" data-badness=\"" << js_num(b) << "\" data-margin=\"" << js_num(m) << "\"><td><span class=\"badge v-" << lower(vname(c.verdict)) << "\">" << vname(c.verdict)
+     << "</span></td><td><a class=\"goto\" data-target=\"case-" << i << "\">" << esc(c.caseName) << "</a></td><td>"
+     << esc(c.backend) << "</td><td>" << esc(c.title) << "</td><td class=\"msg\">" << esc(shown)
+     << "</td><td class=\"num\">" << (b > 0 ? num(b, 3) : "") << "</td><td class=\"num" << (m < 0 ? " bad" : "")
+     << "\">" << (std::isinf(m) && m > 0 ? "—" : num(m, 4)) << "</td></tr>\n";
+}
+
+void Page::changes() {
+  if (!o_.baseline) return;
+  const RunComparison cmp = compare_runs(*o_.baseline, r_, o_.marginThreshold);
+  h_ << "<section id=\"changes\"><h2>Changes against the baseline <span class=\"muted\">(" << cmp.regressions
+     << " regression(s), " << cmp.fixes << " fix(es), " << cmp.changed << " changed, " << cmp.margins
+     << " margin(s) moved, " << cmp.added << " new, " << cmp.removed << " removed)</span></h2>\n"
+     << "<table id=\"changes-table\" class=\"grid\"><thead><tr><th>change</th><th>case</th><th>backend</th>"
+     << "<th>before</th><th>now</th><th>margin before</th><th>margin now</th></tr></thead><tbody>\n";
+  std::map<std::pair<std::string, std::string>, size_t> index;
+  for (size_t i = 0; i < r_.cases.size(); ++i) index[{r_.cases[i].caseName, r_.cases[i].backend}] = i;
+  for (const RunChange& ch : cmp.changes) {
+    auto it = index.find({ch.caseName, ch.backend});
+    h_ << "<tr class=\"change c-" << change_kind_name(ch.kind) << "\"><td>" << change_kind_name(ch.kind) << "</td><td>";
+    if (it != index.end())
+      h_ << "<a class=\"goto\" data-target=\"case-" << it->second << "\">" << esc(ch.caseName) << "</a>";
+    else
+      h_ << esc(ch.caseName);
+    h_ << "</td><td>" << esc(ch.backend) << "</td><td>" << esc(ch.oldVerdict) << "</td><td>" << esc(ch.newVerdict)
+       << "</td><td class=\"num\">" << (ch.oldVerdict.empty() ? "" : num(ch.oldMargin, 4)) << "</td><td class=\"num\">"
+       << (ch.newVerdict.empty() ? "" : num(ch.newMargin, 4)) << "</td></tr>\n";
+  }
+  if (cmp.changes.empty()) h_ << "<tr><td colspan=\"7\" class=\"muted\">no change</td></tr>\n";
+  h_ << "</tbody></table></section>\n";
+}
+
+// One row per distinct (reason, section): where it applies and where it is listed.
+void Page::deviations() {
+  struct Group {
+    std::set<std::string> backends, listed;
+    std::vector<size_t> cases;
+  };
+  std::map<std::pair<std::string, std::string>, Group> groups;
+  for (size_t i = 0; i < r_.cases.size(); ++i) {
+    const CaseResult& c = r_.cases[i];
+    if (!c.deviation) continue;
+    Group& g = groups[{c.deviation->reason, section_text(c.deviation->section)}];
+    g.backends.insert(c.backend);
+    g.cases.push_back(i);
+    g.listed.insert(deviation_file(c.backend) + ":" + std::to_string(c.deviation->line));
+  }
+  if (groups.empty()) return;
+  h_ << "<section id=\"deviations\"><h2>Known deviations <span class=\"muted\">(" << groups.size()
+     << " distinct reasons)</span></h2>\n<table id=\"deviation-reasons\" class=\"grid\"><thead><tr><th>reason</th>"
+     << "<th>spec</th><th>backends</th><th>cases</th><th>listed at</th></tr></thead><tbody>\n";
+  for (auto& [key, g] : groups) {
+    h_ << "<tr><td>" << esc(key.first) << "</td><td>" << esc(key.second) << "</td><td>" << esc(join(g.backends, ", "))
+       << "</td><td>";
+    for (size_t i : g.cases)
+      h_ << "<a class=\"goto\" data-target=\"case-" << i << "\">" << esc(r_.cases[i].caseName) << " ["
+         << esc(r_.cases[i].backend) << "]</a><br>";
+    h_ << "</td><td class=\"files\">" << esc(join(g.listed, "\n")) << "</td></tr>\n";
+  }
+  h_ << "</tbody></table></section>\n";
+}
+
+void Page::rest(const std::vector<size_t>& order) {
+  long n = 0;
+  for (size_t i : order) n += !verdict_is_problem(r_.cases[i].verdict);
+  h_ << "<details id=\"rest\"><summary><h2>PASS and UNSUPPORTED <span class=\"muted\">(" << n
+     << ")</span></h2></summary>\n<div class=\"scroll\"><table id=\"rest-table\" class=\"grid cases\">" << kRowHead
+     << "<tbody>\n";
+  for (size_t i : order)
+    if (!verdict_is_problem(r_.cases[i].verdict)) row(i);
+  h_ << "</tbody></table></div></details>\n";
+}
+
+// One table: a key whose value is the same for every backend has one cell; a key that differs
+// shows one cell per backend. The run's own keys named "<backend>.KEY" count as that backend's.
 void Page::environment() {
-  // Each backend's GL info (GL_RENDERER, GL_VERSION, ...): distinct values over its cases.
-  std::map<std::string, std::map<std::string, std::set<std::string>>> info;
+  std::set<std::string> backends;
+  for (const CaseResult& c : r_.cases) backends.insert(c.backend);
+  std::map<std::string, std::map<std::string, std::set<std::string>>> byKey;  // key -> backend -> values
+  std::map<std::string, std::string> common;
   for (const CaseResult& c : r_.cases)
-    for (auto& [k, v] : c.info) info[c.backend][k].insert(v);
-  h_ << "<section id=\"environment\"><h2>Environment</h2><div class=\"env\">\n";
-  h_ << "<table class=\"kv\" id=\"env-run\"><caption>run</caption><tbody>\n";
-  if (r_.environment.empty()) h_ << "<tr><td colspan=\"2\" class=\"muted\">(not recorded)</td></tr>\n";
-  for (auto& [k, v] : r_.environment) h_ << "<tr><th>" << esc(k) << "</th><td>" << esc(v) << "</td></tr>\n";
-  h_ << "</tbody></table>\n";
-  for (auto& [backend, keys] : info) {
-    h_ << "<table class=\"kv\" data-backend=\"" << esc(backend) << "\"><caption>" << esc(backend)
-       << "</caption><tbody>\n";
-    for (auto& [k, vals] : keys)
-      h_ << "<tr><th>" << esc(k) << "</th><td>"
-         << esc(join(std::vector<std::string>(vals.begin(), vals.end()), " | ")) << "</td></tr>\n";
-    h_ << "</tbody></table>\n";
+    for (auto& [k, v] : c.info)
+      if (k != "backend") byKey[k][c.backend].insert(v);
+  for (auto& [k, v] : r_.environment) {
+    const size_t dot = k.find('.');
+    if (dot != std::string::npos && backends.count(k.substr(0, dot)))
+      byKey[k.substr(dot + 1)][k.substr(0, dot)].insert(v);
+    else
+      common[k] = v;
   }
-  h_ << "</div></section>\n";
+  std::map<std::string, std::string> same;
+  std::map<std::string, std::map<std::string, std::string>> differ;
+  for (auto& [k, per] : byKey) {
+    std::set<std::string> all;
+    for (auto& [b, vals] : per) all.insert(join(vals, " | "));
+    if (all.size() == 1 && per.size() == backends.size()) same[k] = *all.begin();
+    else
+      for (const std::string& b : backends) differ[k][b] = per.count(b) ? join(per[b], " | ") : "—";
+  }
+  h_ << "<section id=\"environment\"><h2>Environment</h2>\n<table class=\"grid env\" id=\"env\"><thead><tr><th></th>"
+     << "<th colspan=\"" << std::max<size_t>(backends.size(), 1) << "\">all backends</th></tr></thead><tbody>\n";
+  for (auto* m : {&common, &same})
+    for (auto& [k, v] : *m)
+      h_ << "<tr><th>" << esc(k) << "</th><td colspan=\"" << std::max<size_t>(backends.size(), 1) << "\">" << esc(v)
+         << "</td></tr>\n";
+  if (!differ.empty()) {
+    h_ << "<tr class=\"sub\"><th>per backend</th>";
+    for (const std::string& b : backends) h_ << "<th>" << esc(b) << "</th>";
+    h_ << "</tr>\n";
+    for (auto& [k, per] : differ) {
+      h_ << "<tr><th>" << esc(k) << "</th>";
+      for (auto& [b, v] : per) h_ << "<td>" << esc(v) << "</td>";
+      h_ << "</tr>\n";
+    }
+  }
+  h_ << "</tbody></table></section>\n";
 }
 
 // ---- bench -------------------------------------------------------------------------------------
 // Accepted: Google Benchmark's --benchmark_out JSON ({"benchmarks": [{name, real_time, cpu_time,
 // time_unit, counters...}]}) or the suite's own table ({"columns": [...]?, "rows": [{...}]}).
-// The plot: "svg" (inline text) or "svgPath" (relative to the JSON), else <stem>.svg beside it.
+// The plot: "svg" (inline text) or "svgPath" (relative to the JSON, inside its folder), else
+// <stem>.svg beside it; shown as an <img> of a data: URI, where SVG runs no script (HTML §4.8.3).
 
 void Page::bench() {
   if (o_.benchJsonPath.empty()) return;
@@ -320,13 +416,10 @@ void Page::bench() {
     h_ << "<p class=\"muted\">bench results not found: " << esc(o_.benchJsonPath) << "</p></section>\n";
     return;
   }
-  const json j = json::parse(*text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) {
-    h_ << "<p class=\"muted\">bench results are not JSON: " << esc(o_.benchJsonPath) << "</p></section>\n";
-    return;
-  }
+  const json j = parse_json_bounded(*text, o_.benchJsonPath);
+  if (!j.is_object()) throw InputFileError(o_.benchJsonPath + ": bench results are not a JSON object");
   bench_table(j);
-  bench_svg(j, o_.benchJsonPath);
+  bench_plot(j, o_.benchJsonPath);
   h_ << "</section>\n";
 }
 
@@ -363,228 +456,40 @@ void Page::bench_table(const json& j) {
   h_ << "</tbody></table></div>\n";
 }
 
-// The <svg> element of a file, inline; anything scripted is refused (the page runs no foreign code).
-void Page::bench_svg(const json& j, const fs::path& jsonPath) {
+void Page::bench_plot(const json& j, const fs::path& jsonPath) {
   std::optional<std::string> svg;
   if (j.contains("svg") && j["svg"].is_string()) svg = j["svg"].get<std::string>();
   fs::path file = jsonPath;
   file.replace_extension(".svg");
   if (j.contains("svgPath") && j["svgPath"].is_string()) file = jsonPath.parent_path() / j["svgPath"].get<std::string>();
-  if (!svg) svg = read_bytes(file.string());
+  FileRules beside;
+  beside.roots = {jsonPath.parent_path().empty() ? "." : jsonPath.parent_path().string()};
+  if (!svg) {
+    const std::string where = beside.image(file.string());
+    if (!where.empty()) svg = read_bytes(where);
+  }
   if (!svg) return;
-  const size_t a = svg->find("<svg"), b = svg->rfind("</svg>");
-  if (a == std::string::npos || b == std::string::npos || lower(*svg).find("<script") != std::string::npos) {
-    h_ << "<p class=\"muted\">bench plot not embedded (not a plain SVG)</p>\n";
+  if (svg->find("<svg") == std::string::npos) {
+    h_ << "<p class=\"muted\">bench plot not embedded (not an SVG)</p>\n";
     return;
   }
-  h_ << "<div class=\"plot\" id=\"bench-plot\">" << svg->substr(a, b + 6 - a) << "</div>\n";
+  h_ << "<div class=\"plot\" id=\"bench-plot\"><img alt=\"bench plot\" src=\"data:image/svg+xml;base64,"
+     << base64_encode(*svg) << "\"></div>\n";
 }
 
-// ---- the case table ----------------------------------------------------------------------------
-
-void Page::filters() {
-  std::set<std::string> folders, tags;
+std::string Page::data() {
+  json cases = json::array();
+  json texts = json::object();
+  Strings strings;
   for (const CaseResult& c : r_.cases) {
-    folders.insert(folder_of(c.caseName));
-    tags.insert(c.tags.begin(), c.tags.end());
+    cases.push_back(case_data(c, o_, rules_, strings));
+    const std::string key = valid_utf8(c.file);
+    if (!c.file.empty() && !texts.contains(key)) {
+      const CaseText t = read_case_text(rules_, c.file, o_.maxCaseTextBytes);
+      texts[key] = t.found ? json::array({t.text, t.moreLines}) : json(nullptr);
+    }
   }
-  h_ << "<section id=\"table\"><h2>Results</h2><div class=\"filters\">\n"
-     << "<label>verdict <select id=\"filter-verdict\"><option value=\"\">all</option>"
-     << "<option value=\"failures\">all failures</option>";
-  for (Verdict v : kAllVerdicts) h_ << "<option>" << vname(v) << "</option>";
-  h_ << "</select></label>\n<label>folder <select id=\"filter-folder\"><option value=\"\">all</option>";
-  for (const std::string& f : folders) h_ << "<option>" << esc(f) << "</option>";
-  h_ << "</select></label>\n<label>tag <select id=\"filter-tag\"><option value=\"\">all</option>";
-  for (const std::string& t : tags) h_ << "<option>" << esc(t) << "</option>";
-  h_ << "</select></label>\n<label>name <input id=\"filter-text\" type=\"search\" placeholder=\"substring\"></label>\n"
-     << "<span class=\"muted\"><span id=\"count-visible\">" << r_.cases.size() << "</span> of " << r_.cases.size()
-     << " shown</span></div>\n";
-}
-
-std::string Page::case_attrs(const CaseResult& c) const {
-  return " data-verdict=\"" + vname(c.verdict) + "\" data-folder=\"" + esc(folder_of(c.caseName)) +
-         "\" data-tags=\"" + esc(join(c.tags, " ")) + "\" data-backend=\"" + esc(c.backend) + "\" data-case=\"" +
-         esc(c.caseName) + "\" data-failure=\"" + (verdict_is_failure(c.verdict) ? "1" : "0") + "\"";
-}
-
-void Page::case_table() {
-  h_ << "<div class=\"scroll\"><table id=\"cases\" class=\"grid cases\"><thead><tr><th>verdict</th><th>case</th>"
-     << "<th>backend</th><th>title</th><th>tags</th><th id=\"sort-margin\" class=\"sortable\" title=\"smallest "
-     << "bound − |difference| over the layers that ran; negative: failed by that much. Click to sort.\">"
-     << "margin ⇅</th><th>message</th><th>s</th></tr></thead><tbody>\n";
-  for (size_t i = 0; i < r_.cases.size(); ++i) case_row(i, r_.cases[i]);
-  h_ << "</tbody></table></div></section>\n";
-}
-
-void Page::case_row(size_t i, const CaseResult& c) {
-  const double m = worst_margin(c);
-  h_ << "<tr class=\"case-row\" id=\"row-" << i << "\" data-index=\"" << i << "\" data-margin=\"" << js_num(m)
-     << "\"" << case_attrs(c) << "><td><span class=\"badge v-" << lower(vname(c.verdict)) << "\">"
-     << vname(c.verdict) << "</span></td><td><a class=\"goto\" data-target=\"case-" << i << "\">"
-     << esc(c.caseName) << "</a></td><td>" << esc(c.backend) << "</td><td>" << esc(c.title) << "</td><td>";
-  for (const std::string& t : c.tags) h_ << "<span class=\"tag\">" << esc(t) << "</span>";
-  h_ << "</td><td class=\"num" << (m < 0 ? " bad" : "") << "\">" << (std::isinf(m) ? "—" : num(m, 4))
-     << "</td><td class=\"msg\">" << esc(c.message) << "</td><td class=\"num\">" << num(c.seconds, 3)
-     << "</td></tr>\n";
-}
-
-// ---- one case in detail ------------------------------------------------------------------------
-
-void Page::case_detail(size_t i, const CaseResult& c) {
-  h_ << "<details class=\"case-detail\" id=\"case-" << i << "\"" << case_attrs(c)
-     << (c.verdict == Verdict::Pass ? "" : " open") << "><summary><span class=\"badge v-"
-     << lower(vname(c.verdict)) << "\">" << vname(c.verdict) << "</span> <b>" << esc(c.caseName) << "</b> ["
-     << esc(c.backend) << "] <span class=\"muted\">" << esc(c.title) << "</span></summary>\n<div class=\"body\">\n";
-  if (!c.message.empty()) h_ << "<p class=\"message\">" << esc(c.message) << "</p>\n";
-  case_deviation(c);
-  case_crash(c);
-  case_images(c);
-  h_ << "<div class=\"cols\"><div>";
-  case_layers(c);
-  case_stats(c);
-  case_vertices(c);
-  h_ << "</div><div>";
-  case_text(c);
-  h_ << "</div></div>\n";
-  h_ << "</div></details>\n";
-}
-
-void Page::case_deviation(const CaseResult& c) {
-  if (!c.deviation) return;
-  h_ << "<div class=\"box kd\"><b>Known deviation</b> — spec §" << esc(c.deviation->section)
-     << "<span class=\"section\" hidden>" << esc(c.deviation->section) << "</span><br><span class=\"reason\">"
-     << esc(c.deviation->reason) << "</span>";
-  if (c.deviation->line > 0)
-    h_ << " <span class=\"muted\">(listed at line " << c.deviation->line << " of the backend's deviation list)</span>";
-  h_ << "</div>\n";
-}
-
-void Page::case_crash(const CaseResult& c) {
-  if (!crash_like(c.verdict) && c.signal == 0 && c.stderrTail.empty()) return;
-  h_ << "<div class=\"box crash\">";
-  if (c.signal)
-    h_ << "<b>Worker ended by signal " << c.signal << " (" << signal_name(c.signal) << ")</b>";
-  else if (c.verdict == Verdict::Timeout)
-    h_ << "<b>Worker exceeded its time limit</b>";
-  else
-    h_ << "<b>Worker output</b>";
-  h_ << "<div class=\"muted\">worker's last output:</div><pre class=\"stderr\">"
-     << (c.stderrTail.empty() ? "(none)" : esc(c.stderrTail)) << "</pre></div>\n";
-}
-
-// An empty path is an image the run did not make (no coverage mask when the coverage layer did not
-// run): no figure. A named file that cannot be read is "image missing", with its path.
-void Page::figure(const std::string& caption, const std::string& path, const std::string& extra) {
-  if (path.empty()) return;
-  const EmbeddedImage im = embed_png_file(locate(path, o_.baseDir));
-  h_ << "<figure>";
-  if (im.uri.empty()) {
-    h_ << "<div class=\"image-missing\">image missing<br><small>" << esc(path) << "</small>"
-       << "</div><figcaption>" << esc(caption) << "</figcaption>";
-  } else {
-    const int z = zoom_for(im.width, im.height);
-    h_ << "<img class=\"case-img\" alt=\"" << esc(caption) << "\" width=\"" << im.width * z << "\" height=\""
-       << im.height * z << "\" src=\"" << im.uri << "\"><figcaption>" << esc(caption) << " <span class=\"muted\">"
-       << im.width << "×" << im.height << " ×" << z << "</span></figcaption>";
-  }
-  h_ << extra << "</figure>\n";
-}
-
-void Page::case_images(const CaseResult& c) {
-  const bool any = !c.refImagePath.empty() || !c.actualImagePath.empty() || !c.diffImagePath.empty() ||
-                   !c.maskImagePath.empty();
-  if (!any) return;
-  h_ << "<div class=\"images\">\n";
-  figure("reference", c.refImagePath, "");
-  figure("actual (" + c.backend + ")", c.actualImagePath, "");
-  figure("difference", c.diffImagePath,
-         "<div class=\"scale\"><div class=\"magma-bar\"></div><div class=\"ticks\"><span>0</span><span>" +
-             num(c.diffScale, 4) + " /255</span></div><div class=\"muted\">max over RGBA, magma</div></div>");
-  figure("coverage errors", c.maskImagePath,
-         "<ul class=\"legend\"><li><i style=\"background:#00aa00\"></i>correct</li><li><i "
-         "style=\"background:#e60000\"></i>extra</li><li><i style=\"background:#9600c8\"></i>missing</li><li><i "
-         "style=\"background:#f0dc00\"></i>MAY</li><li><i style=\"background:#0096e6\"></i>moved by one unit "
-         "(§3.4.1 rule 1)</li><li><i style=\"background:#000\"></i>empty</li></ul>");
-  h_ << "</div>\n";
-}
-
-void Page::case_layers(const CaseResult& c) {
-  const std::pair<const char*, const LayerResult*> layers[] = {
-      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"colour", &c.cmp.color}, {"image", &c.cmp.image}};
-  h_ << "<h4>Comparison</h4>";
-  if (std::none_of(std::begin(layers), std::end(layers), [](auto& l) { return l.second->ran; })) {
-    h_ << "<p class=\"muted\">no comparison ran" << (crash_like(c.verdict) ? " (the worker gave no output)" : "")
-       << "</p>\n";
-    return;
-  }
-  h_ << "<table class=\"grid layers\"><thead><tr><th>layer</th><th>result</th><th>failures</th>"
-     << "<th>worst margin</th><th>summary</th></tr></thead><tbody>\n";
-  for (auto& [name, l] : layers) {
-    if (!l->ran) continue;
-    h_ << "<tr><th>" << name << "</th><td class=\"" << (l->pass ? "ok\">pass" : "bad\">FAIL") << "</td><td class=\"num\">"
-       << l->failures << "</td><td class=\"num\">" << (std::isinf(l->worstMargin) ? "—" : num(l->worstMargin, 4))
-       << "</td><td>" << esc(l->summary)
-       << "</td></tr>\n";
-  }
-  h_ << "</tbody></table>\n<p class=\"bounds\">bounds: colour " << num(c.bounds.color) << ", position "
-     << num(c.bounds.position) << " px, depth " << num(c.bounds.depth) << ", pixel colour "
-     << num(c.bounds.pixelColor);
-  if (!c.bounds.derivation.empty()) h_ << "<br><span class=\"muted\">" << esc(c.bounds.derivation) << "</span>";
-  h_ << "</p>\n";
-  if (!c.cmp.notes.empty()) {
-    h_ << "<ul class=\"notes\">";
-    for (const std::string& n : c.cmp.notes) h_ << "<li>" << esc(n) << "</li>";
-    h_ << "</ul>\n";
-  }
-}
-
-void Page::case_stats(const CaseResult& c) {
-  if (!c.cmp.haveImageStats) return;
-  const CompareResult& s = c.cmp;
-  h_ << "<h4>Image statistics</h4><table class=\"kv stats\"><tbody><tr><th>max error</th><td>" << num(s.maxError, 4)
-     << " /255 at (" << s.maxX << ", " << s.maxY << ")</td></tr><tr><th>mean / RMS</th><td>" << num(s.meanError, 4)
-     << " / " << num(s.rmsError, 4) << " /255</td></tr><tr><th>PSNR</th><td>" << num(s.psnr, 4)
-     << " dB</td></tr><tr><th>failing pixels</th><td>" << s.failingPixels << "</td></tr><tr><th>NaN pixels</th><td>"
-     << s.nanPixels << "</td></tr></tbody></table>\n";
-}
-
-void Page::case_vertices(const CaseResult& c) {
-  if (c.cmp.rows.empty()) return;
-  const std::vector<VertexRow> rows = failing_first(c.cmp.rows);
-  const int limit = c.verdict == Verdict::Pass ? o_.maxPassVertexRows : o_.maxVertexRows;
-  const size_t shown = std::min(rows.size(), static_cast<size_t>(std::max(limit, 0)));
-  h_ << "<h4>Vertices <span class=\"muted\">(failing rows first; " << shown << " of " << rows.size()
-     << " values)</span></h4><div class=\"scroll\"><table class=\"grid vertices\"><thead><tr><th>prim</th>"
-     << "<th>vert</th><th>field</th><th>reference</th><th>actual</th><th>difference</th><th>bound</th>"
-     << "<th>margin</th></tr></thead><tbody>\n";
-  for (size_t k = 0; k < shown; ++k) {
-    const VertexRow& v = rows[k];
-    h_ << "<tr class=\"" << (v.pass ? "ok" : "bad") << "\"><td>" << v.prim << "</td><td>" << v.vert << "</td><td>"
-       << esc(v.field) << "</td><td class=\"num\">" << num(v.ref, 9) << "</td><td class=\"num\">" << num(v.actual, 9)
-       << "</td><td class=\"num\">" << num(v.diff, 4) << "</td><td class=\"num\">" << num(v.bound, 4)
-       << "</td><td class=\"num\">" << num(v.margin, 4) << "</td></tr>\n";
-  }
-  h_ << "</tbody></table></div>\n";
-}
-
-void Page::case_text(const CaseResult& c) {
-  h_ << "<h4>Case text <span class=\"muted\">" << esc(c.file) << "</span></h4>";
-  const std::string where = locate(c.file, o_.baseDir);
-  const auto text = where.empty() ? std::nullopt : read_bytes(where);
-  if (!text) {
-    h_ << "<p class=\"muted\">case file not found</p>\n";
-    return;
-  }
-  h_ << "<pre class=\"src\">";
-  std::istringstream in(*text);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const bool directive = line.find_first_not_of(" \t") != std::string::npos && line[line.find_first_not_of(" \t")] == '@';
-    h_ << "<span class=\"ln\">" << n << "</span><span" << (directive ? " class=\"dir\"" : "") << ">" << esc(line)
-       << "</span>\n";
-  }
-  h_ << "</pre>\n";
+  return script_json({{"cases", cases}, {"texts", texts}, {"strings", strings.list}});
 }
 
 }  // namespace

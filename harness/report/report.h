@@ -1,25 +1,30 @@
 // report.html: one self-contained page for a run (results.json's RunResults). Everything is
-// inline: CSS, JS, the case PNGs as base64 data: URIs, the magma scale bar (OpenImageIO's
-// color_map, PNG-encoded in memory), the bench's SVG plot. No network, no external file: the page
-// can be mailed, attached to CI or opened offline.
+// inline: CSS, JS, the case PNGs as base64 data: URIs, the magma scale bar, the bench plot as an
+// <img> of a data: URI. No network, no external file: the page can be mailed, attached to CI or
+// opened offline. The Content-Security-Policy allows the page's one script by its SHA-256 hash,
+// so no inline event handler and no other script runs, whatever a results file holds.
 //
-// What the page holds (ids and attributes are a contract with tests/report_browser_test.sh):
-//   - #count-<VERDICT> (e.g. #count-PASS, #count-KNOWN-DEVIATION) and #count-total: verdict counts;
-//     per-folder and per-backend count tables; the environment and each backend's GL info;
-//   - #cases: one <tr class="case-row"> per (case, backend) with data-verdict, data-folder,
-//     data-tags (space-separated), data-backend, data-margin (smallest margin to tolerance over the
-//     layers that ran; "-Infinity" for CRASH/TIMEOUT/BAD-OUTPUT without a comparison);
-//     filters #filter-verdict, #filter-folder, #filter-tag, #filter-text also read from and write to
-//     the URL hash ("report.html#verdict=FAIL&folder=clip&tag=spot"); hidden rows get `hidden`;
-//     #count-visible says how many rows show; the margin column header #sort-margin sorts (also
-//     "#sort=margin" or "#sort=-margin" in the hash); "#focus=case-N" opens case N and scrolls to it;
-//   - one <details class="case-detail" id="case-N"> per case (open unless PASS): message, layers,
-//     bounds, known deviation (section, reason), crash (signal, worker's last output), images
-//     (reference / actual / difference heatmap + scale bar / coverage mask + legend, zoomed with
-//     nearest-neighbour), image statistics, the vertex table (failing rows first), the case text
-//     with line numbers. Every embedded <img class="case-img"> gets data-decoded="1" once it has
-//     decoded (naturalWidth > 0) or data-broken="1"; an image absent on disk is "image missing".
-//   - body[data-ready="1"] once the script has run.
+// Order (docs/report.md): the verdict counts (#count-<VERDICT>, #count-total), the filters, the
+// table of non-PASS results (#problems: the page's first <table>), the run comparison (#changes,
+// with a baseline), the distinct deviation reasons (#deviation-reasons), the rest collapsed
+// (<details id="rest"> with #rest-table: PASS and UNSUPPORTED), the environment (#environment:
+// one table, values per backend only where backends differ), the bench, the case panels.
+//   - each result is one <tr class="case-row"> (in #problems or #rest-table) with data-index,
+//     data-verdict, data-backend, data-folder, data-tags, data-rank (verdict order, 0 worst),
+//     data-badness (severity.h), data-margin, data-search (name, title, message, deviation reason,
+//     lower case). Filters #filter-verdict ("" all, "problems", "failures", or a verdict),
+//     #filter-backend, #filter-folder, #filter-tag, #filter-text read and write the URL hash
+//     ("#verdict=FAIL&backend=egl&text=spot&sort=margin"); hidden rows get `hidden`;
+//     #count-visible counts the rows shown; #problems-empty says so when no problem row shows.
+//     Default order: verdict rank, then badness; "sort=margin" / "sort=-margin" sort by margin.
+//   - case panels are rendered by the script from the JSON in <script type="application/json"
+//     id="report-data"> (one object per result, each case text once): non-PASS panels at load,
+//     a PASS panel when it is opened ("#focus=case-N", or a click on its row). A panel is
+//     <details class="case-detail" id="case-N"> with the message, the rerun command
+//     (<code class="rerun">), layers, bounds, deviation (section, reason, file:line), crash,
+//     images (<img class="case-img">, data-decoded="1" once decoded, data-broken="1" if not;
+//     "image missing" boxes), image statistics, vertex rows, the case text.
+//   - body[data-ready="1"] once the script has run; body[data-ready-ms] the time it took.
 #pragma once
 #include <string>
 #include <string_view>
@@ -36,7 +41,17 @@ struct ReportOptions {
   // directory: "" means the folder of the report being written (results.json's folder, usually).
   std::string baseDir;
   int maxVertexRows = 200;     // per case; the rest is counted, not shown (failing rows come first)
-  int maxPassVertexRows = 20;  // the same for PASS cases (they are collapsed; keeps big runs small)
+  int maxPassVertexRows = 3;   // the same for PASS cases (rendered on demand; keeps big runs small)
+  size_t maxCaseTextBytes = 6000;   // per case text (shown once however many results share it)
+  // Folders the report may read images from (report_data.h FileRules): the results' own folders.
+  // Empty: baseDir alone.
+  std::vector<std::string> resultRoots;
+  // Folders case texts may also come from (the tree the run read its cases from). Default: the
+  // current directory.
+  std::vector<std::string> caseRoots{"."};
+  // The baseline run for the #changes section (run_compare.h); null: no comparison.
+  const RunResults* baseline = nullptr;
+  double marginThreshold = 1e-6;  // for the comparison's "margin moved"
 };
 
 // The page as a string, and written atomically to `path`.
@@ -51,15 +66,16 @@ RunResults merge_shards(const std::vector<RunResults>& shards);
 
 // For shards read from several folders: each relative image path of `r` that is not found from
 // the current directory but is found under `resultsDir` (the folder of the results.json it was
-// read from) becomes resultsDir/path, so a merged report finds every shard's images.
+// read from) becomes resultsDir/path, so a merged report finds every shard's images. (Whether the
+// report then reads it is FileRules' decision: only inside ReportOptions::resultRoots.)
 void resolve_image_paths(RunResults& r, const std::string& resultsDir);
 
 // ---- building blocks, exposed for tests -------------------------------------------------------
 
 // RFC 4648 §4 base64 with '=' padding.
 std::string base64_encode(std::string_view bytes);
-// Text for HTML element content and double-quoted attribute values: & < > " ' escaped; invalid
-// UTF-8 and control characters other than tab/newline replaced by U+FFFD.
+// Text for HTML element content and double-quoted attribute values: & < > " ' escaped; bytes that
+// are not well-formed UTF-8 (RFC 3629) and control characters other than tab/newline become U+FFFD.
 std::string html_escape(std::string_view s);
 // "data:image/png;base64,..." of the file's bytes when it is a PNG OpenImageIO can open, with its
 // size; empty uri when the file is absent or not a readable PNG.

@@ -14,6 +14,7 @@
 
 #include "harness/base/atomic_file.h"
 #include "harness/judge/image_stats.h"
+#include "harness/report/json_input.h"
 
 namespace ff {
 namespace {
@@ -146,7 +147,8 @@ json case_json(const CaseResult& c) {
           {"info", c.info},
           {"images",
            {{"ref", c.refImagePath}, {"actual", c.actualImagePath}, {"diff", c.diffImagePath},
-            {"mask", c.maskImagePath}, {"diffScale", num(c.diffScale)}}}};
+            {"mask", c.maskImagePath}, {"excess", c.excessImagePath}, {"extra", c.extraImages},
+            {"diffScale", num(c.diffScale)}}}};
 }
 
 CaseResult case_of(const json& j) {
@@ -178,17 +180,11 @@ CaseResult case_of(const json& j) {
     c.actualImagePath = get_or<std::string>(im, "actual", "");
     c.diffImagePath = get_or<std::string>(im, "diff", "");
     c.maskImagePath = get_or<std::string>(im, "mask", "");
+    c.excessImagePath = get_or<std::string>(im, "excess", "");
+    c.extraImages = get_or(im, "extra", std::map<std::string, std::string>{});
     c.diffScale = num_at(im, "diffScale");
   }
   return c;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 // ---- XML ---------------------------------------------------------------------------------------
@@ -208,12 +204,14 @@ void property(std::ostringstream& x, const std::string& name, const std::string&
   x << "        <property name=\"" << xml_escape(name) << "\" value=\"" << xml_escape(value) << "\"/>\n";
 }
 
-std::string folder_of(const std::string& caseName) {
-  size_t p = caseName.rfind('/');
-  if (p == std::string::npos) return "cases";
-  std::string f = caseName.substr(0, p);
+// "backend.folder" with the folder's '/' as '.', so Jenkins and GitLab group by backend first.
+std::string classname_of(const CaseResult& c) {
+  size_t p = c.caseName.rfind('/');
+  std::string f = p == std::string::npos ? "cases" : c.caseName.substr(0, p);
   std::replace(f.begin(), f.end(), '/', '.');
-  return f;
+  std::string b = c.backend;
+  std::replace(b.begin(), b.end(), '.', '-');
+  return b + "." + f;
 }
 
 std::string stem_of(const std::string& caseName) {
@@ -221,43 +219,33 @@ std::string stem_of(const std::string& caseName) {
   return p == std::string::npos ? caseName : caseName.substr(p + 1);
 }
 
-void layer_properties(std::ostringstream& x, const char* name, const LayerResult& l) {
-  if (!l.ran) return;
-  const std::string p = std::string(name) + ".";
-  property(x, p + "pass", l.pass ? "true" : "false");
-  property(x, p + "failures", std::to_string(l.failures));
-  property(x, p + "worstMargin", num_text(l.worstMargin));
-  property(x, p + "summary", l.summary);
-}
-
+// Only a failure's figures: per failed layer its count and worst margin, the image statistics
+// when the image differs, and the bounds they were judged against. PASS and skipped results get none.
 void case_properties(std::ostringstream& x, const CaseResult& c) {
-  x << "      <properties>\n";
-  property(x, "verdict", std::string(verdict_name(c.verdict)));
-  property(x, "backend", c.backend);
-  layer_properties(x, "vertices", c.cmp.vertices);
-  layer_properties(x, "coverage", c.cmp.coverage);
-  layer_properties(x, "color", c.cmp.color);
-  layer_properties(x, "image", c.cmp.image);
-  if (c.cmp.haveImageStats) {
-    property(x, "maxError", num_text(c.cmp.maxError));
-    property(x, "meanError", num_text(c.cmp.meanError));
-    property(x, "rmsError", num_text(c.cmp.rmsError));
-    property(x, "psnr", num_text(c.cmp.psnr));
-    property(x, "maxX", std::to_string(c.cmp.maxX));
-    property(x, "maxY", std::to_string(c.cmp.maxY));
-    property(x, "failingPixels", std::to_string(c.cmp.failingPixels));
+  if (!verdict_is_failure(c.verdict)) return;
+  std::ostringstream p;
+  const std::pair<const char*, const LayerResult*> layers[] = {
+      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"color", &c.cmp.color}, {"image", &c.cmp.image}};
+  bool anyFailed = false;
+  for (auto& [name, l] : layers)
+    if (l->ran && !l->pass) {
+      anyFailed = true;
+      property(p, std::string(name) + ".failures", std::to_string(l->failures));
+      property(p, std::string(name) + ".worstMargin", num_text(l->worstMargin));
+    }
+  if (c.cmp.haveImageStats && c.cmp.failingPixels > 0) {
+    property(p, "maxError", num_text(c.cmp.maxError));
+    property(p, "maxX", std::to_string(c.cmp.maxX));
+    property(p, "maxY", std::to_string(c.cmp.maxY));
+    property(p, "failingPixels", std::to_string(c.cmp.failingPixels));
   }
-  property(x, "bounds.color", num_text(c.bounds.color));
-  property(x, "bounds.position", num_text(c.bounds.position));
-  property(x, "bounds.depth", num_text(c.bounds.depth));
-  property(x, "bounds.pixelColor", num_text(c.bounds.pixelColor));
-  if (!c.bounds.derivation.empty()) property(x, "bounds.derivation", c.bounds.derivation);
-  if (c.deviation) {
-    property(x, "deviation.section", c.deviation->section);
-    property(x, "deviation.reason", c.deviation->reason);
+  if (anyFailed) {
+    property(p, "bounds.color", num_text(c.bounds.color));
+    property(p, "bounds.position", num_text(c.bounds.position));
+    property(p, "bounds.pixelColor", num_text(c.bounds.pixelColor));
   }
-  for (auto& [k, v] : c.info) property(x, "info." + k, v);
-  x << "      </properties>\n";
+  if (c.signal) property(p, "signal", std::to_string(c.signal));
+  if (!p.str().empty()) x << "      <properties>\n" << p.str() << "      </properties>\n";
 }
 
 // What a reader of a failure needs: the message, each layer's summary, the failing values.
@@ -279,52 +267,50 @@ std::string failure_text(const CaseResult& c) {
   return t.str();
 }
 
-std::string system_out(const CaseResult& c) {
+// A path as an attachment: relative to the JUnit file's folder (GitLab resolves it from there).
+std::string attachment_path(const std::string& path, const std::string& junitDir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path abs = fs::absolute(path, ec);
+  const fs::path base = fs::absolute(junitDir.empty() ? "." : junitDir, ec);
+  const fs::path rel = abs.lexically_normal().lexically_relative(base.lexically_normal());
+  return rel.empty() ? path : rel.generic_string();
+}
+
+std::string system_out(const CaseResult& c, const std::string& junitDir) {
   std::ostringstream o;
   o << verdict_name(c.verdict) << " " << c.caseName << " [" << c.backend << "]\n";
   for (const std::string& n : c.cmp.notes) o << "note: " << n << "\n";
   if (c.deviation) o << "known deviation: " << c.deviation->section << ": " << c.deviation->reason << "\n";
-  auto dart = [&](const char* name, const std::string& path) {
-    if (!path.empty())
-      o << "<DartMeasurementFile name=\"" << name << "\" type=\"image/png\">" << path << "</DartMeasurementFile>\n";
-  };
-  dart("TestImage", c.actualImagePath);
-  dart("ValidImage", c.refImagePath);
-  dart("DifferenceImage2", c.diffImagePath);
-  for (const std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath})
-    if (!p->empty()) o << "[[ATTACHMENT|" << *p << "]]\n";
+  for (const std::string& p : case_image_paths(c)) o << "[[ATTACHMENT|" << attachment_path(p, junitDir) << "]]\n";
   return o.str();
 }
 
 void outcome_element(std::ostringstream& x, const CaseResult& c) {
   const std::string type(verdict_name(c.verdict));
   const std::string msg = c.message.empty() ? type : c.message;
-  switch (c.verdict) {
-    case Verdict::Fail:
-    case Verdict::UnexpectedPass:
-      x << "      <failure type=\"" << type << "\" message=\"" << xml_escape(msg) << "\">"
-        << xml_escape(failure_text(c)) << "</failure>\n";
-      break;
-    case Verdict::Crash:
-    case Verdict::Timeout:
-    case Verdict::BadOutput:
-      x << "      <error type=\"" << type << "\" message=\"" << xml_escape(msg) << "\">"
-        << xml_escape(failure_text(c)) << "</error>\n";
-      break;
-    case Verdict::Unsupported: x << "      <skipped message=\"" << xml_escape(msg) << "\"/>\n"; break;
-    case Verdict::Pass:
-    case Verdict::KnownDeviation: break;
+  if (verdict_is_failure(c.verdict)) {
+    // FAIL and UNEXPECTED-PASS: the implementation's answer is wrong; the rest: it gave none.
+    const bool wrong = c.verdict == Verdict::Fail || c.verdict == Verdict::UnexpectedPass;
+    const char* tag = wrong ? "failure" : "error";
+    x << "      <" << tag << " type=\"" << type << "\" message=\"" << xml_escape(msg) << "\">"
+      << xml_escape(failure_text(c)) << "</" << tag << ">\n";
+  } else if (c.verdict == Verdict::KnownDeviation) {
+    const std::string reason = c.deviation ? c.deviation->reason : c.message;
+    x << "      <skipped message=\"" << xml_escape("known deviation: " + reason) << "\"/>\n";
+  } else if (c.verdict == Verdict::Unsupported) {
+    x << "      <skipped message=\"" << xml_escape("unsupported: " + msg) << "\"/>\n";
   }
 }
 
-void testcase(std::ostringstream& x, const CaseResult& c) {
-  x << "    <testcase classname=\"" << xml_escape(folder_of(c.caseName)) << "\" name=\""
-    << xml_escape(stem_of(c.caseName) + " [" + c.backend + "]") << "\" file=\"" << xml_escape(c.file)
-    << "\" time=\"" << num_text(c.seconds) << "\">\n";
+void testcase(std::ostringstream& x, const CaseResult& c, const std::string& junitDir) {
+  x << "    <testcase classname=\"" << xml_escape(classname_of(c)) << "\" name=\"" << xml_escape(stem_of(c.caseName))
+    << "\" file=\"" << xml_escape(c.file) << "\" time=\"" << num_text(c.seconds) << "\">\n";
   case_properties(x, c);
   outcome_element(x, c);
-  x << "      <system-out>" << xml_escape(system_out(c)) << "</system-out>\n";
-  if (!c.stderrTail.empty()) x << "      <system-err>" << xml_escape(c.stderrTail) << "</system-err>\n";
+  x << "      <system-out>" << xml_escape(system_out(c, junitDir)) << "</system-out>\n";
+  if (!c.stderrTail.empty() && verdict_is_failure(c.verdict))
+    x << "      <system-err>" << xml_escape(c.stderrTail) << "</system-err>\n";
   x << "    </testcase>\n";
 }
 
@@ -344,34 +330,30 @@ std::string results_to_json(const RunResults& r) {
   return out + "\n]," + dump(rest).substr(1) + "\n";
 }
 
-RunResults results_from_json(const std::string& text) {
-  json j;
+RunResults results_from_json(const std::string& text, const std::string& what) {
+  const json j = parse_json_bounded(text, what);
   try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(std::string("results.json: ") + e.what());
-  }
-  try {
+    if (!j.is_object()) throw InputFileError(what + ": not a results object");
     RunResults r;
     r.command = get_or<std::string>(j, "command", "");
     r.environment = get_or(j, "environment", std::map<std::string, std::string>{});
     r.seconds = num_at(j, "seconds");
-    for (const json& c : j.at("cases")) r.cases.push_back(case_of(c));
+    if (!j.contains("cases") || !j["cases"].is_array()) throw InputFileError(what + ": no \"cases\" array");
+    for (const json& c : j["cases"]) {
+      if (!c.is_object()) throw InputFileError(what + ": case " + std::to_string(r.cases.size() + 1) + " is not an object");
+      r.cases.push_back(case_of(c));
+    }
     return r;
   } catch (const json::exception& e) {
-    throw std::runtime_error(std::string("results.json: ") + e.what());
+    throw InputFileError(what + ": " + e.what());
+  } catch (const std::runtime_error& e) {  // num_of, case_of: a value of the wrong kind
+    throw InputFileError(what + ": " + e.what());
   }
 }
 
 void write_results_json(const RunResults& r, const std::string& path) { write_file_atomic(path, results_to_json(r)); }
 
-RunResults read_results_json(const std::string& path) {
-  try {
-    return results_from_json(read_file(path));
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-}
+RunResults read_results_json(const std::string& path) { return results_from_json(read_input_file(path), path); }
 
 RunResults merge_results(const std::vector<RunResults>& shards) {
   RunResults m;
@@ -387,39 +369,85 @@ RunResults merge_results(const std::vector<RunResults>& shards) {
   return m;
 }
 
-std::string results_to_junit(const RunResults& r) {
-  long failures = 0, errors = 0, skipped = 0;
+std::vector<std::string> case_image_paths(const CaseResult& c) {
+  std::vector<std::string> v;
+  for (const std::string* p : {&c.diffImagePath, &c.actualImagePath, &c.refImagePath, &c.excessImagePath,
+                               &c.maskImagePath})
+    if (!p->empty()) v.push_back(*p);
+  for (auto& [caption, p] : c.extraImages)
+    if (!p.empty()) v.push_back(p);
+  return v;
+}
+
+std::string results_to_junit(const RunResults& r, const std::string& junitDir) {
+  struct Tally {
+    long tests = 0, failures = 0, errors = 0, skipped = 0;
+    double seconds = 0;
+    std::string attrs() const {
+      return "tests=\"" + std::to_string(tests) + "\" failures=\"" + std::to_string(failures) + "\" errors=\"" +
+             std::to_string(errors) + "\" skipped=\"" + std::to_string(skipped) + "\" time=\"" + num_text(seconds) +
+             "\"";
+    }
+  };
+  std::map<std::string, std::vector<const CaseResult*>> byBackend;
+  std::map<std::string, Tally> tally;
+  Tally all;
   for (const CaseResult& c : r.cases) {
-    failures += c.verdict == Verdict::Fail || c.verdict == Verdict::UnexpectedPass;
-    errors += c.verdict == Verdict::Crash || c.verdict == Verdict::Timeout || c.verdict == Verdict::BadOutput;
-    skipped += c.verdict == Verdict::Unsupported;
+    byBackend[c.backend].push_back(&c);
+    for (Tally* t : {&tally[c.backend], &all}) {
+      ++t->tests;
+      t->failures += c.verdict == Verdict::Fail || c.verdict == Verdict::UnexpectedPass;
+      t->errors += verdict_is_failure(c.verdict) && c.verdict != Verdict::Fail && c.verdict != Verdict::UnexpectedPass;
+      t->skipped += c.verdict == Verdict::KnownDeviation || c.verdict == Verdict::Unsupported;
+      t->seconds += c.seconds;
+    }
   }
-  std::ostringstream counts;
-  counts << "tests=\"" << r.cases.size() << "\" failures=\"" << failures << "\" errors=\"" << errors
-         << "\" skipped=\"" << skipped << "\" time=\"" << num_text(r.seconds) << "\"";
+  all.seconds = r.seconds;
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  x << "<testsuites name=\"ffconform\" " << counts.str() << ">\n";
-  x << "  <testsuite name=\"ffconform\" " << counts.str() << ">\n";
-  x << "    <properties>\n";
-  for (auto& [k, v] : r.environment)
-    x << "      <property name=\"" << xml_escape("env." + k) << "\" value=\"" << xml_escape(v) << "\"/>\n";
-  if (!r.command.empty()) x << "      <property name=\"command\" value=\"" << xml_escape(r.command) << "\"/>\n";
-  x << "    </properties>\n";
-  for (const CaseResult& c : r.cases) testcase(x, c);
-  x << "  </testsuite>\n</testsuites>\n";
+  x << "<testsuites name=\"ffconform\" " << all.attrs() << ">\n";
+  for (auto& [backend, cases] : byBackend) {
+    x << "  <testsuite name=\"" << xml_escape(backend) << "\" " << tally[backend].attrs() << ">\n";
+    for (const CaseResult* c : cases) testcase(x, *c, junitDir);
+    x << "  </testsuite>\n";
+  }
+  x << "</testsuites>\n";
   return x.str();
 }
 
-void write_junit_xml(const RunResults& r, const std::string& path) { write_file_atomic(path, results_to_junit(r)); }
+void write_junit_xml(const RunResults& r, const std::string& path) {
+  write_file_atomic(path, results_to_junit(r, std::filesystem::path(path).parent_path().string()));
+}
+
+std::string dart_measurements(const RunResults& r) {
+  std::ostringstream o;
+  std::error_code ec;
+  for (const CaseResult& c : r.cases) {
+    if (!verdict_is_failure(c.verdict)) continue;
+    const std::pair<const char*, const std::string*> files[] = {
+        {"DifferenceImage2", &c.diffImagePath}, {"TestImage", &c.actualImagePath}, {"ValidImage", &c.refImagePath}};
+    for (auto& [name, p] : files)
+      if (!p->empty())
+        o << "<DartMeasurementFile name=\"" << name << " " << xml_escape(c.caseName + " [" + c.backend + "]")
+          << "\" type=\"image/png\">" << xml_escape(std::filesystem::absolute(*p, ec).string())
+          << "</DartMeasurementFile>\n";
+  }
+  return o.str();
+}
 
 void write_case_images(const Outputs& ref, const Outputs& actual, const std::string& dir, const std::string& stem,
                        CaseResult& c) {
-  std::filesystem::create_directories(dir);
-  const std::string base = (std::filesystem::path(dir) / stem).string();
+  std::string safeDir = dir;
+  std::replace(safeDir.begin(), safeDir.end(), ':', '-');
+  std::filesystem::create_directories(safeDir);
+  const std::string base = (std::filesystem::path(safeDir) / stem).string();
   if (has_pixels(ref.image)) write_png(ref.image, c.refImagePath = base + ".ref.png");
   if (has_pixels(actual.image)) write_png(actual.image, c.actualImagePath = base + ".actual.png");
-  if (has_pixels(c.cmp.diff)) c.diffScale = 255.0 * write_diff_heatmap(c.cmp.diff, c.diffImagePath = base + ".diff.png");
+  if (has_pixels(c.cmp.diff)) {
+    const double bound = c.bounds.pixelColor;
+    c.diffScale = 255.0 * write_diff_heatmap(c.cmp.diff, c.diffImagePath = base + ".diff.png", bound);
+    write_excess_mask(c.cmp.diff, c.diffScale / 255.0, c.excessImagePath = base + ".excess.png");
+  }
   if (!c.cmp.coverageMask.empty() && has_pixels(ref.image) &&
       c.cmp.coverageMask.size() == static_cast<size_t>(ref.image.width) * ref.image.height)
     write_coverage_mask(c.cmp.coverageMask, ref.image.width, ref.image.height, c.maskImagePath = base + ".mask.png");
