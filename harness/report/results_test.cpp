@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "harness/base/atomic_file.h"
+#include "harness/report/json_input.h"
 
 namespace ff {
 namespace {
@@ -192,11 +193,16 @@ TEST(ResultsJson, BadInputIsAnErrorNamingThePath) {
   try {
     read_results_json(path);
     ADD_FAILURE();
-  } catch (const std::runtime_error& e) {
+  } catch (const InputFileError& e) {  // an input error: the CLI's exit status 2
     EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u) << e.what();
   }
-  EXPECT_THROW(results_from_json(R"({"cases":[{"case":"a","backend":"b","verdict":"MAYBE"}]})"), std::runtime_error);
-  EXPECT_THROW(read_results_json((d.path / "missing.json").string()), std::runtime_error);
+  EXPECT_THROW(results_from_json(R"({"cases":[{"case":"a","backend":"b","verdict":"MAYBE"}]})"), InputFileError);
+  EXPECT_THROW(results_from_json(R"({"cases":[{"case":"a","backend":"b","verdict":"PASS","seconds":[]}]})"),
+               InputFileError);
+  EXPECT_THROW(results_from_json(R"([1,2])"), InputFileError);
+  EXPECT_THROW(results_from_json(R"({"cases":[7]})"), InputFileError);
+  EXPECT_THROW(read_results_json((d.path / "missing.json").string()), InputFileError);
+  EXPECT_THROW(read_results_json(d.path.string()), InputFileError);  // a directory
 }
 
 TEST(ResultsJson, EmptyRunRoundTrips) {
@@ -349,60 +355,66 @@ TEST(JunitXml, ReaderRejectsMalformedXml) {
   EXPECT_EQ(XmlReader("<a x=\"&lt;\"><b/>t&amp;</a>").document().text, "t&");
 }
 
-TEST(JunitXml, WellFormedOneTestcasePerCaseAndBackend) {
+TEST(JunitXml, WellFormedOneSuitePerBackend) {
   TempDir d;
   const std::string path = (d.path / "junit.xml").string();
-  write_junit_xml(sample_run(), path);
-  const std::string text = slurp(path);
-  XmlElement root = XmlReader(text).document();
+  RunResults r = sample_run();
+  for (std::string* p : {&r.cases[0].refImagePath, &r.cases[0].actualImagePath, &r.cases[0].diffImagePath,
+                         &r.cases[0].maskImagePath})
+    *p = (d.path / *p).string();  // absolute, as with an absolute --out
+  write_junit_xml(r, path);
+  XmlElement root = XmlReader(slurp(path)).document();
   EXPECT_EQ(root.name, "testsuites");
-  auto cases = find_all(root, "testcase");
-  ASSERT_EQ(cases.size(), 4u);
+  ASSERT_EQ(find_all(root, "testcase").size(), 4u);
   // Hand count of sample_run(): one FAIL, one CRASH, one UNSUPPORTED, one PASS.
   EXPECT_EQ(root.attrs.at("tests"), "4");
   EXPECT_EQ(root.attrs.at("failures"), "1");
   EXPECT_EQ(root.attrs.at("errors"), "1");
   EXPECT_EQ(root.attrs.at("skipped"), "1");
-  EXPECT_EQ(find_all(root, "failure").size(), 1u);
-  EXPECT_EQ(find_all(root, "error").size(), 1u);
-  EXPECT_EQ(find_all(root, "skipped").size(), 1u);
-
-  const XmlElement& f = *cases[0];
-  EXPECT_EQ(f.attrs.at("classname"), "lighting");
-  EXPECT_EQ(f.attrs.at("name"), "spot_edge [osmesa]");
+  // One suite per backend, in name order: egl (CRASH, UNSUPPORTED), osmesa (FAIL, PASS).
+  auto suites = find_all(root, "testsuite");
+  ASSERT_EQ(suites.size(), 2u);
+  EXPECT_EQ(suites[0]->attrs.at("name"), "egl");
+  EXPECT_EQ(suites[0]->attrs.at("tests"), "2");
+  EXPECT_EQ(suites[0]->attrs.at("errors"), "1");
+  EXPECT_EQ(suites[1]->attrs.at("name"), "osmesa");
+  EXPECT_EQ(suites[1]->attrs.at("failures"), "1");
+  auto egl = find_all(*suites[0], "testcase"), osm = find_all(*suites[1], "testcase");
+  ASSERT_EQ(osm.size(), 2u);
+  const XmlElement& f = *osm[0];
+  EXPECT_EQ(f.attrs.at("classname"), "osmesa.lighting");
+  EXPECT_EQ(f.attrs.at("name"), "spot_edge");
   EXPECT_EQ(f.attrs.at("time"), "0.25");
-  EXPECT_EQ(property(f, "verdict"), "FAIL");
+  EXPECT_EQ(property(f, "vertices.worstMargin"), "-0.125");  // the failed layer's figures
+  EXPECT_EQ(property(f, "vertices.failures"), "1");
   EXPECT_EQ(property(f, "maxError"), "3");
-  EXPECT_EQ(property(f, "psnr"), "inf");
-  EXPECT_EQ(property(f, "vertices.worstMargin"), "-0.125");
-  EXPECT_EQ(property(f, "deviation.section"), "2.14.1");
-  EXPECT_EQ(property(f, "info.GL_SUBPIXEL_BITS"), "8");
+  EXPECT_EQ(property(f, "image.worstMargin"), "<none>");  // a passing layer carries nothing
+  EXPECT_EQ(property(f, "info.GL_SUBPIXEL_BITS"), "<none>");
+  EXPECT_LT(find_all(root, "property").size(), 12u);  // no environment, no per-case info
   const XmlElement* failure = child(f, "failure");
   ASSERT_NE(failure, nullptr);
   EXPECT_NE(failure->text.find("prim 0 vert 0 x: ref 10 GL 10.625"), std::string::npos) << failure->text;
   const XmlElement* out = child(f, "system-out");
   ASSERT_NE(out, nullptr);
-  EXPECT_NE(out->text.find("<DartMeasurementFile name=\"TestImage\" type=\"image/png\">out/spot_edge.actual.png"
-                           "</DartMeasurementFile>"),
-            std::string::npos)
-      << out->text;
-  EXPECT_NE(out->text.find("name=\"ValidImage\" type=\"image/png\">out/spot_edge.ref.png"), std::string::npos);
-  EXPECT_NE(out->text.find("name=\"DifferenceImage2\" type=\"image/png\">out/spot_edge.diff.png"), std::string::npos);
-  for (const char* p : {"ref", "actual", "diff", "mask"})
+  // The difference first, every path relative to the JUnit file's folder.
+  EXPECT_EQ(out->text.find("[[ATTACHMENT|"), out->text.find("[[ATTACHMENT|out/spot_edge.diff.png]]")) << out->text;
+  for (const char* p : {"ref", "actual", "mask"})
     EXPECT_NE(out->text.find(std::string("[[ATTACHMENT|out/spot_edge.") + p + ".png]]"), std::string::npos) << p;
   const XmlElement* err = child(f, "system-err");
   ASSERT_NE(err, nullptr);
   EXPECT_NE(err->text.find("<&> \"quoted\" 'x'"), std::string::npos);  // escaped, then read back
-
-  EXPECT_EQ(cases[1]->attrs.at("classname"), "extreme");
-  EXPECT_NE(child(*cases[1], "error"), nullptr);
-  EXPECT_EQ(cases[2]->attrs.at("classname"), "cases");  // a case outside any folder
-  EXPECT_EQ(cases[3]->attrs.at("classname"), "clip.a");
-  EXPECT_EQ(child(*cases[3], "failure"), nullptr);
-  EXPECT_EQ(find_all(*cases[3], "DartMeasurementFile").size(), 0u);
+  EXPECT_EQ(child(*osm[1], "failure"), nullptr);
+  EXPECT_EQ(child(*osm[1], "properties"), nullptr);  // PASS: no properties
+  EXPECT_EQ(osm[1]->attrs.at("classname"), "osmesa.clip.a");
+  ASSERT_EQ(egl.size(), 2u);
+  EXPECT_EQ(egl[0]->attrs.at("classname"), "egl.extreme");
+  EXPECT_NE(child(*egl[0], "error"), nullptr);
+  EXPECT_EQ(egl[1]->attrs.at("classname"), "egl.cases");  // a case outside any folder
+  ASSERT_NE(child(*egl[1], "skipped"), nullptr);
+  EXPECT_EQ(child(*egl[1], "skipped")->attrs.at("message"), "unsupported: needs GL_ARB_imaging");
 }
 
-TEST(JunitXml, KnownDeviationPassesWithItsReason) {
+TEST(JunitXml, KnownDeviationIsSkippedWithItsReason) {
   RunResults r;
   CaseResult c = failing_case();
   c.verdict = Verdict::KnownDeviation;
@@ -413,9 +425,26 @@ TEST(JunitXml, KnownDeviationPassesWithItsReason) {
   auto cases = find_all(root, "testcase");
   ASSERT_EQ(cases.size(), 2u);
   EXPECT_EQ(child(*cases[0], "failure"), nullptr);
-  EXPECT_EQ(property(*cases[0], "deviation.reason"), "Mesa uses '>' at the cone");
+  ASSERT_NE(child(*cases[0], "skipped"), nullptr);
+  EXPECT_EQ(child(*cases[0], "skipped")->attrs.at("message"), "known deviation: Mesa uses '>' at the cone");
+  EXPECT_EQ(root.attrs.at("skipped"), "1");
   ASSERT_NE(child(*cases[1], "failure"), nullptr);
   EXPECT_EQ(child(*cases[1], "failure")->attrs.at("type"), "UNEXPECTED-PASS");
+}
+
+// CDash: the images of failing results only, absolute paths (ctest reads them from its own cwd).
+TEST(Dart, MeasurementFilesForFailuresOnly) {
+  const std::string t = dart_measurements(sample_run());
+  const std::string abs = fs::absolute("out/spot_edge.diff.png").string();
+  EXPECT_NE(t.find("<DartMeasurementFile name=\"DifferenceImage2 lighting/spot_edge [osmesa]\" type=\"image/png\">" +
+                   abs + "</DartMeasurementFile>"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("name=\"TestImage lighting/spot_edge [osmesa]\""), std::string::npos);
+  EXPECT_NE(t.find("name=\"ValidImage lighting/spot_edge [osmesa]\""), std::string::npos);
+  RunResults kd = sample_run();
+  kd.cases[0].verdict = Verdict::KnownDeviation;
+  EXPECT_EQ(dart_measurements(kd), "");
 }
 
 // A second, independent parser where the machine has one.
@@ -444,8 +473,9 @@ TEST(CaseImages, WritesPngsWithTheRightOrientationAndPalette) {
   c.cmp.diff.at(1, 0)[1] = 3.0f / 255;
   c.cmp.coverageMask = {kOkCovered, kExtra, kMissing, kMay};  // (0,0) (1,0) (0,1) (1,1)
   write_case_images(ref, act, d.path.string(), "t", c);
-  EXPECT_EQ(d.entries(), (std::vector<std::string>{"t.actual.png", "t.diff.png", "t.mask.png", "t.ref.png"}));
-  EXPECT_NEAR(c.diffScale, 3.0, 1e-4);  // the heatmap's own maximum
+  EXPECT_EQ(d.entries(),
+            (std::vector<std::string>{"t.actual.png", "t.diff.png", "t.excess.png", "t.mask.png", "t.ref.png"}));
+  EXPECT_NEAR(c.diffScale, 1.0, 1e-9);  // no pixel-colour bound: one 8-bit step
   float px[4];
   OIIO::ImageBuf refPng(c.refImagePath);
   refPng.getpixel(0, 0, px, 4);  // PNG row 0 = image's top row
@@ -464,7 +494,7 @@ TEST(CaseImages, WritesPngsWithTheRightOrientationAndPalette) {
   EXPECT_EQ(rgb(1, 0), (std::vector<int>{240, 220, 0}));  // image (1,1) MAY: yellow
   OIIO::ImageBuf heat(c.diffImagePath);
   float hot[3], cold[3];
-  heat.getpixel(1, 1, hot, 3);   // image (1,0): the maximum, magma's top (light yellow)
+  heat.getpixel(1, 1, hot, 3);   // image (1,0): 3 steps, beyond 2 x bound: magma's top (light yellow)
   heat.getpixel(0, 0, cold, 3);  // zero: magma's bottom (near black)
   EXPECT_GT(hot[0] + hot[1] + hot[2], 2.0f);
   EXPECT_LT(cold[0] + cold[1] + cold[2], 0.1f);
