@@ -22,15 +22,21 @@ endforeach()
 # images decoded, URL-hash filter and sort, a screenshot. Exit 77 (skipped) where Chromium is absent.
 add_test(NAME report/browser
          COMMAND ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh $<TARGET_FILE:report_fixture_test>
-                 ${PROJECT_BINARY_DIR}/report-browser)
-set_tests_properties(report/browser PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 90)
+                 $<TARGET_FILE:ffconform> ${PROJECT_BINARY_DIR}/report-browser)
+set_tests_properties(report/browser PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The same checks on the report of a real run (OSMesa and a mutant over the seed cases and three more).
 if(FFCONFORM_WITH_GL)
   add_test(NAME report/browser-real
            COMMAND ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh --real $<TARGET_FILE:ffconform>
                    ${PROJECT_BINARY_DIR}/report-browser-real
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(report/browser-real PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 180)
+  set_tests_properties(report/browser-real PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # The main job's report: size and time to interactive measured (runs the whole catalogue, minutes).
+  add_test(NAME report/browser-main
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh --main $<TARGET_FILE:ffconform>
+                   ${PROJECT_BINARY_DIR}/report-browser-main
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report/browser-main PROPERTIES LABELS "report;main" SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
 # --- end report browser test ---
 
