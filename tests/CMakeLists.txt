@@ -31,6 +31,12 @@ if(FFCONFORM_WITH_GL)
                    ${PROJECT_BINARY_DIR}/report-browser-real
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(report/browser-real PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # `report --baseline` on two real runs differing by one planted regression; their JUnit as GitLab reads it.
+  add_test(NAME report/baseline
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/report_baseline_test.sh $<TARGET_FILE:ffconform>
+                   ${PROJECT_BINARY_DIR}/report-baseline
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report/baseline PROPERTIES LABELS "report" TIMEOUT 300)
   # The main job's report: size and time to interactive measured (runs the whole catalogue, minutes).
   add_test(NAME report/browser-main
            COMMAND ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh --main $<TARGET_FILE:ffconform>
