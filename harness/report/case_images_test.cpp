@@ -32,7 +32,8 @@ std::vector<int> png_pixel(const std::string& path, int x, int y, int channels) 
   std::vector<unsigned char> px(static_cast<size_t>(b.spec().width) * b.spec().height * b.spec().nchannels);
   EXPECT_TRUE(b.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, px.data())) << b.geterror();
   std::vector<int> o;
-  for (int c = 0; c < channels; ++c) o.push_back(px[(static_cast<size_t>(y) * b.spec().width + x) * b.spec().nchannels + c]);
+  for (int c = 0; c < channels; ++c)
+    o.push_back(px[(static_cast<size_t>(y) * b.spec().width + x) * b.spec().nchannels + c]);
   return o;
 }
 
@@ -78,7 +79,8 @@ TEST(CaseImages, HeatmapAgainstTheBoundAndExcessMask) {
     return std::vector<int>{int(std::lround(p[0] * 255)), int(std::lround(p[1] * 255)), int(std::lround(p[2] * 255))};
   };
   EXPECT_EQ(png_pixel(c.diffImagePath, 0, 0, 3), magma(0));
-  EXPECT_EQ(png_pixel(c.diffImagePath, 1, 0, 3), magma(0));  // 1.5e-5/255 of a 4/255 bound: t = 2e-6, magma's first entry
+  EXPECT_EQ(png_pixel(c.diffImagePath, 1, 0, 3),
+            magma(0));  // 1.5e-5/255 of a 4/255 bound: t = 2e-6, magma's first entry
   EXPECT_EQ(png_pixel(c.diffImagePath, 2, 0, 3), magma(0.5f));
   EXPECT_EQ(png_pixel(c.diffImagePath, 3, 0, 3), magma(1));
   EXPECT_EQ(png_pixel(c.excessImagePath, 0, 0, 3), (std::vector<int>{0, 0, 0}));        // equal

@@ -16,16 +16,20 @@ nlohmann::json parse_json_bounded(const std::string& text, const std::string& wh
     const char c = text[i];
     if (c == '\n') ++line;
     if (inString) {
-      if (c == '\\') ++i;
-      else if (c == '"') inString = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
+    if (c == '"')
+      inString = true;
     else if (c == '[' || c == '{') {
       if (++depth > maxDepth)
         throw InputFileError(what + ":" + std::to_string(line) + ": JSON nests deeper than " +
                              std::to_string(maxDepth) + " levels");
-    } else if (c == ']' || c == '}') --depth;
+    } else if (c == ']' || c == '}')
+      --depth;
   }
   try {
     return nlohmann::json::parse(text);

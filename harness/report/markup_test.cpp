@@ -23,21 +23,23 @@ TEST(Utf8, AcceptsEachFormAtItsLimits) {
 }
 
 TEST(Utf8, RejectsOverlongsSurrogatesAndBeyondU10FFFF) {
-  for (const char* bad : {"\xC0\xBC",               // '<' as an overlong 2-byte form
-                          "\xC1\xBF",               // overlong U+007F
-                          "\xE0\x9F\xBF",           // overlong U+07FF
-                          "\xF0\x8F\xBF\xBF",       // overlong U+FFFF
-                          "\xED\xA0\x80",           // U+D800, a surrogate
-                          "\xED\xBF\xBF",           // U+DFFF
-                          "\xF4\x90\x80\x80",       // U+110000
-                          "\xF5\x80\x80\x80",       // lead byte past F4
+  for (const char* bad : {"\xC0\xBC",                           // '<' as an overlong 2-byte form
+                          "\xC1\xBF",                           // overlong U+007F
+                          "\xE0\x9F\xBF",                       // overlong U+07FF
+                          "\xF0\x8F\xBF\xBF",                   // overlong U+FFFF
+                          "\xED\xA0\x80",                       // U+D800, a surrogate
+                          "\xED\xBF\xBF",                       // U+DFFF
+                          "\xF4\x90\x80\x80",                   // U+110000
+                          "\xF5\x80\x80\x80",                   // lead byte past F4
                           "\xFF", "\x80", "\xC2", "\xE1\x80"})  // not a lead byte; truncated
     EXPECT_EQ(utf8_len(bad, 0), 0u) << "bytes of length " << std::string(bad).size();
 }
 
 TEST(Utf8, ValidUtf8ReplacesEachBadByte) {
   EXPECT_EQ(valid_utf8("LIGHT\xED\xA0\x80"), "LIGHT" + kFFFD + kFFFD + kFFFD);
-  EXPECT_EQ(valid_utf8("a\xC0\xBC" "b"), "a" + kFFFD + kFFFD + "b");
+  EXPECT_EQ(valid_utf8("a\xC0\xBC"
+                       "b"),
+            "a" + kFFFD + kFFFD + "b");
   EXPECT_EQ(valid_utf8("caf\xC3\xA9"), "caf\xC3\xA9");
 }
 

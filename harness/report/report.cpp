@@ -281,14 +281,15 @@ void Page::row(size_t i) {
   const double m = worst_margin(c), b = badness(c);
   const std::string shown = c.deviation ? c.deviation->reason : c.message;
   h_ << "<tr class=\"case-row\" data-index=\"" << i << "\" data-verdict=\"" << vname(c.verdict) << "\" data-backend=\""
-     << esc(c.backend) << "\" data-folder=\"" << esc(folder_of(c.caseName)) << "\" data-tags=\"" << esc(join(c.tags, " "))
-     << "\" data-case=\"" << esc(c.caseName) << "\"" << (verdict_is_failure(c.verdict) ? " data-failure=\"1\"" : "")
-     << " data-rank=\"" << verdict_rank(c.verdict)
-     << "\" data-badness=\"" << js_num(b) << "\" data-margin=\"" << js_num(m) << "\"><td><span class=\"badge v-" << lower(vname(c.verdict)) << "\">" << vname(c.verdict)
-     << "</span></td><td><a class=\"goto\" data-target=\"case-" << i << "\">" << esc(c.caseName) << "</a></td><td>"
-     << esc(c.backend) << "</td><td>" << esc(c.title) << "</td><td class=\"msg\">" << esc(shown)
-     << "</td><td class=\"num\">" << (b > 0 ? num(b, 3) : "") << "</td><td class=\"num" << (m < 0 ? " bad" : "")
-     << "\">" << (std::isinf(m) && m > 0 ? "—" : num(m, 4)) << "</td></tr>\n";
+     << esc(c.backend) << "\" data-folder=\"" << esc(folder_of(c.caseName)) << "\" data-tags=\""
+     << esc(join(c.tags, " ")) << "\" data-case=\"" << esc(c.caseName) << "\""
+     << (verdict_is_failure(c.verdict) ? " data-failure=\"1\"" : "") << " data-rank=\"" << verdict_rank(c.verdict)
+     << "\" data-badness=\"" << js_num(b) << "\" data-margin=\"" << js_num(m) << "\"><td><span class=\"badge v-"
+     << lower(vname(c.verdict)) << "\">" << vname(c.verdict) << "</span></td><td><a class=\"goto\" data-target=\"case-"
+     << i << "\">" << esc(c.caseName) << "</a></td><td>" << esc(c.backend) << "</td><td>" << esc(c.title)
+     << "</td><td class=\"msg\">" << esc(shown) << "</td><td class=\"num\">" << (b > 0 ? num(b, 3) : "")
+     << "</td><td class=\"num" << (m < 0 ? " bad" : "") << "\">" << (std::isinf(m) && m > 0 ? "—" : num(m, 4))
+     << "</td></tr>\n";
 }
 
 void Page::changes() {
@@ -379,7 +380,8 @@ void Page::environment() {
   for (auto& [k, per] : byKey) {
     std::set<std::string> all;
     for (auto& [b, vals] : per) all.insert(join(vals, " | "));
-    if (all.size() == 1 && per.size() == backends.size()) same[k] = *all.begin();
+    if (all.size() == 1 && per.size() == backends.size())
+      same[k] = *all.begin();
     else
       for (const std::string& b : backends) differ[k][b] = per.count(b) ? join(per[b], " | ") : "—";
   }
@@ -431,8 +433,14 @@ std::string cell_text(const json& v) {
 }
 
 void Page::bench_table(const json& j) {
-  static const std::set<std::string> kSkip = {"run_name", "run_type", "repetitions", "repetition_index", "threads",
-                                              "family_index", "per_family_instance_index", "aggregate_unit"};
+  static const std::set<std::string> kSkip = {"run_name",
+                                              "run_type",
+                                              "repetitions",
+                                              "repetition_index",
+                                              "threads",
+                                              "family_index",
+                                              "per_family_instance_index",
+                                              "aggregate_unit"};
   const json* rows = j.contains("benchmarks") ? &j["benchmarks"] : j.contains("rows") ? &j["rows"] : nullptr;
   if (!rows || !rows->is_array()) {
     h_ << "<p class=\"muted\">no benchmark rows in " << esc(o_.benchJsonPath) << "</p>\n";
@@ -443,7 +451,8 @@ void Page::bench_table(const json& j) {
     for (const json& c : j["columns"]) cols.push_back(cell_text(c));
   for (const json& row : *rows)
     for (auto it = row.begin(); row.is_object() && it != row.end(); ++it)
-      if (!kSkip.count(it.key()) && std::find(cols.begin(), cols.end(), it.key()) == cols.end()) cols.push_back(it.key());
+      if (!kSkip.count(it.key()) && std::find(cols.begin(), cols.end(), it.key()) == cols.end())
+        cols.push_back(it.key());
   h_ << "<div class=\"scroll\"><table class=\"grid\" id=\"bench-table\"><thead><tr>";
   for (const std::string& c : cols) h_ << "<th>" << esc(c) << "</th>";
   h_ << "</tr></thead><tbody>\n";
@@ -461,7 +470,8 @@ void Page::bench_plot(const json& j, const fs::path& jsonPath) {
   if (j.contains("svg") && j["svg"].is_string()) svg = j["svg"].get<std::string>();
   fs::path file = jsonPath;
   file.replace_extension(".svg");
-  if (j.contains("svgPath") && j["svgPath"].is_string()) file = jsonPath.parent_path() / j["svgPath"].get<std::string>();
+  if (j.contains("svgPath") && j["svgPath"].is_string())
+    file = jsonPath.parent_path() / j["svgPath"].get<std::string>();
   FileRules beside;
   beside.roots = {jsonPath.parent_path().empty() ? "." : jsonPath.parent_path().string()};
   if (!svg) {

@@ -24,7 +24,8 @@
 //     (<code class="rerun">), layers, bounds, deviation (section, reason, file:line), crash,
 //     images (<img class="case-img">, data-decoded="1" once decoded, data-broken="1" if not;
 //     "image missing" boxes), image statistics, vertex rows, the case text.
-//   - body[data-ready="1"] once the script has run; body[data-ready-ms] the time it took.
+//   - body[data-ready="1"] once the script has run; body[data-ready-ms] the time it took and
+//     body[data-interactive-ms] the time from navigation start to then (performance.now()).
 #pragma once
 #include <string>
 #include <string_view>
@@ -40,9 +41,9 @@ struct ReportOptions {
   // Where relative paths in the results (images, case files) are looked up, after the current
   // directory: "" means the folder of the report being written (results.json's folder, usually).
   std::string baseDir;
-  int maxVertexRows = 200;     // per case; the rest is counted, not shown (failing rows come first)
-  int maxPassVertexRows = 3;   // the same for PASS cases (rendered on demand; keeps big runs small)
-  size_t maxCaseTextBytes = 6000;   // per case text (shown once however many results share it)
+  int maxVertexRows = 200;         // per case; the rest is counted, not shown (failing rows come first)
+  int maxPassVertexRows = 3;       // the same for PASS cases (rendered on demand; keeps big runs small)
+  size_t maxCaseTextBytes = 6000;  // per case text (shown once however many results share it)
   // Folders the report may read images from (report_data.h FileRules): the results' own folders.
   // Empty: baseDir alone.
   std::vector<std::string> resultRoots;

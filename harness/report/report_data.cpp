@@ -1,9 +1,9 @@
 #include "harness/report/report_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -162,8 +162,8 @@ json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rul
   for (auto& [name, l] : ls)
     if (l->ran) layers.push_back(layer(name, *l));
   d["layers"] = layers;
-  d["bounds"] = json::array({num(c.bounds.color), num(c.bounds.position), num(c.bounds.depth),
-                             num(c.bounds.pixelColor), strings.id(c.bounds.derivation)});
+  d["bounds"] = json::array({num(c.bounds.color), num(c.bounds.position), num(c.bounds.depth), num(c.bounds.pixelColor),
+                             strings.id(c.bounds.derivation)});
   if (c.cmp.haveImageStats)
     d["stats"] = json::array({num(c.cmp.maxError), c.cmp.maxX, c.cmp.maxY, num(c.cmp.meanError), num(c.cmp.rmsError),
                               num(c.cmp.psnr), c.cmp.failingPixels, c.cmp.nanPixels});
@@ -173,8 +173,10 @@ json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rul
     d["notes"] = n;
   }
   if (c.deviation)
-    d["dev"] = {{"section", text(section_text(c.deviation->section))}, {"reason", text(c.deviation->reason)},
-                {"file", text(deviation_file(c.backend))}, {"line", c.deviation->line}};
+    d["dev"] = {{"section", text(section_text(c.deviation->section))},
+                {"reason", text(c.deviation->reason)},
+                {"file", text(deviation_file(c.backend))},
+                {"line", c.deviation->line}};
   if (c.signal) d["sig"] = std::to_string(c.signal) + " (" + signal_name(c.signal) + ")";
   if (!c.stderrTail.empty()) d["err"] = text(c.stderrTail);
   json imgs = json::array();

@@ -2,8 +2,8 @@
 // JSON object per result, each case text once), and the rule for which files the report may read.
 // Internal to harness/report (report.cpp is its only user; report_test.cpp tests it).
 #pragma once
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

@@ -41,13 +41,6 @@ size_t occurrences(const std::string& hay, const std::string& needle) {
   return n;
 }
 
-// The <details> element of case `i`, as text.
-std::string detail_of(const std::string& html, int i) {
-  const size_t a = html.find("<details class=\"case-detail\" id=\"case-" + std::to_string(i) + "\"");
-  if (a == std::string::npos) return "";
-  return html.substr(a, html.find("</details>", a) - a);
-}
-
 TEST(Base64, Rfc4648Vectors) {  // RFC 4648 §10
   EXPECT_EQ(base64_encode(""), "");
   EXPECT_EQ(base64_encode("f"), "Zg==");
@@ -391,7 +384,8 @@ TEST(ReportHtml, BenchScriptsStayInsideTheImage) {
   o.benchJsonPath = (d / "absent.json").string();
   EXPECT_NE(report_html(sample_run(), o).find("bench results not found"), std::string::npos);
   std::ofstream(d / "b.json") << R"({"rows":[{"tier":"float","ns":1}],)"
-                              << R"("svg":"<svg onload=\"pwnA()\"><script>pwnB()</script><image href=x onerror=pwnC()/></svg>"})";
+                              << R"("svg":"<svg onload=\"pwnA()\"><script>pwnB()</script>)"
+                              << R"(<image href=x onerror=pwnC()/></svg>"})";
   o.benchJsonPath = (d / "b.json").string();
   const std::string h = report_html(sample_run(), o);
   EXPECT_NE(h.find("<td>float</td>"), std::string::npos);

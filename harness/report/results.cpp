@@ -340,7 +340,8 @@ RunResults results_from_json(const std::string& text, const std::string& what) {
     r.seconds = num_at(j, "seconds");
     if (!j.contains("cases") || !j["cases"].is_array()) throw InputFileError(what + ": no \"cases\" array");
     for (const json& c : j["cases"]) {
-      if (!c.is_object()) throw InputFileError(what + ": case " + std::to_string(r.cases.size() + 1) + " is not an object");
+      if (!c.is_object())
+        throw InputFileError(what + ": case " + std::to_string(r.cases.size() + 1) + " is not an object");
       r.cases.push_back(case_of(c));
     }
     return r;

@@ -47,7 +47,7 @@ RunComparison compare_runs(const RunResults& oldRun, const RunResults& newRun, d
   const auto olds = index_of(oldRun, "baseline"), news = index_of(newRun, "new");
   RunComparison out;
   for (auto& [key, n] : news) {
-    RunChange ch{ChangeKind::New, key.first, key.second, "", std::string(verdict_name(n->verdict)), 0,
+    RunChange ch{ChangeKind::New,  key.first, key.second, "", std::string(verdict_name(n->verdict)), 0,
                  worst_margin(*n), n->message};
     auto it = olds.find(key);
     if (it == olds.end()) {
@@ -59,10 +59,14 @@ RunComparison compare_runs(const RunResults& oldRun, const RunResults& newRun, d
     ch.oldVerdict = std::string(verdict_name(o.verdict));
     ch.oldMargin = worst_margin(o);
     const bool wasBad = verdict_is_failure(o.verdict), isBad = verdict_is_failure(n->verdict);
-    if (!wasBad && isBad) ch.kind = ChangeKind::Regression, ++out.regressions;
-    else if (wasBad && !isBad) ch.kind = ChangeKind::Fix, ++out.fixes;
-    else if (o.verdict != n->verdict) ch.kind = ChangeKind::Changed, ++out.changed;
-    else if (margin_moved(ch.oldMargin, ch.newMargin, marginThreshold)) ch.kind = ChangeKind::Margin, ++out.margins;
+    if (!wasBad && isBad)
+      ch.kind = ChangeKind::Regression, ++out.regressions;
+    else if (wasBad && !isBad)
+      ch.kind = ChangeKind::Fix, ++out.fixes;
+    else if (o.verdict != n->verdict)
+      ch.kind = ChangeKind::Changed, ++out.changed;
+    else if (margin_moved(ch.oldMargin, ch.newMargin, marginThreshold))
+      ch.kind = ChangeKind::Margin, ++out.margins;
     else {
       ++out.unchanged;
       continue;
@@ -72,8 +76,8 @@ RunComparison compare_runs(const RunResults& oldRun, const RunResults& newRun, d
   for (auto& [key, o] : olds)
     if (!news.count(key)) {
       ++out.removed;
-      out.changes.push_back(RunChange{ChangeKind::Removed, key.first, key.second,
-                                      std::string(verdict_name(o->verdict)), "", worst_margin(*o), 0, o->message});
+      out.changes.push_back(RunChange{ChangeKind::Removed, key.first, key.second, std::string(verdict_name(o->verdict)),
+                                      "", worst_margin(*o), 0, o->message});
     }
   std::stable_sort(out.changes.begin(), out.changes.end(), [](const RunChange& a, const RunChange& b) {
     return std::tie(a.kind, a.caseName, a.backend) < std::tie(b.kind, b.caseName, b.backend);

@@ -23,7 +23,7 @@ struct RunChange {
   std::string caseName, backend;
   std::string oldVerdict, newVerdict;  // "" where absent
   double oldMargin = 0, newMargin = 0;
-  std::string message;                 // the new run's message (or the old one's for Removed)
+  std::string message;  // the new run's message (or the old one's for Removed)
 };
 
 struct RunComparison {

@@ -38,12 +38,12 @@ TEST(CompareRuns, OnePlantedRegressionIsReportedAlone) {
 
 TEST(CompareRuns, FixesNewRemovedChangedAndMargins) {
   RunResults old = base(), now = base();
-  old.cases[0] = result("a", "egl", Verdict::Fail, -1);       // fixed now
+  old.cases[0] = result("a", "egl", Verdict::Fail, -1);           // fixed now
   now.cases[1] = result("a", "osmesa", Verdict::KnownDeviation);  // changed, not a failure
-  now.cases[3].cmp.vertices.worstMargin = 0.5 + 1e-3;          // margin moved beyond 1e-6
-  now.cases[4].cmp.vertices.worstMargin = 0.5 + 1e-9;          // within the threshold: unchanged
-  now.cases.pop_back();                                        // d [osmesa] removed
-  now.cases.push_back(result("e", "egl", Verdict::Pass));      // new
+  now.cases[3].cmp.vertices.worstMargin = 0.5 + 1e-3;             // margin moved beyond 1e-6
+  now.cases[4].cmp.vertices.worstMargin = 0.5 + 1e-9;             // within the threshold: unchanged
+  now.cases.pop_back();                                           // d [osmesa] removed
+  now.cases.push_back(result("e", "egl", Verdict::Pass));         // new
   const RunComparison c = compare_runs(old, now);
   EXPECT_EQ(c.regressions, 0);
   EXPECT_EQ(c.fixes, 1);

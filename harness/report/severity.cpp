@@ -31,8 +31,7 @@ std::vector<Verdict> build_order() {
   auto named = [&](Verdict v) {
     const std::string_view n = verdict_name(v);
     return std::find(std::begin(kFailureOrder), std::end(kFailureOrder), n) != std::end(kFailureOrder) ||
-           std::find(std::begin(kRestOrder), std::end(kRestOrder), n) != std::end(kRestOrder) ||
-           n == "KNOWN-DEVIATION";
+           std::find(std::begin(kRestOrder), std::end(kRestOrder), n) != std::end(kRestOrder) || n == "KNOWN-DEVIATION";
   };
   for (std::string_view n : kFailureOrder) take(n);
   for (Verdict v : all)

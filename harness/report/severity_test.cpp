@@ -34,7 +34,7 @@ TEST(Severity, BadnessCountsFailedLayersAndOvershoot) {
   cov.cmp.coverage = LayerResult{true, false, "", 0.01, 9};
   EXPECT_DOUBLE_EQ(badness(cov), 2.0);
   EXPECT_DOUBLE_EQ(worst_margin(cov), 0.01);  // why margin alone misleads
-  CaseResult col;  // colour over by 9 bounds: margin -9 * 0.5 -> 1 + log10(10) = 2
+  CaseResult col;                             // colour over by 9 bounds: margin -9 * 0.5 -> 1 + log10(10) = 2
   col.bounds.pixelColor = 0.5;
   col.cmp.color = LayerResult{true, false, "", -4.5, 3};
   EXPECT_DOUBLE_EQ(badness(col), 2.0);

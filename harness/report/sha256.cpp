@@ -48,7 +48,8 @@ std::array<std::uint8_t, 32> sha256(std::string_view bytes) {
   tail += '\x80';
   while (tail.size() % 64 != 56) tail += '\0';
   for (int i = 7; i >= 0; --i) tail += static_cast<char>((bits >> (8 * i)) & 0xff);
-  for (size_t i = 0; i + 64 <= bytes.size(); i += 64) block(h, reinterpret_cast<const unsigned char*>(bytes.data() + i));
+  for (size_t i = 0; i + 64 <= bytes.size(); i += 64)
+    block(h, reinterpret_cast<const unsigned char*>(bytes.data() + i));
   for (size_t i = 0; i < tail.size(); i += 64) block(h, reinterpret_cast<const unsigned char*>(tail.data() + i));
   std::array<std::uint8_t, 32> out{};
   for (int i = 0; i < 8; ++i)
