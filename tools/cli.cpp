@@ -2,6 +2,8 @@
 // the value checks). Every subcommand has its own --help; every usage error exits 2.
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "harness/golden/golden.h"
 #include "harness/report/report.h"
 #include "harness/report/results.h"
+#include "harness/report/run_compare.h"
 #include "harness/report/variant_image.h"
 #include "harness/run/discover.h"
 #include "harness/run/mutants.h"
@@ -154,31 +157,51 @@ int cmd_check(const std::vector<std::string>& in) {
   return bad ? exit_code(ExitStatus::Usage) : 0;
 }
 
-int cmd_report(const std::vector<std::string>& inputs, const std::string& out, const std::string& benchJson) {
+int cmd_report(const std::vector<std::string>& inputs, const std::string& out, const std::string& benchJson,
+               const std::string& baselinePath) {
   std::vector<RunResults> shards;
+  std::vector<std::string> roots;
   ReportOptions ro;
   ro.benchJsonPath = benchJson;
   try {
     for (const std::string& in : inputs) {
-      shards.push_back(read_results_json(in));
-      resolve_image_paths(shards.back(), fs::path(in).parent_path().string());
+      shards.push_back(read_results_json(in));  // a malformed file: an input error, exit 2
+      const std::string dir = fs::path(in).parent_path().string();
+      resolve_image_paths(shards.back(), dir);
+      roots.push_back(dir.empty() ? "." : dir);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ffconform report: %s\n", e.what());
     return exit_code(ExitStatus::Usage);
   }
-  RunResults merged = merge_shards(shards);  // a (case, backend) in two shards is an error
+  RunResults merged;
+  std::optional<RunResults> baseline;
+  try {
+    merged = merge_shards(shards);  // a (case, backend) in two shards is an error
+    if (!baselinePath.empty()) baseline = read_results_json(baselinePath);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ffconform report: %s\n", e.what());
+    return exit_code(ExitStatus::Usage);
+  }
+  ro.resultRoots = roots;
+  if (baseline) ro.baseline = &*baseline;
   write_report_html(merged, out, ro);
   const fs::path dir = fs::path(out).parent_path();
   if (shards.size() > 1) {
     write_results_json(merged, (dir / "results.merged.json").string());
     write_junit_xml(merged, (dir / "junit.merged.xml").string());
   }
+  if (std::getenv("DASHBOARD_TEST_FROM_CTEST")) std::fputs(dart_measurements(merged).c_str(), stdout);
   long failing = 0;
   for (const CaseResult& c : merged.cases) failing += verdict_is_failure(c.verdict);
   std::fprintf(stderr, "ffconform report: %zu results from %zu file(s), %ld failing -> %s\n", merged.cases.size(),
                shards.size(), failing, out.c_str());
   if (merged.cases.empty()) return exit_code(ExitStatus::Incomplete);
+  if (baseline) {  // CI gates on "no new failures": a regression is the failure
+    const RunComparison cmp = compare_runs(*baseline, merged, ro.marginThreshold);
+    std::fputs(comparison_text(cmp).c_str(), stdout);
+    return cmp.regressions ? exit_code(ExitStatus::Failures) : 0;
+  }
   return failing ? exit_code(ExitStatus::Failures) : 0;
 }
 
@@ -276,11 +299,15 @@ int ff_main(int argc, char** argv) {
   be->add_flag("--no-mesa", [&bench](std::int64_t) { bench.mesa = false; }, "skip the Mesa section");
 
   std::vector<std::string> reportIn;
-  std::string reportOut = "report.html", reportBench;
+  std::string reportOut = "report.html", reportBench, reportBaseline;
   CLI::App* rep = app.add_subcommand("report", "merge results.json files (shards) and write one report");
   rep->add_option("results", reportIn, "results.json files")->required()->check(CLI::ExistingFile);
   rep->add_option("--out", reportOut, "the report's path (default: report.html)");
   rep->add_option("--bench-json", reportBench, "bench results to embed")->check(CLI::ExistingFile);
+  rep->add_option("--baseline", reportBaseline,
+                  "an earlier run's results.json: print the regressions, fixes, new and removed results and moved "
+                  "margins; exit 1 on a regression (and only then)")
+      ->check(CLI::ExistingFile);
 
   std::vector<std::string> mutIn;
   std::string mutOut, mutRoot;
@@ -307,7 +334,7 @@ int ff_main(int argc, char** argv) {
       run_bench(bench);
       return 0;
     }
-    if (app.got_subcommand(rep)) return cmd_report(reportIn, reportOut, reportBench);
+    if (app.got_subcommand(rep)) return cmd_report(reportIn, reportOut, reportBench, reportBaseline);
     if (app.got_subcommand(mu)) return cmd_mutants(mutIn, mutOut, mutRoot);
     if (app.got_subcommand(li)) return cmd_list(listIn);
   } catch (const std::invalid_argument& e) {

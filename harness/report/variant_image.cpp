@@ -53,9 +53,9 @@ void write_variant_image(const Scene& s, NamedVariant v, Tier tier, const std::s
   const Outputs out = run_reference(s, ro).out;
   if (!has_pixels(out.image)) return;
   std::filesystem::create_directories(dir);
-  c.variantImagePath = (std::filesystem::path(dir) / (stem + ".variant.png")).string();
-  c.variantLabel = std::string(variant_label(v));
-  write_png(out.image, c.variantImagePath);
+  const std::string path = (std::filesystem::path(dir) / (stem + ".variant.png")).string();
+  write_png(out.image, path);
+  c.extraImages[std::string(variant_label(v))] = path;
 }
 
 }  // namespace ff

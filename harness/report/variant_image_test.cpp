@@ -40,9 +40,9 @@ TEST(VariantImage, WritesThePhongPictureOfTheSeedTriangle) {
   fs::remove_all(dir);
   CaseResult c;
   write_variant_image(s, NamedVariant::phong, Tier::Double, dir.string(), "tri", c);
-  EXPECT_EQ(c.variantImagePath, (dir / "tri.variant.png").string());
-  EXPECT_EQ(c.variantLabel, "Phong (not GL)");
-  OIIO::ImageBuf png(c.variantImagePath);
+  ASSERT_EQ(c.extraImages.size(), 1u);
+  EXPECT_EQ(c.extraImages.at("Phong (not GL)"), (dir / "tri.variant.png").string());
+  OIIO::ImageBuf png(c.extraImages.at("Phong (not GL)"));
   ASSERT_EQ(png.spec().width, 64);
   float px[4] = {};
   png.getpixel(32, 31, px, 4);

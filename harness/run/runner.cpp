@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -318,6 +319,8 @@ ExitStatus run_cases(const RunOptions& optIn) {
     return ExitStatus::Incomplete;
   }
 
+  // Under ctest, CDash takes the failing cases' pictures from these lines on standard output.
+  if (std::getenv("DASHBOARD_TEST_FROM_CTEST")) std::fputs(dart_measurements(results).c_str(), stdout);
   bool failures = false, incomplete = !problems.empty() || !missing.empty(), inputErrors = false;
   long unavailable = 0;
   if (opt.requireAgreement) {
