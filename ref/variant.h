@@ -14,59 +14,54 @@ enum class HalfVector : std::uint8_t { Spec, SlideAverage };                  //
 // shading, interpolates eye position and normal and lights every fragment (ref/phong.h). Not GL.
 enum class Shading : std::uint8_t { Gouraud, Phong };
 
-// Deliberately wrong references (each must be killed by at least one case of the catalogue), and
-// legal controls: alternatives the spec allows, which no case may fail (a FAIL would be the suite
-// rejecting what GL permits).
+// The mutant vocabulary, in three families, each defined once here (id, name on the command line and in
+// the kill table); the enum, the names and the family lists are generated from it.
+// Deliberately wrong references: each must be killed by at least one case of the catalogue.
+#define FF_WRONG_MUTANTS(X)                                                                              \
+  X(SlideHalfVector, "slide-half-vector")         /* h = (l+v)/2 used as if it were GL's rule */         \
+  X(SpecularWithoutFi, "specular-without-fi")     /* specular term not zeroed when n·VP <= 0 */           \
+  X(AttenuateDirectional, "attenuate-directional") /* attenuation applied to lights with w = 0 */         \
+  X(SpotStrictEdge, "spot-strict-edge")           /* '>' instead of '>=' at the spot cone edge */         \
+  X(NoNormalize, "no-normalize")                  /* NORMALIZE ignored */                                 \
+  X(BresenhamXOnly, "bresenham-x-only")           /* the slide's Bresenham (|m| <= 1) on steep lines too */ \
+  X(LastPixelDrawn, "last-pixel-drawn")           /* line segments not half-open: the last fragment drawn */ \
+  X(ClipFromFarEndpoint, "clip-from-far-endpoint") /* clipped vertex interpolated from the outside end */  \
+  X(NoClampBeforeInterp, "no-clamp-before-interp") /* colours interpolated before clamping to [0,1] */     \
+  X(FrontColorForBack, "front-color-for-back")    /* back faces get the front colour, two-sided */
+// Legal controls: alternatives the spec allows, which no case may fail (a FAIL would be the suite
+// rejecting what GL permits). BresenhamTruncated: Bresenham from (int)(c - 1/2) endpoints, the line
+// moved by up to a pixel in x and y, which §3.4.1 rule 1 allows ("no more than one unit in either x or y").
+#define FF_LEGAL_CONTROLS(X) X(BresenhamTruncated, "bresenham-truncated")
+// Sensitivity mutants: the correct reference whose output is then moved by a fixed small amount
+// (harness/judge/sensitivity.cpp), to show that each case's bounds can see an error of that size.
+#define FF_SENSITIVITY_MUTANTS(X)                                                                        \
+  X(SenseVertexColor, "sense-vertex-color")   /* one channel of one feedback vertex's colour by 2/255 */  \
+  X(SenseWindowXY, "sense-window-xy")         /* one feedback vertex's window x by 0.25 px */             \
+  X(SenseWindowZ, "sense-window-z")           /* one feedback vertex's window z by 1e-4 */                \
+  X(SensePixelColor, "sense-pixel-color")     /* one channel of one compared pixel by 2/255 */            \
+  X(SensePixelRemoved, "sense-pixel-removed") /* one required covered pixel set to the clear colour */
+#define FF_ALL_MUTANTS(X) FF_WRONG_MUTANTS(X) FF_LEGAL_CONTROLS(X) FF_SENSITIVITY_MUTANTS(X)
+
 enum class Mutant : std::uint8_t {
   None,
-  SlideHalfVector,        // h = (l+v)/2 used as if it were GL's rule
-  SpecularWithoutFi,      // specular term not zeroed when n·VP <= 0
-  AttenuateDirectional,   // attenuation applied to lights with w = 0
-  SpotStrictEdge,         // '>' instead of '>=' at the spot cone edge
-  NoNormalize,            // NORMALIZE ignored
-  BresenhamTruncated,     // control: Bresenham from (int)(c - 1/2) endpoints, the line moved by up to a pixel
-                          // in x and y, which §3.4.1 rule 1 allows ("no more than one unit in either x or y")
-  LastPixelDrawn,         // line segments not half-open: the last fragment is drawn
-  ClipFromFarEndpoint,    // clipped vertex interpolated with t measured from the outside endpoint
-  NoClampBeforeInterp,    // colours interpolated before clamping to [0,1]
-  FrontColorForBack,      // back-facing polygons get the front colour under two-sided lighting
-  BresenhamXOnly,         // the slide's Bresenham (|m| <= 1) on every line, steep ones too: x steps only
-  // Sensitivity mutants: the correct reference whose output is then moved by a fixed small amount
-  // (harness/sensitivity.cpp), to show that each case's bounds can see an error of that size.
-  SenseVertexColor,       // one channel of one feedback vertex's colour by 2/255
-  SenseWindowXY,          // one feedback vertex's window x by 0.25 px
-  SenseWindowZ,           // one feedback vertex's window z by 1e-4
-  SensePixelColor,        // one channel of one pixel the colour layer compares by 2/255
-  SensePixelRemoved,      // one covered pixel the coverage layer requires set to the clear colour
+#define FF_X(id, name) id,
+  FF_ALL_MUTANTS(FF_X)
+#undef FF_X
 };
-inline constexpr Mutant kAllMutants[] = {
-    Mutant::SlideHalfVector,   Mutant::SpecularWithoutFi,  Mutant::AttenuateDirectional,
-    Mutant::SpotStrictEdge,    Mutant::NoNormalize,        Mutant::BresenhamXOnly,
-    Mutant::LastPixelDrawn,    Mutant::ClipFromFarEndpoint, Mutant::NoClampBeforeInterp,
-    Mutant::FrontColorForBack};
-inline constexpr Mutant kLegalControls[] = {Mutant::BresenhamTruncated};
-inline constexpr Mutant kSensitivityMutants[] = {Mutant::SenseVertexColor, Mutant::SenseWindowXY, Mutant::SenseWindowZ,
-                                                 Mutant::SensePixelColor, Mutant::SensePixelRemoved};
+#define FF_X(id, name) Mutant::id,
+inline constexpr Mutant kAllMutants[] = {FF_WRONG_MUTANTS(FF_X)};
+inline constexpr Mutant kLegalControls[] = {FF_LEGAL_CONTROLS(FF_X)};
+inline constexpr Mutant kSensitivityMutants[] = {FF_SENSITIVITY_MUTANTS(FF_X)};
+#undef FF_X
 
 constexpr std::string_view mutant_name(Mutant m) {
   switch (m) {
     case Mutant::None: return "none";
-    case Mutant::SlideHalfVector: return "slide-half-vector";
-    case Mutant::SpecularWithoutFi: return "specular-without-fi";
-    case Mutant::AttenuateDirectional: return "attenuate-directional";
-    case Mutant::SpotStrictEdge: return "spot-strict-edge";
-    case Mutant::NoNormalize: return "no-normalize";
-    case Mutant::BresenhamTruncated: return "bresenham-truncated";
-    case Mutant::LastPixelDrawn: return "last-pixel-drawn";
-    case Mutant::ClipFromFarEndpoint: return "clip-from-far-endpoint";
-    case Mutant::NoClampBeforeInterp: return "no-clamp-before-interp";
-    case Mutant::FrontColorForBack: return "front-color-for-back";
-    case Mutant::BresenhamXOnly: return "bresenham-x-only";
-    case Mutant::SenseVertexColor: return "sense-vertex-color";
-    case Mutant::SenseWindowXY: return "sense-window-xy";
-    case Mutant::SenseWindowZ: return "sense-window-z";
-    case Mutant::SensePixelColor: return "sense-pixel-color";
-    case Mutant::SensePixelRemoved: return "sense-pixel-removed";
+#define FF_X(id, name) \
+  case Mutant::id:     \
+    return name;
+      FF_ALL_MUTANTS(FF_X)
+#undef FF_X
   }
   return "?";
 }
