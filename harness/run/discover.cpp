@@ -14,6 +14,7 @@
 #include "harness/base/excerpt.h"
 #include "harness/base/read_file.h"
 #include "harness/case/parser.h"
+#include "harness/run/runner.h"
 
 namespace fs = std::filesystem;
 
@@ -130,6 +131,14 @@ std::string duplicate_backends(const std::vector<std::string>& backends, std::st
              "; each (case, backend) has one result";
   }
   return "";
+}
+
+std::vector<std::string> discover_cases(const std::vector<std::string>& inputs) {
+  // Unreadable entries (a FIFO, a device, a link loop) stay in the list: each becomes its own input
+  // error when run or checked (harness/run/discover.h), and the rest of the run goes on.
+  std::vector<std::string> files;
+  for (DiscoveredInput& d : discover_inputs(inputs)) files.push_back(std::move(d.path));
+  return files;
 }
 
 }  // namespace ff

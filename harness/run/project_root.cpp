@@ -1,9 +1,8 @@
-// Which cases a run selects and which project root their goldens and deviation lists come from.
+// Which project root the cases' goldens and deviation lists come from.
 #include <filesystem>
 #include <set>
 #include <stdexcept>
 
-#include "harness/run/discover.h"
 #include "harness/run/runner.h"
 
 namespace fs = std::filesystem;
@@ -28,14 +27,6 @@ fs::path root_above(const std::string& file) {
 }
 
 }  // namespace
-
-std::vector<std::string> discover_cases(const std::vector<std::string>& inputs) {
-  // Unreadable entries (a FIFO, a device, a link loop) stay in the list: each becomes its own input
-  // error when run or checked (harness/run/discover.h), and the rest of the run goes on.
-  std::vector<std::string> files;
-  for (DiscoveredInput& d : discover_inputs(inputs)) files.push_back(std::move(d.path));
-  return files;
-}
 
 std::string find_project_root(const std::vector<std::string>& caseFiles, const std::string& explicitRoot) {
   if (!explicitRoot.empty()) {
