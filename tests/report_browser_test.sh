@@ -8,7 +8,7 @@
 #   FIXTURE_BINARY  the report_fixture_test executable (every verdict, made-up outputs): counts,
 #                   the non-PASS table first and worst first, panels and their rerun commands, every
 #                   image decoded, the verdict/backend/search filters and the margin sort from the
-#                   URL hash; then hostile inputs made from it (a results.json naming an outside
+#                   URL hash (backend: the last result's); then hostile inputs made from it (a results.json naming an outside
 #                   case file and carrying markup, a bench SVG with handlers and a script) rendered
 #                   by `ffconform report`: nothing planted runs, no outside text reaches the page
 #   --real          a real run instead: `ffconform run` over the seed cases and three more, against
@@ -106,20 +106,23 @@ for c in json.load(open(sys.argv[1]))["cases"]:
                 sys.exit(0)
 PY
 )
+backend=$("$python" -c 'import json,sys; print(json.load(open(sys.argv[1]))["cases"][-1]["backend"])' \
+  "$out/run/results.json")
 vt=--virtual-time-budget=2000
 status=0
 browse all $vt --dump-dom "$page" >"$out/dom_all.html" || status=$?
 browse fail $vt --dump-dom "$page#verdict=FAIL" >"$out/dom_fail.html" || status=$?
 browse sorted $vt --dump-dom "$page#verdict=failures&sort=margin" >"$out/dom_sorted.html" || status=$?
 browse search $vt --dump-dom "$page#text=$word" >"$out/dom_search.html" || status=$?
-browse backend $vt --dump-dom "$page#backend=egl" >"$out/dom_backend.html" || status=$?
+browse backend $vt --dump-dom "$page#backend=$backend" >"$out/dom_backend.html" || status=$?
 browse shot $vt --window-size=1400,1000 --screenshot="$out/report.png" "$page" >/dev/null || status=$?
 browse shotcase $vt --window-size=1400,1000 --screenshot="$out/report-case.png" "$page#focus=case-3" >/dev/null ||
   status=$?
 ((status == 0)) || { echo "FAIL: a Chromium run failed (exit $status; logs in $out)"; exit 1; }
 
 "$python" "$here/report/check_dom.py" fixture "$out/run/results.json" "$out/run" \
-  "$out/dom_all.html" "$out/dom_fail.html" "$out/dom_sorted.html" "$out/dom_search.html" "$out/dom_backend.html"
+  "$out/dom_all.html" "$out/dom_fail.html" "$out/dom_sorted.html" "$out/dom_search.html" "$out/dom_backend.html" \
+  "$backend"
 for shot in report.png report-case.png; do
   [[ $(head -c 8 "$out/$shot" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
     { echo "FAIL: no PNG screenshot $out/$shot"; exit 1; }

@@ -2,12 +2,12 @@
 """Checks report.html as Chromium rendered it (--dump-dom, after the page's script ran) against
 the results.json it was made from. Standard library only.
 
-usage: check_dom.py fixture RESULTS_JSON RUN_DIR DOM_ALL DOM_FAIL DOM_SORTED DOM_SEARCH DOM_BACKEND
+usage: check_dom.py fixture RESULTS_JSON RUN_DIR DOM_ALL DOM_FAIL DOM_SORTED DOM_SEARCH DOM_BACKEND BACKEND
   DOM_ALL      report.html
   DOM_FAIL     report.html#verdict=FAIL
   DOM_SORTED   report.html#verdict=failures&sort=margin
   DOM_SEARCH   report.html#text=<a word of the known deviation's reason>
-  DOM_BACKEND  report.html#backend=egl
+  DOM_BACKEND  report.html#backend=BACKEND
        check_dom.py main RESULTS_JSON REPORT_HTML DOM_ALL
   the main job's report: size <= 1 MB, interactive <= 1 s, the non-PASS table first, counts
        check_dom.py hostile DOM MARKER...
@@ -121,7 +121,7 @@ def counts_and_first_table(d, cases):
     return want, problems
 
 
-def fixture(results_path, run_dir, dom_all, dom_fail, dom_sorted, dom_search, dom_backend):
+def fixture(results_path, run_dir, dom_all, dom_fail, dom_sorted, dom_search, dom_backend, backend):
     with open(results_path, encoding="utf-8") as f:
         cases = json.load(f)["cases"]
     d = parse(dom_all)
@@ -194,11 +194,13 @@ def fixture(results_path, run_dir, dom_all, dom_fail, dom_sorted, dom_search, do
     check(q.text_of.get("problems-empty") is not None and
           all("hidden" not in r for r in vis), "search: the matching row is hidden")
 
-    # #backend=egl: that backend's rows only.
+    # #backend=BACKEND: that backend's rows only.
     b = parse(dom_backend)
     vis = shown(b.rows)
-    check(vis and all(r.get("data-backend") == "egl" for r in vis) and
-          len(vis) == sum(c["backend"] == "egl" for c in cases), f"#backend=egl shows {len(vis)} rows")
+    want_rows = sum(c["backend"] == backend for c in cases)
+    check(0 < want_rows < len(cases), f"the backend filter check needs a run with several backends ({backend})")
+    check(all(r.get("data-backend") == backend for r in vis) and len(vis) == want_rows,
+          f"#backend={backend} shows {len(vis)} rows, want {want_rows}")
 
     for e in errors:
         print("check_dom:", e)
