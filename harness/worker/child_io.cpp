@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <vector>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -71,6 +72,18 @@ void prepare_child(int errFd, std::size_t maxMemoryBytes) {
     const rlimit as{now + maxMemoryBytes, now + maxMemoryBytes};
     setrlimit(RLIMIT_AS, &as);
   }
+}
+
+void close_other_fds(std::initializer_list<int> keep) {
+  std::vector<int> k(keep);
+  std::sort(k.begin(), k.end());
+  unsigned from = 3;
+  for (int fd : k) {
+    if (fd < 3) continue;
+    if (static_cast<unsigned>(fd) > from) close_range(from, static_cast<unsigned>(fd) - 1, 0);
+    from = static_cast<unsigned>(fd) + 1;
+  }
+  close_range(from, ~0U, 0);
 }
 
 Clock::time_point deadline_after(double seconds) {

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 
 #include "harness/worker/worker.h"
@@ -31,6 +32,10 @@ int answer_exception(int fd);
 // the address-space limit (RLIMIT_AS: the size at fork plus maxMemoryBytes) when maxMemoryBytes > 0,
 // default signal dispositions.
 void prepare_child(int errFd, std::size_t maxMemoryBytes);
+
+// In a child: closes every descriptor above stderr except `keep`, so that no child holds the write
+// end of another child's pipe (the parent sees a child's death as EOF only when no copy is left).
+void close_other_fds(std::initializer_list<int> keep);
 
 Clock::time_point deadline_after(double seconds);
 int ms_left(Clock::time_point deadline);

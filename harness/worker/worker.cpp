@@ -144,6 +144,7 @@ WorkerResult fork_and_collect(const std::function<void(int)>& child, const Worke
     close(res[0]);
     close(err[0]);
     prepare_child(err[1], lim.maxMemoryBytes);
+    close_other_fds({res[1]});
     child(res[1]);
     _exit(0);
   }

@@ -140,6 +140,7 @@ void PersistentWorker::start(const WorkerLimits& limits) {
     close(res[0]);
     close(err[0]);
     prepare_child(err[1], limits.maxMemoryBytes);
+    close_other_fds({req[0], res[1]});
     child_loop(backend_, req[0], res[1]);
   }
   close(req[0]);
@@ -206,6 +207,7 @@ WorkerResult PersistentWorker::run(const Scene& scene, const WorkerLimits& limit
                           " (--max-memory); child killed";
   } else if (complete && answer[4] == 'O') {
     classify(0, answer, limits.maxMemoryBytes, r, payload);   // the child lives on for the next case
+    if (r.status != WorkerStatus::Ok) stop();                  // unless its answer was not a clean frame
   } else {
     // The child ended the conversation: an exception's frame, or death with the answer cut short.
     int status = 0;

@@ -135,6 +135,20 @@ TEST(PersistentWorker, RestartsAfterEachKindOfFailure) {
   }
 }
 
+// A child started after another must not hold the other's pipes: the first one's death is then
+// still seen at once (EOF), not as a timeout.
+TEST(PersistentWorker, ACrashIsSeenWhileAnotherWorkerLives) {
+  FF_REQUIRE_GL();
+  HookScope h("crash", "worker_pool_test/bad");
+  PersistentWorker first(kOSMesa), second(kOSMesa);
+  ASSERT_EQ(first.run(point_scene("worker_pool_test/one"), kLimits).status, WorkerStatus::Ok);
+  ASSERT_EQ(second.run(point_scene("worker_pool_test/two"), kLimits).status, WorkerStatus::Ok);
+  const WorkerResult bad = first.run(point_scene("worker_pool_test/bad"), WorkerLimits{20, 0});
+  EXPECT_EQ(bad.status, WorkerStatus::Crash) << bad.message;
+  EXPECT_LT(bad.seconds, 10.0);
+  EXPECT_EQ(second.run(point_scene("worker_pool_test/two"), kLimits).status, WorkerStatus::Ok);
+}
+
 TEST(WorkerPool, OneChildPerBackendAndAForkedCopyStartsItsOwn) {
   FF_REQUIRE_GL();
   WorkerPool pool;
