@@ -26,7 +26,7 @@ padding:6px 12px;min-width:104px;text-align:left;cursor:pointer;font:inherit;col
 .card.zero{opacity:.45}.card.total{border-left-color:#24292f}
 .card.v-pass{border-left-color:var(--pass)}.card.v-fail{border-left-color:var(--fail)}
 .card.v-known-deviation{border-left-color:var(--kd)}
-.card.v-unexpected-pass{border-left-color:var(--up)}.card.v-crash{border-left-color:var(--crash)}
+.card.v-unexpected-pass{border-left-color:var(--up)}.card.v-crash{border-left-color:var(--crash)}.card.v-resource-limit{border-left-color:var(--crash)}
 .card.v-timeout{border-left-color:var(--timeout)}
 .card.v-bad-output{border-left-color:var(--bad)}.card.v-quality-warning{border-left-color:var(--qw)}
 .breakdowns{display:flex;gap:32px;flex-wrap:wrap;margin-top:10px}
@@ -35,7 +35,7 @@ table.grid th,table.grid td{border-bottom:1px solid var(--line);padding:3px 8px;
 table.grid thead th{background:var(--soft);font-weight:600;white-space:nowrap}
 table.grid td.zero{color:#afb8c1}
 th.v-pass{color:var(--pass)}th.v-fail{color:var(--fail)}th.v-known-deviation{color:var(--kd)}
-th.v-crash{color:var(--crash)}
+th.v-crash{color:var(--crash)}th.v-resource-limit{color:var(--crash)}
 th.v-unexpected-pass{color:var(--up)}th.v-timeout{color:var(--timeout)}th.v-bad-output{color:var(--bad)}th.v-quality-warning{color:var(--qw)}
 .env{display:flex;gap:24px;flex-wrap:wrap;align-items:flex-start}
 table.kv caption{text-align:left;font-weight:600;padding:2px 0}
@@ -53,7 +53,7 @@ a.goto{color:#0969da;cursor:pointer;text-decoration:none}a.goto:hover{text-decor
 .badge{display:inline-block;padding:0 7px;border-radius:10px;font-size:11px;font-weight:600;color:#fff;
 background:var(--unsup);white-space:nowrap}
 .badge.v-pass{background:var(--pass)}.badge.v-fail{background:var(--fail)}.badge.v-known-deviation{background:var(--kd)}
-.badge.v-unexpected-pass{background:var(--up)}.badge.v-crash{background:var(--crash)}
+.badge.v-unexpected-pass{background:var(--up)}.badge.v-crash{background:var(--crash)}.badge.v-resource-limit{background:var(--crash)}
 .badge.v-timeout{background:var(--timeout)}
 .badge.v-bad-output{background:var(--bad)}
 .tag{display:inline-block;background:#ddf4ff;color:#0550ae;border-radius:10px;padding:0 6px;margin:0 3px 1px 0;
