@@ -15,7 +15,8 @@ namespace {
 using json = nlohmann::json;
 
 constexpr double kShininess[] = {8, 32, 128};
-// 512 × 256 is the finest sphere @mesh makes (261,120 triangles, under its 262,144 cap).
+// 512 × 256 (261,120 triangles) is beyond a case file's @mesh cap (ParseLimits, 2^15 triangles, sized for
+// the run's memory budget); the bench parses its own spheres with a cap of 2^18.
 constexpr int kSlices[] = {4, 8, 16, 32, 64, 128, 256, 512};
 
 // The bench thread's CPU time in seconds: on a shared machine a busy neighbour stretches wall-clock time
@@ -110,7 +111,9 @@ json phong_section(bool quick, double minTime) {
     json first = nullptr, firstP99 = nullptr, firstMean = nullptr;
     for (int slices : kSlices) {
       if (quick && slices > 64) continue;
-      const Scene s = parse_case_text(sphere_case(shin, slices, px), "bench/phong_sphere.case");
+      ParseLimits limits;
+      limits.maxMeshTriangles = 1L << 18;
+      const Scene s = parse_case_text(sphere_case(shin, slices, px), "bench/phong_sphere.case", limits);
       const Outputs g = run_reference(s, shading(Tier::Double, ref::Shading::Gouraud)).out;
       const Outputs p = run_reference(s, shading(Tier::Double, ref::Shading::Phong)).out;
       const DiffStats d = diff_stats(g.image, p.image);
