@@ -8,6 +8,7 @@
 #   golden  stored oracle outputs per case, and blessing them
 #   report  results.json, JUnit, the HTML report
 #   run     the runner: discovery, the per-case pipeline, jobs and shards
+#   explore random scenes judged as run judges cases; signatures; delta-debugging reduction
 add_subdirectory(base)
 add_subdirectory(case)
 add_subdirectory(play)
@@ -16,3 +17,4 @@ add_subdirectory(judge)
 add_subdirectory(golden)
 add_subdirectory(report)
 add_subdirectory(run)
+add_subdirectory(explore)

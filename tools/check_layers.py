@@ -7,7 +7,8 @@ import sys
 
 # Bottom to top. A path belongs to the longest prefix listed here.
 LAYERS = ["ref", "harness/base", "harness/case", "harness/play", "harness/play/gl", "harness/worker",
-          "harness/judge", "harness/golden", "harness/report", "harness/run", "bench", "tools",
+          "harness/judge", "harness/golden", "harness/report", "harness/run", "harness/explore",
+          "bench", "tools",
           "tests", "fuzz"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

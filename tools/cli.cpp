@@ -20,6 +20,7 @@
 
 #include "bench/bench.h"
 #include "harness/golden/golden.h"
+#include "harness/explore/explore_cli.h"
 
 namespace {
 using namespace ff;
@@ -50,6 +51,15 @@ commands:
                         and the legal controls (must pass every case) [--out FILE.md];
                         exit 1 if a mutant survives or a control fails
   list [CASES|DIRS]     list the cases that would run
+  explore               differential random search: generate scenes, judge them as `run` does,
+                        reduce the first scene of each new signature to DIR/found/<signature>.case
+      --backend LIST    comma-separated backends, as for run                 (default: osmesa)
+      --seconds N | --scenes N   search N seconds, or exactly scenes 0..N-1 (deterministic per seed)
+      --seed S          scene stream (default: 1)      --out DIR  (default: out/explore)
+      -j N              parallel search jobs (processes)                      (default: 1)
+      --timeout S       per-run worker timeout in seconds                     (default: 10)
+      --reduce-runs N, --reduce-seconds S, --max-reductions N   reduction budgets (300, 120, 40)
+      --classify FILES  print each case's verdict and signature per backend instead
 
 Exit status: 0 when every result is PASS, KNOWN-DEVIATION or UNSUPPORTED; 1 otherwise; 2 on usage errors.
 )";
@@ -266,6 +276,7 @@ int ff_main(int argc, char** argv) {
     if (cmd == "report") return cmd_report(argc - 1, argv + 1);
     if (cmd == "mutants") return cmd_mutants(argc - 1, argv + 1);
     if (cmd == "list") return cmd_list(argc - 1, argv + 1);
+    if (cmd == "explore") return ff::explore::explore_main(rest);
   } catch (const std::invalid_argument& e) {
     usage_error(e.what());
   } catch (const std::exception& e) {

@@ -1,0 +1,331 @@
+#include "harness/explore/generator.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "harness/explore/rng.h"
+
+namespace ff::explore {
+
+std::string format_number(float v) {
+  if (v == 0) return "0";   // -0 too: the sign of zero changes nothing the suite compares
+  char buf[64];
+  if (v == std::trunc(v) && std::fabs(v) < 1e9f) {   // integers as integers: "90", not "9e+01"
+    std::snprintf(buf, sizeof buf, "%.0f", static_cast<double>(v));
+    return buf;
+  }
+  for (int p = 1; p <= 9; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, static_cast<double>(v));
+    if (std::strtof(buf, nullptr) == v) return buf;
+  }
+  return buf;  // %.9g always round-trips a binary32
+}
+
+namespace {
+
+using V3 = std::array<double, 3>;
+
+// Where a scene's geometry lives: window pixels (Ortho 0 W 0 H), the unit cube, a perspective
+// frustum, raw clip coordinates (identity projection, w free), or a near-singular projection.
+enum class Space { Pixel, Unit, Frustum, Clip, Singular };
+
+struct Gen {
+  Rng r;
+  int W = 32, H = 32;
+  Space space = Space::Pixel;
+  bool lighting = false, twoSide = false, flat = false;
+  std::vector<V3> anchors;   // exact points: on a spot axis, on a 90-degree cone edge, at a light
+  std::vector<V3> lightDirs; // directions to directional lights, for n.l = 0 and n.h = 0 normals
+  std::vector<std::string> out;
+
+  explicit Gen(Rng rng) : r(rng) {}
+  static std::string n(double v) { return format_number(static_cast<float>(v)); }
+  void line(const std::string& s) { out.push_back(s); }
+
+  // A colour channel: the values where clamps and ties happen, and now and then any 2-decimal value.
+  double channel() {
+    static const double k[] = {0, 1, 0.5, 0.25, 0.75, 1, 0};
+    return r.chance(0.8) ? k[r.range(0, 6)] : r.range(0, 100) / 100.0;
+  }
+  // One statement per draw: the operands of + have no evaluation order, the seed must fix the text.
+  std::string color4(double alpha = 1) {
+    std::string s = n(channel());
+    s += " " + n(channel());
+    s += " " + n(channel());
+    return s + " " + n(alpha);
+  }
+
+  // A window coordinate: pixel centres (k + 1/2), pixel edges and diamond corners (k), quarters,
+  // half a subpixel off the centre, or anything; 1 in 8 lands outside the window.
+  double pixel_coord(int size) {
+    int k = r.chance(0.12) ? r.range(-size / 2, size + size / 2) : r.range(0, size - 1);
+    static const double frac[] = {0.5, 0, 0.25, 0.75, 0.5 + 0x1p-9, 0.5 - 0x1p-9};
+    double f = r.chance(0.8) ? frac[r.range(0, 5)] : r.range(0, 999) / 1000.0;
+    return k + f;
+  }
+  // The same structure in normalised device coordinates of a size-pixel window.
+  double ndc_coord(int size) { return 2 * pixel_coord(size) / size - 1; }
+
+  V3 position() {
+    if (!anchors.empty() && r.chance(0.3)) return r.pick(anchors);
+    switch (space) {
+      case Space::Pixel: {
+        V3 p{pixel_coord(W), pixel_coord(H), 0};
+        if (r.chance(0.2)) p[2] = r.range(-50, 50);
+        return p;
+      }
+      case Space::Frustum: {
+        V3 p{ndc_coord(W) * 2, ndc_coord(H) * 2, 0};
+        if (r.chance(0.3)) p[2] = r.range(-10, 10) / 4.0;
+        return p;
+      }
+      default: {
+        V3 p{ndc_coord(W), ndc_coord(H), 0};
+        if (r.chance(0.2)) p[2] = r.range(-4, 4) / 4.0;
+        return p;
+      }
+    }
+  }
+
+  void projection() {
+    int pick = r.range(0, 99);
+    space = pick < 45 ? Space::Pixel : pick < 65 ? Space::Unit : pick < 80 ? Space::Frustum
+          : pick < 95 ? Space::Clip : Space::Singular;
+    if (space == Space::Clip) return;   // identity: vertices are clip coordinates
+    line("MatrixMode PROJECTION");
+    if (space == Space::Pixel) line("Ortho 0 " + n(W) + " 0 " + n(H) + " -100 100");
+    if (space == Space::Unit) line("Ortho -1 1 -1 1 -10 10");
+    if (space == Space::Frustum) line(std::string("Frustum -1 1 -1 1 ") + r.pick({"1 10", "1 100", "0.5 10"}));
+    if (space == Space::Singular)   // rows 1 and 2 differ by 2^-20: det about 1e-6, w near 0 for some z
+      line(std::string("LoadMatrix 1 0 0 0  0 1 0 0  0 0 1 ") + r.pick({"0.999999", "1", "-0.000001"}) +
+           " 0 0 0 " + r.pick({"0.000001", "1", "0"}));
+    line("MatrixMode MODELVIEW");
+  }
+
+  void light_model() {
+    if (r.chance(0.5)) line("LightModel LIGHT_MODEL_AMBIENT " + color4());
+    if (r.chance(0.25)) line("LightModel LIGHT_MODEL_LOCAL_VIEWER 1");
+    twoSide = r.chance(0.35);
+    if (twoSide) line("LightModel LIGHT_MODEL_TWO_SIDE 1");
+    if (r.chance(0.2)) line("LightModel LIGHT_MODEL_COLOR_CONTROL SEPARATE_SPECULAR_COLOR");
+  }
+
+  void materials() {
+    // Start from black so each term shows alone, or keep GL's defaults.
+    if (r.chance(0.6))
+      for (const char* p : {"AMBIENT", "DIFFUSE", "SPECULAR", "EMISSION"})
+        if (r.chance(0.7)) line(std::string("Material FRONT_AND_BACK ") + p + " 0 0 0 1");
+    for (const char* p : {"AMBIENT", "DIFFUSE", "SPECULAR", "EMISSION", "AMBIENT_AND_DIFFUSE"})
+      if (r.chance(0.35)) {
+        std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
+        line("Material " + face + " " + p + " " + color4(r.chance(0.8) ? 1 : 0.5));
+      }
+    static const double shin[] = {0, 128, 1, 100, 0, 128};
+    auto shininess = [&] { return r.chance(0.75) ? shin[r.range(0, 5)] : r.range(0, 12800) / 100.0; };
+    if (r.chance(0.2)) {   // the back face takes another exponent, 0 among the likely ones
+      line("Material FRONT SHININESS " + n(shininess()));
+      line("Material BACK SHININESS " + n(r.chance(0.5) ? 0 : shininess()));
+    } else if (r.chance(0.6)) {
+      std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
+      line("Material " + face + " SHININESS " + n(shininess()));
+    }
+    if (r.chance(0.12)) {   // emission + ambient products that sum to exactly 1 before the clamp
+      line("Material FRONT_AND_BACK EMISSION 0.5 0.5 0.5 1");
+      line("Material FRONT_AND_BACK AMBIENT 0.5 0.5 0.5 1");
+      line("LightModel LIGHT_MODEL_AMBIENT 1 1 1 1");
+    }
+    if (r.chance(0.25)) {
+      std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
+      line("ColorMaterial " + face + " " + r.pick({"EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "AMBIENT_AND_DIFFUSE"}));
+      line("Enable COLOR_MATERIAL");
+    }
+  }
+
+  V3 random_dir() {
+    V3 v;
+    for (double& c : v) c = r.range(-4, 4) / 4.0;
+    return v;
+  }
+
+  V3 axis() {
+    static const V3 a[] = {{0, 0, -1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+    return a[r.range(0, 5)];
+  }
+
+  void light(int i) {
+    const std::string L = "Light LIGHT" + std::to_string(i) + " ";
+    line("Enable LIGHT" + std::to_string(i));
+    for (const char* p : {"AMBIENT", "DIFFUSE", "SPECULAR"})
+      if (r.chance(0.6)) line(L + p + " " + color4());
+    if (r.chance(0.4)) {   // directional: along axes and diagonals, so n.l and n.h hit 0 exactly
+      static const V3 d[] = {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+      V3 v = d[r.range(0, 6)];
+      if (r.chance(0.15)) v = random_dir();
+      if (v[0] == 0 && v[1] == 0 && v[2] == 0) v[2] = 1;
+      lightDirs.push_back(v);
+      line(L + "POSITION " + n(v[0]) + " " + n(v[1]) + " " + n(v[2]) + " 0");
+      return;
+    }
+    V3 p = position();
+    if (space == Space::Pixel) p[2] = r.pick(std::vector<double>{0, 1, 5, 10, 50});
+    line(L + "POSITION " + n(p[0]) + " " + n(p[1]) + " " + n(p[2]) + " 1");
+    anchors.push_back({p[0], p[1], 0});
+    if (r.chance(0.5)) {   // a spot, with vertices on its axis and on its 90-degree edge
+      V3 d = axis();
+      line(L + "SPOT_DIRECTION " + n(d[0]) + " " + n(d[1]) + " " + n(d[2]));
+      static const double cut[] = {0, 90, 180, 0.01, 45, 30, 90, 0};
+      double c = r.chance(0.85) ? cut[r.range(0, 7)] : r.range(0, 9000) / 100.0;
+      line(L + "SPOT_CUTOFF " + n(c));
+      static const double ex[] = {0, 128, 1, 0, 128};
+      if (r.chance(0.6)) line(L + "SPOT_EXPONENT " + n(r.chance(0.8) ? ex[r.range(0, 4)] : r.range(0, 128)));
+      double t = space == Space::Pixel ? r.range(1, 8) : 0.5;
+      anchors.push_back({p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]});
+      V3 e = d[2] != 0 ? V3{1, 0, 0} : V3{0, 0, 1};   // perpendicular to d
+      anchors.push_back({p[0] + t * e[0], p[1] + t * e[1], p[2] + t * e[2]});
+    }
+    if (r.chance(0.3)) {
+      line(L + "CONSTANT_ATTENUATION " + n(r.pick(std::vector<double>{1, 0.5, 2, 0})));
+      line(L + "LINEAR_ATTENUATION " + n(r.pick(std::vector<double>{0, 0.1, 1})));
+      line(L + "QUADRATIC_ATTENUATION " + n(r.pick(std::vector<double>{0, 0.01, 1})));
+    }
+  }
+
+  // n.l = 0 against a known light direction, axis and diagonal normals, and lengths 2^-32..2^32.
+  std::string normal() {
+    V3 v;
+    int k = r.range(0, 9);
+    if (k < 2 && !lightDirs.empty()) {
+      V3 l = r.pick(lightDirs);   // l x (some axis) is perpendicular to l
+      V3 a = l[0] != 0 ? V3{0, 0, 1} : V3{1, 0, 0};
+      v = {l[1] * a[2] - l[2] * a[1], l[2] * a[0] - l[0] * a[2], l[0] * a[1] - l[1] * a[0]};
+    } else if (k < 6) {
+      static const V3 d[] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 1}, {1, 0, -1}, {0, 1, 1}, {1, 1, 1}};
+      v = d[r.range(0, 6)];
+    } else {
+      v = random_dir();
+    }
+    if (v[0] == 0 && v[1] == 0 && v[2] == 0) v[2] = 1;
+    if (r.chance(0.12)) {
+      double s = r.pick(std::vector<double>{0x1p32, 0x1p-32, 1e6, 1e-6, 3, 0.1});
+      for (double& c : v) c *= s;
+    }
+    return "Normal " + n(v[0]) + " " + n(v[1]) + " " + n(v[2]);
+  }
+
+  std::string vertex(bool far) {
+    V3 p = position();
+    double w = 1;
+    bool needW = false;
+    if ((space == Space::Clip || space == Space::Unit) && r.chance(0.25)) {
+      w = r.pick(std::vector<double>{0.5, 2, 1e-3, 1e-6, -1, -0.5, 0x1p-20});
+      p = {p[0] * w, p[1] * w, p[2] * w};   // the same point, unless w < 0 puts it behind
+      needW = true;
+    }
+    if (far) {   // §2.1.1: positions up to 2^32 must work; the clipper's t comes from this endpoint
+      double s = r.pick(std::vector<double>{0x1p32, 1e8, 1e6, 2e9, 65536});
+      double scale = space == Space::Pixel ? W : 1;
+      p[r.range(0, 1)] = (r.chance(0.5) ? s : -s) * scale * w;
+    }
+    std::string s = "Vertex " + n(p[0]) + " " + n(p[1]);   // n() draws nothing: any order is the same
+    if (needW || p[2] != 0) s += " " + n(p[2]);
+    if (needW) s += " " + n(w);
+    return s;
+  }
+
+  void draw() {
+    static const char* modes[] = {"POINTS", "LINES", "LINE_STRIP", "LINE_LOOP", "TRIANGLES",
+                                  "TRIANGLE_STRIP", "TRIANGLE_FAN", "QUADS", "QUAD_STRIP", "POLYGON"};
+    static const int weight[] = {20, 20, 8, 6, 20, 6, 6, 5, 4, 5};
+    int pick = r.range(0, 99), m = 0;
+    while (pick >= weight[m]) pick -= weight[m++];
+    const std::string mode = modes[m];
+    int count = m == 0 ? r.range(1, 4) : m <= 3 ? r.range(2, 5) : m == 4 ? 3 * r.range(1, 2) : m == 7 ? 4 : r.range(3, 6);
+    bool lines = m >= 1 && m <= 3;
+    line("Begin " + mode);
+    bool perVertexColor = flat || !lighting || r.chance(0.4);
+    for (int i = 0; i < count; ++i) {
+      if (lighting && (i == 0 || r.chance(0.4))) line("  " + normal());
+      if (perVertexColor && (i == 0 || r.chance(0.7))) line("  Color " + color4(r.chance(0.85) ? 1 : 0.5));
+      if (lighting && twoSide && r.chance(0.08))
+      {
+        std::string face = r.pick({"BACK", "FRONT"});
+        std::string what = r.pick({"AMBIENT", "DIFFUSE", "EMISSION", "AMBIENT_AND_DIFFUSE"});
+        line("  Material " + face + " " + what + " " + color4());
+      }
+      line("  " + vertex(lines && i == count - 1 && r.chance(0.12)));
+    }
+    line("End");
+  }
+
+  std::string scene(std::uint64_t seed, std::uint64_t index) {
+    static const int sizes[] = {16, 24, 32, 32, 17};
+    W = sizes[r.range(0, 4)];
+    H = r.chance(0.8) ? W : sizes[r.range(0, 4)];
+    line("# explore seed " + std::to_string(seed) + " scene " + std::to_string(index));
+    line("@title explore " + std::to_string(seed) + "/" + std::to_string(index));
+    line("@size " + std::to_string(W) + " " + std::to_string(H));
+    projection();
+    lighting = r.chance(0.6);
+    if (lighting) {
+      line("Enable LIGHTING");
+      light_model();
+      materials();
+      int lights = r.chance(0.6) ? 1 : r.chance(0.75) ? 2 : 3;
+      for (int i = 0, first = r.chance(0.7) ? 0 : r.range(1, 7); i < lights; ++i) light((first + i) % 8);
+      if (r.chance(0.3)) line("Enable NORMALIZE");
+      else if (r.chance(0.1)) line("Enable RESCALE_NORMAL");
+    }
+    // Transforms after the lights, so the lights stay where the anchors say (eye coordinates).
+    if (space == Space::Frustum) {
+      if (r.chance(0.5)) line("LookAt 0 0 3  0 0 0  0 1 0");
+      else line("Translate 0 0 -3");
+    } else if (r.chance(0.15)) {
+      int t = r.range(0, 3);
+      if (t == 0) line("Rotate " + n(r.pick(std::vector<double>{90, 180, 45, 30})) + " 0 0 1");
+      if (t == 1) {
+        double sx = r.pick(std::vector<double>{2, 0.5, -1});
+        line("Scale " + n(sx) + " " + n(r.pick(std::vector<double>{1, 2, -1})) + " 1");
+      }
+      if (t == 2) line("MultMatrix 1 0 0 0  0 1 0 0  0 0 0.000001 0  0 0 0 1");   // normals: inverse transpose 1e6
+      if (t == 3) line("LookAt 0 0 1  0 0 0  " + std::string(r.pick({"0 1 0", "1 0 0", "0 -1 0"})));
+    }
+    flat = r.chance(0.2);
+    if (flat) line("ShadeModel FLAT");
+    if (r.chance(0.1)) {   // a plane through pixel centres or edges
+      int i = r.range(0, 5);
+      double k = space == Space::Pixel ? pixel_coord(W) : ndc_coord(W);
+      std::string plane = r.pick({"1 0 0 ", "-1 0 0 ", "0 1 0 ", "1 1 0 "});
+      line("ClipPlane CLIP_PLANE" + std::to_string(i) + " " + plane + n(-k));
+      line("Enable CLIP_PLANE" + std::to_string(i));
+    }
+    if (r.chance(0.3)) line("PointSize " + n(r.pick(std::vector<double>{2, 3, 4, 2.5, 1.5, 0.5, 7, 1})));
+    if (r.chance(0.3)) line("LineWidth " + n(r.pick(std::vector<double>{2, 3, 2.5, 1.5, 0.5, 1})));
+    if (r.chance(0.08)) {
+      line("Enable BLEND");
+      line(std::string("BlendFunc ") + r.pick({"SRC_ALPHA ONE_MINUS_SRC_ALPHA", "ONE ONE", "ONE ZERO"}));
+    }
+    if (r.chance(0.08)) { line("Enable CULL_FACE"); line(std::string("CullFace ") + r.pick({"BACK", "FRONT"})); }
+    if (r.chance(0.1)) line("FrontFace CW");
+    if (r.chance(0.05)) {
+      int x = r.range(0, W / 4), y = r.range(0, H / 4);
+      line("Viewport " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(W / 2) + " " +
+           std::to_string(H / 2));
+    }
+    int draws = r.chance(0.5) ? 1 : r.chance(0.6) ? 2 : 3;
+    for (int d = 0; d < draws; ++d) draw();
+    std::string text;
+    for (const std::string& l : out) text += l + "\n";
+    return text;
+  }
+};
+
+}  // namespace
+
+std::string generate_scene(std::uint64_t seed, std::uint64_t index) {
+  return Gen(Rng::for_scene(seed, index)).scene(seed, index);
+}
+
+}  // namespace ff::explore
