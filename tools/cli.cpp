@@ -60,6 +60,7 @@ commands:
       --timeout S       per-run worker timeout in seconds                     (default: 10)
       --reduce-runs N, --reduce-seconds S, --max-reductions N   reduction budgets (300, 120, 40)
       --classify FILES  print each case's verdict and signature per backend instead
+      --print I         print generated scene I of --seed S and exit
 
 Exit status: 0 when every result is PASS, KNOWN-DEVIATION or UNSUPPORTED; 1 otherwise; 2 on usage errors.
 )";

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "harness/explore/explore.h"
+#include "harness/explore/generator.h"
 
 namespace ff::explore {
 
@@ -43,6 +44,7 @@ int explore_main(const std::vector<std::string>& args) {
   for (const std::string& a : args) o.command += " " + a;
   std::vector<std::string> classify;
   bool classifying = false;
+  long printIndex = -1;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto need = [&]() -> const std::string& {
@@ -62,10 +64,15 @@ int explore_main(const std::vector<std::string>& args) {
     else if (a == "--root") o.root = need();
     else if (a == "--quiet") o.quiet = true;
     else if (a == "--classify") classifying = true;
+    else if (a == "--print") printIndex = number<long>(a, need());
     else if (classifying && a.rfind("-", 0) != 0) classify.push_back(a);
     else throw std::invalid_argument("explore: unknown option '" + a + "'");
   }
   if (o.backends.empty()) throw std::invalid_argument("explore: --backend needs at least one backend");
+  if (printIndex >= 0) {   // one generated scene's text, to read or to run as a case
+    std::fputs(generate_scene(o.seed, static_cast<std::uint64_t>(printIndex)).c_str(), stdout);
+    return 0;
+  }
   if (classifying) {
     if (classify.empty()) throw std::invalid_argument("explore --classify needs case files");
     return classify_files(classify, o);

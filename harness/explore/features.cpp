@@ -126,6 +126,10 @@ FeatureSet scan_features(const std::string& text) {
   std::istringstream in(text);
   for (std::string l; std::getline(in, l);) {
     std::vector<std::string> t = tokens(l);
+    if (!t.empty() && t[0] == "@mesh") {   // expands to one TRIANGLES draw under the current state
+      all |= draw_features(s) | bit(kPolygons);
+      continue;
+    }
     if (t.empty() || t[0][0] == '@') continue;
     const std::string& op = t[0];
     auto e = [&](size_t i) { return i < t.size() ? strip_gl(t[i]) : std::string(); };

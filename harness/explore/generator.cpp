@@ -99,9 +99,10 @@ struct Gen {
     if (space == Space::Pixel) line("Ortho 0 " + n(W) + " 0 " + n(H) + " -100 100");
     if (space == Space::Unit) line("Ortho -1 1 -1 1 -10 10");
     if (space == Space::Frustum) line(std::string("Frustum -1 1 -1 1 ") + r.pick({"1 10", "1 100", "0.5 10"}));
-    if (space == Space::Singular)   // rows 1 and 2 differ by 2^-20: det about 1e-6, w near 0 for some z
-      line(std::string("LoadMatrix 1 0 0 0  0 1 0 0  0 0 1 ") + r.pick({"0.999999", "1", "-0.000001"}) +
-           " 0 0 0 " + r.pick({"0.000001", "1", "0"}));
+    if (space == Space::Singular) {   // rows 3 and 4 nearly equal: det about 1e-6, w near 0 (never 0 at z = 0)
+      std::string m11 = r.pick({"0.999999", "1", "-0.000001"});
+      line("LoadMatrix 1 0 0 0  0 1 0 0  0 0 1 " + m11 + "  0 0 0 " + r.pick({"0.000001", "1", "0.5"}));
+    }
     line("MatrixMode MODELVIEW");
   }
 
@@ -221,6 +222,7 @@ struct Gen {
     bool needW = false;
     if ((space == Space::Clip || space == Space::Unit) && r.chance(0.25)) {
       w = r.pick(std::vector<double>{0.5, 2, 1e-3, 1e-6, -1, -0.5, 0x1p-20});
+      if (w < 0 && p[0] == 0 && p[1] == 0 && p[2] == 0) p[0] = 0.25;   // keep off the clip origin (see below)
       p = {p[0] * w, p[1] * w, p[2] * w};   // the same point, unless w < 0 puts it behind
       needW = true;
     }

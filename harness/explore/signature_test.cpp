@@ -64,6 +64,7 @@ TEST(ExploreSignature, FeaturesFromText) {
   EXPECT_EQ(describe(scan_features(back)), "lighting+specular+two-side+back-material+flat+polygons");
   const char* off = "Enable LIGHTING\nDisable LIGHTING\nPointSize 3\nBegin POINTS\nVertex 0 0 0 2\nEnd\n";
   EXPECT_EQ(describe(scan_features(off)), "wide-point+clip-w+points");
+  EXPECT_EQ(describe(scan_features("Enable LIGHTING\nShadeModel FLAT\n@mesh sphere\n")), "lighting+flat+polygons");
   EXPECT_EQ(parse_features("lighting+spot+lines"), scan_features(spot) & ~bit(kPositional));
   EXPECT_THROW(parse_features("lighting+nonsense"), std::invalid_argument);
 }
