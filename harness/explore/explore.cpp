@@ -11,12 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "harness/base/atomic_file.h"
 #include "harness/case/parser.h"
 #include "harness/explore/generator.h"
+#include "harness/explore/geometry_check.h"
 #include "harness/explore/reducer.h"
 #include "harness/explore/scene_runner.h"
 #include "harness/judge/deviations.h"
@@ -48,28 +48,13 @@ std::string one_line(std::string s, size_t max = 300) {
   return s.size() > max ? s.substr(0, max) + "..." : s;
 }
 
-// A candidate the reducer may keep: it parses, and it stays where GL is defined. GL divides by clip w
-// (§2.11), so a vertex given with w = 0, or at the clip origin with w < 0 (the segment to any w > 0
-// point then crosses w = 0 at the origin, where every clip plane meets), has no defined window
-// position; reducing toward 0 would otherwise drift into exactly those.
-bool defined_case(const std::string& text) {
+bool parses(const std::string& text) {
   try {
     parse_case_text(text, "explore/candidate.case");
+    return true;
   } catch (const UserError&) {
     return false;
   }
-  std::istringstream in(text);   // read from the text, as the parser accepted it: "Vertex x y z w"
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line.substr(0, line.find('#')));
-    std::string op;
-    double v[4] = {0, 0, 0, 1};
-    int n = 0;
-    if (!(words >> op) || op != "Vertex") continue;
-    for (std::string w; n < 4 && words >> w; ++n) v[n] = std::strtod(w.c_str(), nullptr);
-    if (n < 4) continue;
-    if (v[3] == 0 || (v[3] < 0 && v[0] == 0 && v[1] == 0 && v[2] == 0)) return false;
-  }
-  return true;
 }
 
 std::vector<KnownClass> known_classes(const ExploreOptions& opt, const SceneRunner& runner) {
@@ -237,8 +222,12 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
         Signature s = signature_of(c, t);
         return s.backend == rec.sig.backend && s.kind == rec.sig.kind && (s.features & ~rec.sig.features) == 0;
       };
+      // Valid: parses, and no more primitives GL leaves undefined than the scene had (geometry_check.h):
+      // simplifying toward 0 and 1 would otherwise make polygons degenerate or non-convex.
+      const int undefinedBefore = undefined_primitives(text);
+      auto valid = [&](const std::string& t) { return parses(t) && undefined_primitives(t) <= undefinedBefore; };
       ReduceStats st;
-      reducedText = reduce_case(text, defined_case, interesting, ReduceOptions{opt.reduceTests, opt.reduceSeconds}, &st);
+      reducedText = reduce_case(text, valid, interesting, ReduceOptions{opt.reduceTests, opt.reduceSeconds}, &st);
       f.reduced = true;
       f.tests = st.tests;
       f.callsBefore = st.callsBefore;

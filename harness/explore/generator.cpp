@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <vector>
 
 #include "harness/explore/rng.h"
@@ -216,8 +217,8 @@ struct Gen {
     return "Normal " + n(v[0]) + " " + n(v[1]) + " " + n(v[2]);
   }
 
-  std::string vertex(bool far) {
-    V3 p = position();
+  std::string vertex(bool far, const V3* at = nullptr) {
+    V3 p = at ? *at : position();
     double w = 1;
     bool needW = false;
     if ((space == Space::Clip || space == Space::Unit) && r.chance(0.25)) {
@@ -237,6 +238,33 @@ struct Gen {
     return s;
   }
 
+  double extent() { return space == Space::Pixel ? W : space == Space::Frustum ? 4 : 2; }
+
+  std::vector<V3> convex_polygon(int n) {
+    V3 c = position();
+    double rho = extent() * r.range(5, 40) / 100.0;
+    std::vector<int> steps;   // angles in multiples of 15 degrees, increasing, all distinct
+    int a = r.range(0, 23);
+    for (int i = 0; i < n; ++i) {
+      steps.push_back(a);
+      a += r.range(1, std::max(1, (24 - (n - i)) / n));
+    }
+    std::vector<V3> v;
+    for (int s : steps) {
+      double t = s * std::numbers::pi / 12;
+      v.push_back({c[0] + rho * std::cos(t), c[1] + rho * std::sin(t), c[2]});
+    }
+    return v;
+  }
+
+  std::vector<V3> ladder(int n) {
+    V3 c = position();
+    double step = extent() * r.range(5, 30) / 100.0, h = extent() * r.range(5, 40) / 100.0;
+    std::vector<V3> v;
+    for (int i = 0; i < n; ++i) v.push_back({c[0] + step * (i / 2), c[1] + (i % 2 ? h : 0), c[2]});
+    return v;
+  }
+
   void draw() {
     static const char* modes[] = {"POINTS", "LINES", "LINE_STRIP", "LINE_LOOP", "TRIANGLES",
                                   "TRIANGLE_STRIP", "TRIANGLE_FAN", "QUADS", "QUAD_STRIP", "POLYGON"};
@@ -244,8 +272,13 @@ struct Gen {
     int pick = r.range(0, 99), m = 0;
     while (pick >= weight[m]) pick -= weight[m++];
     const std::string mode = modes[m];
-    int count = m == 0 ? r.range(1, 4) : m <= 3 ? r.range(2, 5) : m == 4 ? 3 * r.range(1, 2) : m == 7 ? 4 : r.range(3, 6);
+    int count = m == 0 ? r.range(1, 4) : m <= 3 ? r.range(2, 5) : m == 4 ? 3 * r.range(1, 2) : m == 7 ? 4 : m == 8 ? 2 * r.range(2, 3) : r.range(3, 6);
     bool lines = m >= 1 && m <= 3;
+    // §2.6.1: quads and polygons must be convex; the generator makes them so (points on a circle in
+    // increasing angle; quad strips as a ladder of rectangles), so a difference is never undefined.
+    std::vector<V3> shape;
+    if (m == 7 || m == 9) shape = convex_polygon(count);
+    if (m == 8) shape = ladder(count);
     line("Begin " + mode);
     bool perVertexColor = flat || !lighting || r.chance(0.4);
     for (int i = 0; i < count; ++i) {
@@ -257,7 +290,7 @@ struct Gen {
         std::string what = r.pick({"AMBIENT", "DIFFUSE", "EMISSION", "AMBIENT_AND_DIFFUSE"});
         line("  Material " + face + " " + what + " " + color4());
       }
-      line("  " + vertex(lines && i == count - 1 && r.chance(0.12)));
+      line("  " + vertex(lines && i == count - 1 && r.chance(0.12), shape.empty() ? nullptr : &shape[i]));
     }
     line("End");
   }
@@ -307,7 +340,9 @@ struct Gen {
     if (r.chance(0.3)) line("LineWidth " + n(r.pick(std::vector<double>{2, 3, 2.5, 1.5, 0.5, 1})));
     if (r.chance(0.08)) {
       line("Enable BLEND");
-      line(std::string("BlendFunc ") + r.pick({"SRC_ALPHA ONE_MINUS_SRC_ALPHA", "ONE ONE", "ONE ZERO"}));
+      // Not ONE ONE: sums above 1 are clamped by the reference (a fixed-point buffer) but not by
+      // the harness's float buffers (docs/case-format.md, BlendFunc).
+      line(std::string("BlendFunc ") + r.pick({"SRC_ALPHA ONE_MINUS_SRC_ALPHA", "ONE ZERO", "ZERO ONE"}));
     }
     if (r.chance(0.08)) { line("Enable CULL_FACE"); line(std::string("CullFace ") + r.pick({"BACK", "FRONT"})); }
     if (r.chance(0.1)) line("FrontFace CW");

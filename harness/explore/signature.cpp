@@ -84,7 +84,12 @@ bool explained_by(const Signature& s, const Signature& m) {
 }
 
 bool matches_known(const Signature& m, const Signature& k) {
-  return m.backend == k.backend && m.kind == k.kind && (m.features & ~primitive_bits() & ~k.features) == 0;
+  if (m.backend != k.backend || m.kind != k.kind) return false;
+  const FeatureSet prim = primitive_bits(), state = m.features & ~prim;
+  if (state & ~k.features) return false;
+  // With no state feature at all the difference is one of geometry (clipping, rasterization), and
+  // then the primitive kind is the mechanism: a polygon's clip is not a line's.
+  return state != 0 || (m.features & k.features & prim) != 0;
 }
 
 }  // namespace ff::explore

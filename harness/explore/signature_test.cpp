@@ -82,6 +82,10 @@ TEST(ExploreSignature, ExplainedAndKnown) {
   EXPECT_TRUE(matches_known(found, known));   // the primitive kind is where it shows, not why
   found.features |= bit(kTwoSide);
   EXPECT_FALSE(matches_known(found, known));
+  // Pure geometry: the primitive kind must match (a polygon's clip is not the far-endpoint line clip).
+  Signature farLine{"osmesa-llvmpipe", "vertices-pos", bit(kLines)};
+  EXPECT_FALSE(matches_known({"osmesa-llvmpipe", "vertices-pos", bit(kPolygons)}, farLine));
+  EXPECT_TRUE(matches_known({"osmesa-llvmpipe", "vertices-pos", bit(kLines) | bit(kPoints)}, farLine));
   EXPECT_EQ(minimal.name(), "osmesa-llvmpipe.vertices-color-low.lighting+spot");
 }
 

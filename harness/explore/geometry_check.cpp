@@ -1,0 +1,90 @@
+#include "harness/explore/geometry_check.h"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+namespace ff::explore {
+namespace {
+
+using P = std::array<double, 4>;   // x y z w as given (z = 0, w = 1 when left out)
+
+double cross(const P& o, const P& a, const P& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+// Area zero (or NaN) in x/y.
+bool degenerate(const std::vector<P>& v) {
+  double a = 0;
+  for (size_t i = 0; i < v.size(); ++i) a += v[i][0] * v[(i + 1) % v.size()][1] - v[(i + 1) % v.size()][0] * v[i][1];
+  return !(std::fabs(a) > 0);
+}
+
+// Strictly convex: every turn has the same sign and the turns add up to one full turn.
+bool convex(const std::vector<P>& v) {
+  const size_t n = v.size();
+  int sign = 0;
+  double turn = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const P &a = v[i], &b = v[(i + 1) % n], &c = v[(i + 2) % n];
+    double cr = cross(a, b, c);
+    int s = cr > 0 ? 1 : cr < 0 ? -1 : 0;
+    if (s == 0 || (sign != 0 && s != sign)) return false;
+    sign = s;
+    double e1x = b[0] - a[0], e1y = b[1] - a[1], e2x = c[0] - b[0], e2y = c[1] - b[1];
+    turn += std::atan2(e1x * e2y - e1y * e2x, e1x * e2x + e1y * e2y);
+  }
+  return std::fabs(std::fabs(turn) - 2 * std::numbers::pi) < 1e-6;
+}
+
+int count_block(const std::string& mode, const std::vector<P>& v) {
+  auto bad = [](const std::vector<P>& poly, bool needConvex) {
+    return static_cast<int>(degenerate(poly) || (needConvex && !convex(poly)));
+  };
+  int n = 0;
+  const size_t k = v.size();
+  if (mode == "TRIANGLES")
+    for (size_t i = 0; i + 3 <= k; i += 3) n += bad({v[i], v[i + 1], v[i + 2]}, false);
+  if (mode == "TRIANGLE_STRIP" || mode == "TRIANGLE_FAN")
+    for (size_t i = 2; i < k; ++i) n += bad({mode == "TRIANGLE_FAN" ? v[0] : v[i - 2], v[i - 1], v[i]}, false);
+  if (mode == "QUADS")
+    for (size_t i = 0; i + 4 <= k; i += 4) n += bad({v[i], v[i + 1], v[i + 2], v[i + 3]}, true);
+  if (mode == "QUAD_STRIP")
+    for (size_t i = 0; i + 4 <= k; i += 2) n += bad({v[i], v[i + 1], v[i + 3], v[i + 2]}, true);
+  if (mode == "POLYGON" && k >= 3) n += bad(v, k > 3);
+  return n;
+}
+
+}  // namespace
+
+int undefined_primitives(const std::string& text) {
+  std::istringstream in(text);
+  int n = 0;
+  std::string mode;
+  std::vector<P> verts;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string op;
+    if (!(words >> op)) continue;
+    if (op == "Begin") {
+      words >> mode;
+      if (mode.rfind("GL_", 0) == 0) mode = mode.substr(3);
+      verts.clear();
+    } else if (op == "End") {
+      n += count_block(mode, verts);
+      mode.clear();
+    } else if (op == "Vertex") {
+      P p{0, 0, 0, 1};
+      int k = 0;
+      for (std::string w; k < 4 && words >> w; ++k) p[k] = std::strtod(w.c_str(), nullptr);
+      if (p[3] == 0 || (p[3] < 0 && p[0] == 0 && p[1] == 0 && p[2] == 0)) ++n;
+      verts.push_back(p);
+    }
+  }
+  return n;
+}
+
+}  // namespace ff::explore

@@ -1,0 +1,19 @@
+// Where GL leaves a scene's result undefined or implementation-chosen, read from the case text, so
+// the reducer does not drift into it while it simplifies numbers toward 0 and 1.
+#pragma once
+#include <string>
+
+namespace ff::explore {
+
+// Counts the primitives whose outcome the spec does not fix:
+//   - a vertex given with w = 0, or at the clip origin with w < 0: §2.11 divides by clip w, and a
+//     segment from there to any w > 0 point crosses w = 0 where every clip plane meets;
+//   - a QUADS, QUAD_STRIP or POLYGON polygon that is not convex in object x/y, or whose vertices are
+//     not in one turning direction: §2.6.1 requires convex polygons (results are undefined otherwise);
+//   - a polygon of any mode with zero area in object x/y: a degenerate polygon's clipped vertex list
+//     (duplicates, feedback triangles) is the clipper's choice.
+// Object x/y is what the scene says; under the affine transforms and w > 0 the generator uses,
+// convexity and degeneracy carry over to window coordinates.
+int undefined_primitives(const std::string& caseText);
+
+}  // namespace ff::explore

@@ -1,0 +1,35 @@
+#include "harness/explore/geometry_check.h"
+
+#include <gtest/gtest.h>
+
+namespace ff::explore {
+namespace {
+
+// Each expectation by hand: the shapes are drawn on squared paper.
+TEST(ExploreGeometryCheck, ConvexDefinedShapesCountZero) {
+  EXPECT_EQ(undefined_primitives("Begin QUADS\nVertex 0 0\nVertex 2 0\nVertex 2 1\nVertex 0 1\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin POLYGON\nVertex 0 0\nVertex 2 0\nVertex 3 1\nVertex 1 2\nVertex -1 1\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin QUAD_STRIP\nVertex 0 0\nVertex 0 1\nVertex 1 0\nVertex 1 1\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0\nVertex 1 0\nVertex 0 1 0 2\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin LINES\nVertex 0 0\nVertex 0 0\nEnd\n"), 0);   // lines: no area needed
+}
+
+TEST(ExploreGeometryCheck, UndefinedShapesAreCounted) {
+  // The bow tie explore once reduced a blend case to: (0,0) (0,1) (1,0) (0,1) turns both ways.
+  EXPECT_EQ(undefined_primitives("Begin QUADS\nVertex 0 0\nVertex 0 1\nVertex 1 0\nVertex 0 1\nEnd\n"), 1);
+  // A quad strip's quad is (v0, v1, v3, v2): this order makes it cross itself.
+  EXPECT_EQ(undefined_primitives("Begin QUAD_STRIP\nVertex 0 0\nVertex 0 1\nVertex 1 1\nVertex 1 0\nEnd\n"), 1);
+  // A reflex vertex at (1, 0.5): not convex.
+  EXPECT_EQ(undefined_primitives("Begin POLYGON\nVertex 0 0\nVertex 2 0\nVertex 1 0.5\nVertex 2 2\nVertex 0 2\nEnd\n"),
+            1);
+  // A pentagram turns one way but twice round.
+  EXPECT_EQ(undefined_primitives("Begin POLYGON\nVertex 0 1\nVertex 0.5878 -0.809\nVertex -0.9511 0.309\n"
+                                 "Vertex 0.9511 0.309\nVertex -0.5878 -0.809\nEnd\n"), 1);
+  // Zero-area triangles (a repeated vertex, collinear points) and two bad vertices.
+  EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0\nVertex 0 0\nVertex 1 1\n"
+                                 "Vertex 0 0\nVertex 1 1\nVertex 2 2\nEnd\n"), 2);
+  EXPECT_EQ(undefined_primitives("Begin POINTS\nVertex 1 2 3 0\nVertex 0 0 0 -1\nVertex 0 0 0 1\nEnd\n"), 2);
+}
+
+}  // namespace
+}  // namespace ff::explore
