@@ -76,6 +76,15 @@ int undefined_primitives(const std::string& text) {
     } else if (op == "End") {
       n += count_block(mode, verts);
       mode.clear();
+    } else if (op == "Light") {   // a zero direction has no unit vector (§2.14.1 normalises it)
+      std::string light, pname;
+      double v[4] = {1, 1, 1, 1};
+      words >> light >> pname;
+      int k = 0;
+      for (std::string w; k < 4 && words >> w; ++k) v[k] = std::strtod(w.c_str(), nullptr);
+      if (pname.rfind("GL_", 0) == 0) pname = pname.substr(3);
+      if (pname == "POSITION" && k == 4 && v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0) ++n;
+      if (pname == "SPOT_DIRECTION" && k == 3 && v[0] == 0 && v[1] == 0 && v[2] == 0) ++n;
     } else if (op == "Vertex") {
       P p{0, 0, 0, 1};
       int k = 0;

@@ -10,6 +10,7 @@ namespace ff::explore {
 //     segment from there to any w > 0 point crosses w = 0 where every clip plane meets;
 //   - a QUADS, QUAD_STRIP or POLYGON polygon that is not convex in object x/y, or whose vertices are
 //     not in one turning direction: §2.6.1 requires convex polygons (results are undefined otherwise);
+//   - a light POSITION (0,0,0,0) or SPOT_DIRECTION (0,0,0): §2.14.1 uses their unit vectors;
 //   - a polygon of any mode with zero area in object x/y: a degenerate polygon's clipped vertex list
 //     (duplicates, feedback triangles) is the clipper's choice.
 // Object x/y is what the scene says; under the affine transforms and w > 0 the generator uses,
