@@ -10,6 +10,8 @@ namespace ff::explore {
 //     segment from there to any w > 0 point crosses w = 0 where every clip plane meets;
 //   - a QUADS, QUAD_STRIP or POLYGON polygon that is not convex in object x/y, or whose vertices are
 //     not in one turning direction: §2.6.1 requires convex polygons (results are undefined otherwise);
+//   - a Color, or a Material DIFFUSE / AMBIENT_AND_DIFFUSE, with alpha 0: the fragment can equal the
+//     clear colour (0,0,0,0), and a pixel drawn in the clear colour cannot be told from an empty one;
 //   - a light POSITION (0,0,0,0) or SPOT_DIRECTION (0,0,0): §2.14.1 uses their unit vectors;
 //   - a polygon of any mode with zero area in object x/y: a degenerate polygon's clipped vertex list
 //     (duplicates, feedback triangles) is the clipper's choice.

@@ -28,6 +28,8 @@ TEST(ExploreGeometryCheck, UndefinedShapesAreCounted) {
   // Zero-area triangles (a repeated vertex, collinear points) and two bad vertices.
   EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0\nVertex 0 0\nVertex 1 1\n"
                                  "Vertex 0 0\nVertex 1 1\nVertex 2 2\nEnd\n"), 2);
+  EXPECT_EQ(undefined_primitives("Color 0 0 0 0\nColor 1 0 0\nMaterial FRONT DIFFUSE 1 1 1 0\n"
+                                 "Material FRONT EMISSION 1 1 1 0\nColor 1 1 1 0.5\n"), 2);
   EXPECT_EQ(undefined_primitives("Light LIGHT1 POSITION 0 0 0 0\nLight LIGHT1 SPOT_DIRECTION 0 0 0\n"
                                  "Light LIGHT2 POSITION 0 0 0 1\nLight LIGHT2 SPOT_DIRECTION 0 0 -1\n"), 2);
   EXPECT_EQ(undefined_primitives("Begin POINTS\nVertex 1 2 3 0\nVertex 0 0 0 -1\nVertex 0 0 0 1\nEnd\n"), 2);
