@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "harness/base/atomic_file.h"
@@ -233,8 +234,12 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
       f.callsBefore = st.callsBefore;
       f.callsAfter = st.callsAfter;
       f.reduceSeconds = now_seconds() - r0;
-    } else {
+    } else {   // listed as generated, without its own title (the header below adds one)
       f.callsBefore = f.callsAfter = count_calls(text);
+      reducedText.clear();
+      std::istringstream in(text);
+      for (std::string l; std::getline(in, l);)
+        if (l.rfind("@title", 0) != 0 && l.rfind("#", 0) != 0) reducedText += l + "\n";
     }
     last = runner.run_text(reducedText, backend);
     Signature rs = signature_of(last, reducedText);
