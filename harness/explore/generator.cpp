@@ -341,8 +341,9 @@ struct Gen {
     if (r.chance(0.08)) {
       line("Enable BLEND");
       // Not ONE ONE: sums above 1 are clamped by the reference (a fixed-point buffer) but not by
-      // the harness's float buffers (docs/case-format.md, BlendFunc).
-      line(std::string("BlendFunc ") + r.pick({"SRC_ALPHA ONE_MINUS_SRC_ALPHA", "ONE ZERO", "ZERO ONE"}));
+      // the harness's float buffers (docs/case-format.md, BlendFunc). Not ZERO ONE: it writes
+      // nothing visible, and coverage is read from the image.
+      line(std::string("BlendFunc ") + r.pick({"SRC_ALPHA ONE_MINUS_SRC_ALPHA", "ONE ZERO"}));
     }
     if (r.chance(0.08)) { line("Enable CULL_FACE"); line(std::string("CullFace ") + r.pick({"BACK", "FRONT"})); }
     if (r.chance(0.1)) line("FrontFace CW");

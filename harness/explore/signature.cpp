@@ -84,7 +84,9 @@ bool explained_by(const Signature& s, const Signature& m) {
 }
 
 bool matches_known(const Signature& m, const Signature& k) {
-  if (m.backend != k.backend || m.kind != k.kind) return false;
+  // A known class that shows colours both above and below the reference explains either direction.
+  const bool colorFamily = k.kind == "vertices-color-mixed" && m.kind.rfind("vertices-color-", 0) == 0;
+  if (m.backend != k.backend || (m.kind != k.kind && !colorFamily)) return false;
   const FeatureSet prim = primitive_bits(), state = m.features & ~prim;
   if (state & ~k.features) return false;
   // With no state feature at all the difference is one of geometry (clipping, rasterization), and

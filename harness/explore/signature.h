@@ -38,6 +38,7 @@ bool explained_by(const Signature& s, const Signature& m);
 // A reduced signature `m` is a class of the known deviation `k` (a catalogue case, not minimal) when
 // the kinds agree and every non-primitive feature the minimal case needs is in the catalogue case;
 // when the minimal case needs none (a pure geometry difference), they must share a primitive kind.
+// A known vertices-color-mixed class also takes vertices-color-low and -high findings.
 bool matches_known(const Signature& m, const Signature& k);
 
 }  // namespace ff::explore

@@ -86,6 +86,12 @@ TEST(ExploreSignature, ExplainedAndKnown) {
   Signature farLine{"osmesa-llvmpipe", "vertices-pos", bit(kLines)};
   EXPECT_FALSE(matches_known({"osmesa-llvmpipe", "vertices-pos", bit(kPolygons)}, farLine));
   EXPECT_TRUE(matches_known({"osmesa-llvmpipe", "vertices-pos", bit(kLines) | bit(kPoints)}, farLine));
+  // A "mixed" known class explains one-sided findings of the same mechanism, not the reverse.
+  Signature flatMixed{"osmesa-llvmpipe", "vertices-color-mixed", bit(kFlat) | bit(kLines)};
+  Signature flatLow{"osmesa-llvmpipe", "vertices-color-low", bit(kFlat) | bit(kPolygons)};
+  EXPECT_TRUE(matches_known(flatLow, flatMixed));
+  EXPECT_FALSE(matches_known({"osmesa-llvmpipe", "vertices-color-mixed", bit(kSpot)},
+                             {"osmesa-llvmpipe", "vertices-color-low", bit(kSpot)}));
   EXPECT_EQ(minimal.name(), "osmesa-llvmpipe.vertices-color-low.lighting+spot");
 }
 
