@@ -130,6 +130,7 @@ struct Gen {
     if (r.chance(0.2)) {   // the back face takes another exponent, 0 among the likely ones
       line("Material FRONT SHININESS " + n(shininess()));
       line("Material BACK SHININESS " + n(r.chance(0.5) ? 0 : shininess()));
+      if (r.chance(0.6)) line("Material FRONT_AND_BACK SPECULAR 1 1 1 1");   // so the exponent shows
     } else if (r.chance(0.6)) {
       std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
       line("Material " + face + " SHININESS " + n(shininess()));
@@ -199,9 +200,15 @@ struct Gen {
   std::string normal() {
     V3 v;
     int k = r.range(0, 9);
-    if (k < 2 && !lightDirs.empty()) {
-      V3 l = r.pick(lightDirs);   // l x (some axis) is perpendicular to l
-      V3 a = l[0] != 0 ? V3{0, 0, 1} : V3{1, 0, 0};
+    if (k < 3 && !lightDirs.empty()) {
+      // n.l = 0: l x (an axis); n.h = 0 (h = l/|l| + (0,0,1), the infinite viewer): h x (an axis).
+      // A back face negates n, so the tie holds on both faces.
+      V3 l = r.pick(lightDirs);
+      if (k == 2) {
+        double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+        l = {l[0] / len, l[1] / len, l[2] / len + 1};
+      }
+      V3 a = l[1] == 0 ? V3{0, 1, 0} : l[0] != 0 ? V3{0, 0, 1} : V3{1, 0, 0};
       v = {l[1] * a[2] - l[2] * a[1], l[2] * a[0] - l[0] * a[2], l[0] * a[1] - l[1] * a[0]};
     } else if (k < 6) {
       static const V3 d[] = {{0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {-1, 0, 1}, {1, 0, -1}, {0, 1, 1}, {1, 1, 1}};
