@@ -72,8 +72,10 @@ std::vector<KnownClass> known_classes(const ExploreOptions& opt, const SceneRunn
       if (!in) continue;   // a deviation without its case: nothing to learn a signature from
       std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       CaseResult c = runner.run_file(file.string(), b);
+      // Only what the deviation excuses is its class: a listed case that crashes, times out or passes
+      // today shows something else (decide() never excuses a crash).
+      if (c.verdict != Verdict::KnownDeviation) continue;
       Signature s = signature_of(c, text);
-      if (s.empty()) continue;   // passes today (UNEXPECTED-PASS): not a class to rediscover
       out.push_back({d->caseName, d->section, d->reason, s});
     }
   }
