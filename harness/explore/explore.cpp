@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "harness/base/atomic_file.h"
 #include "harness/case/parser.h"
@@ -69,7 +69,7 @@ std::vector<KnownClass> known_classes(const ExploreOptions& opt, const SceneRunn
     for (const Deviation* d : byLine) {
       fs::path file = fs::path(opt.root) / "cases" / (d->caseName + ".case");
       std::ifstream in(file);
-      if (!in) continue;   // a deviation without its case: nothing to learn a signature from
+      if (!in) continue;  // a deviation without its case: nothing to learn a signature from
       std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       CaseResult c = runner.run_file(file.string(), b);
       // Only what the deviation excuses is its class: a listed case that crashes, times out or passes
@@ -94,7 +94,8 @@ struct Shared {
 
 // Job k runs scenes k, k+J, k+2J, ... and appends one JSON line per non-PASS outcome.
 void search_job(const ExploreOptions& opt, int k, double t0, Shared* shared, const std::string& path) {
-  SceneRunner runner(run_options(opt), (fs::path(opt.outDir) / ".work" / ("scene-" + std::to_string(k) + ".case")).string());
+  SceneRunner runner(run_options(opt),
+                     (fs::path(opt.outDir) / ".work" / ("scene-" + std::to_string(k) + ".case")).string());
   std::ofstream out(path);
   long ran = 0;
   for (long i = k;; i += opt.jobs) {
@@ -113,7 +114,8 @@ void search_job(const ExploreOptions& opt, int k, double t0, Shared* shared, con
       if (s.empty()) continue;
       if (shared) shared->failing++;
       out << json{{"i", i}, {"b", s.backend}, {"k", s.kind}, {"f", s.features}, {"t", now_seconds() - t0}}.dump()
-          << "\n" << std::flush;
+          << "\n"
+          << std::flush;
     }
     ++ran;
     if (shared) shared->done++;
@@ -178,8 +180,9 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
     std::ifstream in(work / ("job-" + std::to_string(k) + ".jsonl"));
     for (std::string l; std::getline(in, l);) {
       json j = json::parse(l, nullptr, false);
-      if (j.is_discarded()) continue;   // a job killed mid-line
-      if (j.contains("ran")) sum.scenes += j["ran"].get<long>();
+      if (j.is_discarded()) continue;  // a job killed mid-line
+      if (j.contains("ran"))
+        sum.scenes += j["ran"].get<long>();
       else if (j.contains("invalid")) {
         sum.invalidScenes++;
         if (sum.invalidExamples.size() < 5)
@@ -203,8 +206,12 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
   sum.found.reserve(records.size());
   int reductions = 0;
   for (const Record& rec : records) {
-    auto hit = std::find_if(sum.found.begin(), sum.found.end(), [&](const Found& f) { return explained_by(rec.sig, f.sig); });
-    if (hit != sum.found.end()) { hit->count++; continue; }
+    auto hit =
+        std::find_if(sum.found.begin(), sum.found.end(), [&](const Found& f) { return explained_by(rec.sig, f.sig); });
+    if (hit != sum.found.end()) {
+      hit->count++;
+      continue;
+    }
     Found f;
     f.first = f.sig = rec.sig;
     f.firstScene = rec.index;
@@ -236,7 +243,7 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
       f.callsBefore = st.callsBefore;
       f.callsAfter = st.callsAfter;
       f.reduceSeconds = now_seconds() - r0;
-    } else {   // listed as generated, without its own title (the header below adds one)
+    } else {  // listed as generated, without its own title (the header below adds one)
       f.callsBefore = f.callsAfter = count_calls(text);
       reducedText.clear();
       std::istringstream in(text);
@@ -245,21 +252,26 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
     }
     last = runner.run_text(reducedText, backend);
     Signature rs = signature_of(last, reducedText);
-    if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind) f.sig = rs;   // else: flaky; keep the first
+    if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind) f.sig = rs;  // else: flaky; keep the first
     f.message = one_line(last.message);
     auto same = std::find_if(sum.found.begin(), sum.found.end(), [&](const Found& g) { return g.sig == f.sig; });
-    if (same != sum.found.end()) { same->count++; continue; }
+    if (same != sum.found.end()) {
+      same->count++;
+      continue;
+    }
     for (const KnownClass& k : sum.knownClasses)
-      if (matches_known(f.sig, k.sig)) { f.known = &k; break; }
+      if (matches_known(f.sig, k.sig)) {
+        f.known = &k;
+        break;
+      }
     f.file = (fs::path(opt.outDir) / "found" / (f.sig.name() + ".case")).string();
     std::string header = "# explore: seed " + std::to_string(opt.seed) + " scene " + std::to_string(f.firstScene) +
                          ", backend " + f.sig.backend + ", found after " + std::to_string(f.firstSeconds) + " s\n" +
-                         "# size: " + std::to_string(f.callsBefore) + " calls before, " +
-                         std::to_string(f.callsAfter) + " after (" + std::to_string(f.tests) + " runs)\n" +
-                         "# differs: " + f.message + "\n" +
-                         "# " + (f.known ? "known: " + f.known->caseName + " (" + one_line(f.known->section) + ")"
-                                         : std::string("new signature")) + "\n" +
-                         "@title explore " + f.sig.name() + "\n";
+                         "# size: " + std::to_string(f.callsBefore) + " calls before, " + std::to_string(f.callsAfter) +
+                         " after (" + std::to_string(f.tests) + " runs)\n" + "# differs: " + f.message + "\n" + "# " +
+                         (f.known ? "known: " + f.known->caseName + " (" + one_line(f.known->section) + ")"
+                                  : std::string("new signature")) +
+                         "\n" + "@title explore " + f.sig.name() + "\n";
     f.text = header + reducedText;
     write_file_atomic(f.file, f.text);
     if (!opt.quiet)
@@ -286,7 +298,11 @@ int classify_files(const std::vector<std::string>& files, const ExploreOptions& 
   int rc = 0;
   for (const std::string& f : files) {
     std::ifstream in(f);
-    if (!in) { std::fprintf(stderr, "explore: cannot read %s\n", f.c_str()); rc = 1; continue; }
+    if (!in) {
+      std::fprintf(stderr, "explore: cannot read %s\n", f.c_str());
+      rc = 1;
+      continue;
+    }
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (const std::string& b : opt.backends) {
       CaseResult c = runner.run_file(f, b);

@@ -13,16 +13,16 @@ namespace ff::explore {
 
 struct ExploreOptions {
   std::vector<std::string> backends = {"osmesa"};
-  double seconds = 0;           // search budget (wall clock); 0: use `scenes`
-  long scenes = 0;              // exactly scenes 0..scenes-1 (deterministic for a seed)
+  double seconds = 0;  // search budget (wall clock); 0: use `scenes`
+  long scenes = 0;     // exactly scenes 0..scenes-1 (deterministic for a seed)
   std::uint64_t seed = 1;
   std::string outDir = "out/explore";
-  std::string root = ".";       // repository root: cases/ and golden/deviations/
+  std::string root = ".";  // repository root: cases/ and golden/deviations/
   int jobs = 1;
-  double timeoutSeconds = 10;   // per worker run
-  int reduceTests = 300;        // oracle runs per reduction at most
-  double reduceSeconds = 120;   // and wall clock per reduction
-  int maxReductions = 40;       // new signatures reduced at most (the rest are listed unreduced)
+  double timeoutSeconds = 10;  // per worker run
+  int reduceTests = 300;       // oracle runs per reduction at most
+  double reduceSeconds = 120;  // and wall clock per reduction
+  int maxReductions = 40;      // new signatures reduced at most (the rest are listed unreduced)
   bool quiet = false;
   std::string command;
 };
@@ -36,8 +36,8 @@ struct KnownClass {
 
 // One signature found: the first scene showing it, its reduction, and how many scenes it explains.
 struct Found {
-  Signature sig;            // of the reduced case (the unreduced one's when not reduced)
-  Signature first;          // of the first scene, unreduced
+  Signature sig;    // of the reduced case (the unreduced one's when not reduced)
+  Signature first;  // of the first scene, unreduced
   long firstScene = -1;
   double firstSeconds = 0;  // search time when that scene finished
   long count = 0;           // scenes (per backend) it explains
@@ -45,16 +45,16 @@ struct Found {
   bool reduced = false;
   int callsBefore = 0, callsAfter = 0, tests = 0;
   double reduceSeconds = 0;
-  std::string message;      // the reduced case's one-line difference
-  std::string text;         // the reduced case as written to found/
-  std::string file;         // DIR/found/<name>.case
+  std::string message;  // the reduced case's one-line difference
+  std::string text;     // the reduced case as written to found/
+  std::string file;     // DIR/found/<name>.case
 };
 
 struct ExploreSummary {
-  long scenes = 0;              // scenes generated and run on every backend
+  long scenes = 0;  // scenes generated and run on every backend
   double searchSeconds = 0, totalSeconds = 0;
-  long failingOutcomes = 0;     // (scene, backend) pairs with a signature
-  long invalidScenes = 0;       // generated text the parser rejected (a generator bug)
+  long failingOutcomes = 0;  // (scene, backend) pairs with a signature
+  long invalidScenes = 0;    // generated text the parser rejected (a generator bug)
   std::vector<std::string> invalidExamples;
   std::vector<KnownClass> knownClasses;
   std::vector<Found> found;

@@ -8,7 +8,6 @@
 
 namespace ff::explore {
 
-
 namespace {
 
 std::vector<std::string> split_commas(const std::string& s) {
@@ -23,12 +22,15 @@ std::vector<std::string> split_commas(const std::string& s) {
   return out;
 }
 
-template <class T> T number(const std::string& opt, const std::string& v) {
+template <class T>
+T number(const std::string& opt, const std::string& v) {
   size_t used = 0;
   T x{};
   try {
-    if constexpr (std::is_floating_point_v<T>) x = static_cast<T>(std::stod(v, &used));
-    else x = static_cast<T>(std::stoull(v, &used));
+    if constexpr (std::is_floating_point_v<T>)
+      x = static_cast<T>(std::stod(v, &used));
+    else
+      x = static_cast<T>(std::stoull(v, &used));
   } catch (const std::exception&) {
     used = 0;
   }
@@ -51,25 +53,41 @@ int explore_main(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
       return args[++i];
     };
-    if (a == "--backend" || a == "--backends") o.backends = split_commas(need());
-    else if (a == "--seconds") o.seconds = number<double>(a, need());
-    else if (a == "--scenes") o.scenes = number<long>(a, need());
-    else if (a == "--seed") o.seed = number<std::uint64_t>(a, need());
-    else if (a == "--out") o.outDir = need();
-    else if (a == "-j" || a == "--jobs") o.jobs = number<int>(a, need());
-    else if (a == "--timeout") o.timeoutSeconds = number<double>(a, need());
-    else if (a == "--reduce-runs") o.reduceTests = number<int>(a, need());
-    else if (a == "--reduce-seconds") o.reduceSeconds = number<double>(a, need());
-    else if (a == "--max-reductions") o.maxReductions = number<int>(a, need());
-    else if (a == "--root") o.root = need();
-    else if (a == "--quiet") o.quiet = true;
-    else if (a == "--classify") classifying = true;
-    else if (a == "--print") printIndex = number<long>(a, need());
-    else if (classifying && a.rfind("-", 0) != 0) classify.push_back(a);
-    else throw std::invalid_argument("explore: unknown option '" + a + "'");
+    if (a == "--backend" || a == "--backends")
+      o.backends = split_commas(need());
+    else if (a == "--seconds")
+      o.seconds = number<double>(a, need());
+    else if (a == "--scenes")
+      o.scenes = number<long>(a, need());
+    else if (a == "--seed")
+      o.seed = number<std::uint64_t>(a, need());
+    else if (a == "--out")
+      o.outDir = need();
+    else if (a == "-j" || a == "--jobs")
+      o.jobs = number<int>(a, need());
+    else if (a == "--timeout")
+      o.timeoutSeconds = number<double>(a, need());
+    else if (a == "--reduce-runs")
+      o.reduceTests = number<int>(a, need());
+    else if (a == "--reduce-seconds")
+      o.reduceSeconds = number<double>(a, need());
+    else if (a == "--max-reductions")
+      o.maxReductions = number<int>(a, need());
+    else if (a == "--root")
+      o.root = need();
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (a == "--classify")
+      classifying = true;
+    else if (a == "--print")
+      printIndex = number<long>(a, need());
+    else if (classifying && a.rfind("-", 0) != 0)
+      classify.push_back(a);
+    else
+      throw std::invalid_argument("explore: unknown option '" + a + "'");
   }
   if (o.backends.empty()) throw std::invalid_argument("explore: --backend needs at least one backend");
-  if (printIndex >= 0) {   // one generated scene's text, to read or to run as a case
+  if (printIndex >= 0) {  // one generated scene's text, to read or to run as a case
     std::fputs(generate_scene(o.seed, static_cast<std::uint64_t>(printIndex)).c_str(), stdout);
     return 0;
   }
@@ -77,16 +95,19 @@ int explore_main(const std::vector<std::string>& args) {
     if (classify.empty()) throw std::invalid_argument("explore --classify needs case files");
     return classify_files(classify, o);
   }
-  if ((o.seconds > 0) == (o.scenes > 0)) throw std::invalid_argument("explore: give exactly one of --seconds N, --scenes N");
+  if ((o.seconds > 0) == (o.scenes > 0))
+    throw std::invalid_argument("explore: give exactly one of --seconds N, --scenes N");
   if (o.jobs < 1) throw std::invalid_argument("explore: -j must be at least 1");
   ExploreSummary s;
   int rc = run_explore(o, &s);
   long known = 0;
   for (const Found& f : s.found) known += f.known != nullptr;
-  std::fprintf(stderr, "explore: %ld scenes in %.1fs (%.2f/s), %zu signatures (%zu new, %ld known) -> %s/explore.html\n",
+  std::fprintf(stderr,
+               "explore: %ld scenes in %.1fs (%.2f/s), %zu signatures (%zu new, %ld known) -> %s/explore.html\n",
                s.scenes, s.searchSeconds, s.searchSeconds > 0 ? s.scenes / s.searchSeconds : 0, s.found.size(),
                s.found.size() - static_cast<size_t>(known), known, o.outDir.c_str());
-  for (const std::string& e : s.invalidExamples) std::fprintf(stderr, "explore: invalid generated scene: %s\n", e.c_str());
+  for (const std::string& e : s.invalidExamples)
+    std::fprintf(stderr, "explore: invalid generated scene: %s\n", e.c_str());
   return rc;
 }
 

@@ -30,9 +30,9 @@ struct Light {
 };
 
 struct State {
-  bool lighting = false, localViewer = false, twoSide = false, separate = false, normalize = false,
-       rescale = false, colorMaterial = false, flat = false, blend = false, cull = false;
-  int cmFace = 2, cmMode = 0;   // FRONT_AND_BACK, AMBIENT_AND_DIFFUSE (table 6.10)
+  bool lighting = false, localViewer = false, twoSide = false, separate = false, normalize = false, rescale = false,
+       colorMaterial = false, flat = false, blend = false, cull = false;
+  int cmFace = 2, cmMode = 0;  // FRONT_AND_BACK, AMBIENT_AND_DIFFUSE (table 6.10)
   unsigned clipPlanes = 0;
   double pointSize = 1, lineWidth = 1;
   std::array<Light, 8> light;
@@ -52,7 +52,11 @@ std::string strip_gl(const std::string& e) { return e.rfind("GL_", 0) == 0 ? e.s
 
 double num(const std::vector<std::string>& t, size_t i) {
   if (i >= t.size()) return 0;
-  try { return std::stod(t[i], nullptr); } catch (const std::exception&) { return 0; }   // nan/inf: strtod reads them
+  try {
+    return std::stod(t[i], nullptr);
+  } catch (const std::exception&) {
+    return 0;
+  }  // nan/inf: strtod reads them
 }
 
 int light_index(const std::string& e) {
@@ -60,9 +64,7 @@ int light_index(const std::string& e) {
   return s.rfind("LIGHT", 0) == 0 && s.size() == 6 && s[5] >= '0' && s[5] <= '7' ? s[5] - '0' : -1;
 }
 
-bool nonzero_rgb(const V4& a, const V4& b) {
-  return a[0] * b[0] != 0 || a[1] * b[1] != 0 || a[2] * b[2] != 0;
-}
+bool nonzero_rgb(const V4& a, const V4& b) { return a[0] * b[0] != 0 || a[1] * b[1] != 0 || a[2] * b[2] != 0; }
 
 // What one draw uses, from the state at its Begin (the lighting part as ref::derive_features).
 FeatureSet draw_features(const State& s) {
@@ -97,13 +99,20 @@ FeatureSet draw_features(const State& s) {
 
 void set_cap(State& s, const std::string& capIn, bool on) {
   const std::string cap = strip_gl(capIn);
-  if (cap == "LIGHTING") s.lighting = on;
-  else if (int i = light_index(cap); i >= 0) s.light[i].on = on;
-  else if (cap == "NORMALIZE") s.normalize = on;
-  else if (cap == "RESCALE_NORMAL") s.rescale = on;
-  else if (cap == "COLOR_MATERIAL") s.colorMaterial = on;
-  else if (cap == "BLEND") s.blend = on;
-  else if (cap == "CULL_FACE") s.cull = on;
+  if (cap == "LIGHTING")
+    s.lighting = on;
+  else if (int i = light_index(cap); i >= 0)
+    s.light[i].on = on;
+  else if (cap == "NORMALIZE")
+    s.normalize = on;
+  else if (cap == "RESCALE_NORMAL")
+    s.rescale = on;
+  else if (cap == "COLOR_MATERIAL")
+    s.colorMaterial = on;
+  else if (cap == "BLEND")
+    s.blend = on;
+  else if (cap == "CULL_FACE")
+    s.cull = on;
   else if (cap.rfind("CLIP_PLANE", 0) == 0 && cap.size() == 11 && cap[10] >= '0' && cap[10] <= '5') {
     unsigned b = 1u << (cap[10] - '0');
     s.clipPlanes = on ? (s.clipPlanes | b) : (s.clipPlanes & ~b);
@@ -126,14 +135,15 @@ FeatureSet scan_features(const std::string& text) {
   std::istringstream in(text);
   for (std::string l; std::getline(in, l);) {
     std::vector<std::string> t = tokens(l);
-    if (!t.empty() && t[0] == "@mesh") {   // expands to one TRIANGLES draw under the current state
+    if (!t.empty() && t[0] == "@mesh") {  // expands to one TRIANGLES draw under the current state
       all |= draw_features(s) | bit(kPolygons);
       continue;
     }
     if (t.empty() || t[0][0] == '@') continue;
     const std::string& op = t[0];
     auto e = [&](size_t i) { return i < t.size() ? strip_gl(t[i]) : std::string(); };
-    if (op == "Enable" || op == "Disable") set_cap(s, e(1), op == "Enable");
+    if (op == "Enable" || op == "Disable")
+      set_cap(s, e(1), op == "Enable");
     else if (op == "LightModel") {
       bool v = num(t, 2) != 0;
       if (e(1) == "LIGHT_MODEL_LOCAL_VIEWER") s.localViewer = v;
@@ -172,10 +182,12 @@ FeatureSet scan_features(const std::string& text) {
       drawn = false;
       const std::string m = e(1);
       pending = draw_features(s);
-      if (m == "POINTS") pending |= bit(kPoints) | (s.pointSize != 1 ? bit(kWidePoint) : 0);
+      if (m == "POINTS")
+        pending |= bit(kPoints) | (s.pointSize != 1 ? bit(kWidePoint) : 0);
       else if (m == "LINES" || m == "LINE_STRIP" || m == "LINE_LOOP")
         pending |= bit(kLines) | (s.lineWidth != 1 ? bit(kWideLine) : 0);
-      else pending |= bit(kPolygons);
+      else
+        pending |= bit(kPolygons);
     } else if (op == "Vertex" && inBegin) {
       drawn = true;
       if (t.size() >= 5) pending |= bit(kClipW);
@@ -204,7 +216,10 @@ FeatureSet parse_features(const std::string& s) {
     std::string w = s.substr(p, q - p);
     bool found = false;
     for (int i = 0; i < static_cast<int>(kFeatureCount); ++i)
-      if (w == kNames[i]) { f |= FeatureSet{1} << i; found = true; }
+      if (w == kNames[i]) {
+        f |= FeatureSet{1} << i;
+        found = true;
+      }
     if (!found) throw std::invalid_argument("unknown feature '" + w + "'");
     p = q + 1;
   }

@@ -8,35 +8,35 @@
 namespace ff::explore {
 
 // X(bit, name, primitive-kind?). Names of the lighting terms are those of ref::Features::describe().
-#define FF_EXPLORE_FEATURES(X)                                  \
-  X(Lighting, "lighting", false)                                \
-  X(Positional, "positional", false)                            \
-  X(Attenuated, "attenuated", false)                            \
-  X(Spot, "spot", false)                                        \
-  X(Specular, "specular", false)                                \
-  X(LocalViewer, "local-viewer", false)                         \
-  X(TwoSide, "two-side", false)                                 \
-  X(SeparateSpecular, "separate-specular", false)               \
-  X(Normalize, "normalize", false)                              \
-  X(Rescale, "rescale", false)                                  \
-  X(ColorMaterial, "color-material", false)                     \
+#define FF_EXPLORE_FEATURES(X)                                                                         \
+  X(Lighting, "lighting", false)                                                                       \
+  X(Positional, "positional", false)                                                                   \
+  X(Attenuated, "attenuated", false)                                                                   \
+  X(Spot, "spot", false)                                                                               \
+  X(Specular, "specular", false)                                                                       \
+  X(LocalViewer, "local-viewer", false)                                                                \
+  X(TwoSide, "two-side", false)                                                                        \
+  X(SeparateSpecular, "separate-specular", false)                                                      \
+  X(Normalize, "normalize", false)                                                                     \
+  X(Rescale, "rescale", false)                                                                         \
+  X(ColorMaterial, "color-material", false)                                                            \
   X(BackMaterial, "back-material", false) /* Material BACK between Begin/End, or ColorMaterial BACK */ \
-  X(Flat, "flat", false)                                        \
-  X(ClipPlane, "clip-plane", false)                             \
-  X(Blend, "blend", false)                                      \
-  X(Cull, "cull", false)                                        \
-  X(WidePoint, "wide-point", false)                             \
-  X(WideLine, "wide-line", false)                               \
-  X(ClipW, "clip-w", false) /* a Vertex with w given */         \
-  X(Points, "points", true)                                     \
-  X(Lines, "lines", true)                                       \
+  X(Flat, "flat", false)                                                                               \
+  X(ClipPlane, "clip-plane", false)                                                                    \
+  X(Blend, "blend", false)                                                                             \
+  X(Cull, "cull", false)                                                                               \
+  X(WidePoint, "wide-point", false)                                                                    \
+  X(WideLine, "wide-line", false)                                                                      \
+  X(ClipW, "clip-w", false) /* a Vertex with w given */                                                \
+  X(Points, "points", true)                                                                            \
+  X(Lines, "lines", true)                                                                              \
   X(Polygons, "polygons", true)
 
 enum Feature : std::uint32_t {
 #define FF_X(bit, name, prim) k##bit,
   FF_EXPLORE_FEATURES(FF_X)
 #undef FF_X
-  kFeatureCount
+      kFeatureCount
 };
 
 using FeatureSet = std::uint32_t;

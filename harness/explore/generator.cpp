@@ -12,9 +12,9 @@
 namespace ff::explore {
 
 std::string format_number(float v) {
-  if (v == 0) return "0";   // -0 too: the sign of zero changes nothing the suite compares
+  if (v == 0) return "0";  // -0 too: the sign of zero changes nothing the suite compares
   char buf[64];
-  if (v == std::trunc(v) && std::fabs(v) < 1e9f) {   // integers as integers: "90", not "9e+01"
+  if (v == std::trunc(v) && std::fabs(v) < 1e9f) {  // integers as integers: "90", not "9e+01"
     std::snprintf(buf, sizeof buf, "%.0f", static_cast<double>(v));
     return buf;
   }
@@ -38,8 +38,8 @@ struct Gen {
   int W = 32, H = 32;
   Space space = Space::Pixel;
   bool lighting = false, twoSide = false, flat = false;
-  std::vector<V3> anchors;   // exact points: on a spot axis, on a 90-degree cone edge, at a light
-  std::vector<V3> lightDirs; // directions to directional lights, for n.l = 0 and n.h = 0 normals
+  std::vector<V3> anchors;    // exact points: on a spot axis, on a 90-degree cone edge, at a light
+  std::vector<V3> lightDirs;  // directions to directional lights, for n.l = 0 and n.h = 0 normals
   std::vector<std::string> out;
 
   explicit Gen(Rng rng) : r(rng) {}
@@ -93,14 +93,17 @@ struct Gen {
 
   void projection() {
     int pick = r.range(0, 99);
-    space = pick < 45 ? Space::Pixel : pick < 65 ? Space::Unit : pick < 80 ? Space::Frustum
-          : pick < 95 ? Space::Clip : Space::Singular;
-    if (space == Space::Clip) return;   // identity: vertices are clip coordinates
+    space = pick < 45   ? Space::Pixel
+            : pick < 65 ? Space::Unit
+            : pick < 80 ? Space::Frustum
+            : pick < 95 ? Space::Clip
+                        : Space::Singular;
+    if (space == Space::Clip) return;  // identity: vertices are clip coordinates
     line("MatrixMode PROJECTION");
     if (space == Space::Pixel) line("Ortho 0 " + n(W) + " 0 " + n(H) + " -100 100");
     if (space == Space::Unit) line("Ortho -1 1 -1 1 -10 10");
     if (space == Space::Frustum) line(std::string("Frustum -1 1 -1 1 ") + r.pick({"1 10", "1 100", "0.5 10"}));
-    if (space == Space::Singular) {   // rows 3 and 4 nearly equal: det about 1e-6, w near 0 (never 0 at z = 0)
+    if (space == Space::Singular) {  // rows 3 and 4 nearly equal: det about 1e-6, w near 0 (never 0 at z = 0)
       std::string m11 = r.pick({"0.999999", "1", "-0.000001"});
       line("LoadMatrix 1 0 0 0  0 1 0 0  0 0 1 " + m11 + "  0 0 0 " + r.pick({"0.000001", "1", "0.5"}));
     }
@@ -127,22 +130,23 @@ struct Gen {
       }
     static const double shin[] = {0, 128, 1, 100, 0, 128};
     auto shininess = [&] { return r.chance(0.75) ? shin[r.range(0, 5)] : r.range(0, 12800) / 100.0; };
-    if (r.chance(0.2)) {   // the back face takes another exponent, 0 among the likely ones
+    if (r.chance(0.2)) {  // the back face takes another exponent, 0 among the likely ones
       line("Material FRONT SHININESS " + n(shininess()));
       line("Material BACK SHININESS " + n(r.chance(0.5) ? 0 : shininess()));
-      if (r.chance(0.6)) line("Material FRONT_AND_BACK SPECULAR 1 1 1 1");   // so the exponent shows
+      if (r.chance(0.6)) line("Material FRONT_AND_BACK SPECULAR 1 1 1 1");  // so the exponent shows
     } else if (r.chance(0.6)) {
       std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
       line("Material " + face + " SHININESS " + n(shininess()));
     }
-    if (r.chance(0.12)) {   // emission + ambient products that sum to exactly 1 before the clamp
+    if (r.chance(0.12)) {  // emission + ambient products that sum to exactly 1 before the clamp
       line("Material FRONT_AND_BACK EMISSION 0.5 0.5 0.5 1");
       line("Material FRONT_AND_BACK AMBIENT 0.5 0.5 0.5 1");
       line("LightModel LIGHT_MODEL_AMBIENT 1 1 1 1");
     }
     if (r.chance(0.25)) {
       std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
-      line("ColorMaterial " + face + " " + r.pick({"EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "AMBIENT_AND_DIFFUSE"}));
+      line("ColorMaterial " + face + " " +
+           r.pick({"EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "AMBIENT_AND_DIFFUSE"}));
       line("Enable COLOR_MATERIAL");
     }
   }
@@ -163,7 +167,7 @@ struct Gen {
     line("Enable LIGHT" + std::to_string(i));
     for (const char* p : {"AMBIENT", "DIFFUSE", "SPECULAR"})
       if (r.chance(0.6)) line(L + p + " " + color4());
-    if (r.chance(0.4)) {   // directional: along axes and diagonals, so n.l and n.h hit 0 exactly
+    if (r.chance(0.4)) {  // directional: along axes and diagonals, so n.l and n.h hit 0 exactly
       static const V3 d[] = {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {-1, 0, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
       V3 v = d[r.range(0, 6)];
       if (r.chance(0.15)) v = random_dir();
@@ -176,7 +180,7 @@ struct Gen {
     if (space == Space::Pixel) p[2] = r.pick(std::vector<double>{0, 1, 5, 10, 50});
     line(L + "POSITION " + n(p[0]) + " " + n(p[1]) + " " + n(p[2]) + " 1");
     anchors.push_back({p[0], p[1], 0});
-    if (r.chance(0.5)) {   // a spot, with vertices on its axis and on its 90-degree edge
+    if (r.chance(0.5)) {  // a spot, with vertices on its axis and on its 90-degree edge
       V3 d = axis();
       line(L + "SPOT_DIRECTION " + n(d[0]) + " " + n(d[1]) + " " + n(d[2]));
       static const double cut[] = {0, 90, 180, 0.01, 45, 30, 90, 0};
@@ -186,7 +190,7 @@ struct Gen {
       if (r.chance(0.6)) line(L + "SPOT_EXPONENT " + n(r.chance(0.8) ? ex[r.range(0, 4)] : r.range(0, 128)));
       double t = space == Space::Pixel ? r.range(1, 8) : 0.5;
       anchors.push_back({p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]});
-      V3 e = d[2] != 0 ? V3{1, 0, 0} : V3{0, 0, 1};   // perpendicular to d
+      V3 e = d[2] != 0 ? V3{1, 0, 0} : V3{0, 0, 1};  // perpendicular to d
       anchors.push_back({p[0] + t * e[0], p[1] + t * e[1], p[2] + t * e[2]});
     }
     if (r.chance(0.3)) {
@@ -230,16 +234,16 @@ struct Gen {
     bool needW = false;
     if ((space == Space::Clip || space == Space::Unit) && r.chance(0.25)) {
       w = r.pick(std::vector<double>{0.5, 2, 1e-3, 1e-6, -1, -0.5, 0x1p-20});
-      if (w < 0 && p[0] == 0 && p[1] == 0 && p[2] == 0) p[0] = 0.25;   // keep off the clip origin (see below)
-      p = {p[0] * w, p[1] * w, p[2] * w};   // the same point, unless w < 0 puts it behind
+      if (w < 0 && p[0] == 0 && p[1] == 0 && p[2] == 0) p[0] = 0.25;  // keep off the clip origin (see below)
+      p = {p[0] * w, p[1] * w, p[2] * w};                             // the same point, unless w < 0 puts it behind
       needW = true;
     }
-    if (far) {   // §2.1.1: positions up to 2^32 must work; the clipper's t comes from this endpoint
+    if (far) {  // §2.1.1: positions up to 2^32 must work; the clipper's t comes from this endpoint
       double s = r.pick(std::vector<double>{0x1p32, 1e8, 1e6, 2e9, 65536});
       double scale = space == Space::Pixel ? W : 1;
       p[r.range(0, 1)] = (r.chance(0.5) ? s : -s) * scale * w;
     }
-    std::string s = "Vertex " + n(p[0]) + " " + n(p[1]);   // n() draws nothing: any order is the same
+    std::string s = "Vertex " + n(p[0]) + " " + n(p[1]);  // n() draws nothing: any order is the same
     if (needW || p[2] != 0) s += " " + n(p[2]);
     if (needW) s += " " + n(w);
     return s;
@@ -250,7 +254,7 @@ struct Gen {
   std::vector<V3> convex_polygon(int n) {
     V3 c = position();
     double rho = extent() * r.range(5, 40) / 100.0;
-    std::vector<int> steps;   // angles in multiples of 15 degrees, increasing, all distinct
+    std::vector<int> steps;  // angles in multiples of 15 degrees, increasing, all distinct
     int a = r.range(0, 23);
     for (int i = 0; i < n; ++i) {
       steps.push_back(a);
@@ -273,13 +277,18 @@ struct Gen {
   }
 
   void draw() {
-    static const char* modes[] = {"POINTS", "LINES", "LINE_STRIP", "LINE_LOOP", "TRIANGLES",
-                                  "TRIANGLE_STRIP", "TRIANGLE_FAN", "QUADS", "QUAD_STRIP", "POLYGON"};
+    static const char* modes[] = {"POINTS",         "LINES",        "LINE_STRIP", "LINE_LOOP",  "TRIANGLES",
+                                  "TRIANGLE_STRIP", "TRIANGLE_FAN", "QUADS",      "QUAD_STRIP", "POLYGON"};
     static const int weight[] = {20, 20, 8, 6, 20, 6, 6, 5, 4, 5};
     int pick = r.range(0, 99), m = 0;
     while (pick >= weight[m]) pick -= weight[m++];
     const std::string mode = modes[m];
-    int count = m == 0 ? r.range(1, 4) : m <= 3 ? r.range(2, 5) : m == 4 ? 3 * r.range(1, 2) : m == 7 ? 4 : m == 8 ? 2 * r.range(2, 3) : r.range(3, 6);
+    int count = m == 0   ? r.range(1, 4)
+                : m <= 3 ? r.range(2, 5)
+                : m == 4 ? 3 * r.range(1, 2)
+                : m == 7 ? 4
+                : m == 8 ? 2 * r.range(2, 3)
+                         : r.range(3, 6);
     bool lines = m >= 1 && m <= 3;
     // §2.6.1: quads and polygons must be convex; the generator makes them so (points on a circle in
     // increasing angle; quad strips as a ladder of rectangles), so a difference is never undefined.
@@ -291,8 +300,7 @@ struct Gen {
     for (int i = 0; i < count; ++i) {
       if (lighting && (i == 0 || r.chance(0.4))) line("  " + normal());
       if (perVertexColor && (i == 0 || r.chance(0.7))) line("  Color " + color4(r.chance(0.85) ? 1 : 0.5));
-      if (lighting && twoSide && r.chance(0.08))
-      {
+      if (lighting && twoSide && r.chance(0.08)) {
         std::string face = r.pick({"BACK", "FRONT"});
         std::string what = r.pick({"AMBIENT", "DIFFUSE", "EMISSION", "AMBIENT_AND_DIFFUSE"});
         line("  Material " + face + " " + what + " " + color4());
@@ -317,13 +325,17 @@ struct Gen {
       materials();
       int lights = r.chance(0.6) ? 1 : r.chance(0.75) ? 2 : 3;
       for (int i = 0, first = r.chance(0.7) ? 0 : r.range(1, 7); i < lights; ++i) light((first + i) % 8);
-      if (r.chance(0.3)) line("Enable NORMALIZE");
-      else if (r.chance(0.1)) line("Enable RESCALE_NORMAL");
+      if (r.chance(0.3))
+        line("Enable NORMALIZE");
+      else if (r.chance(0.1))
+        line("Enable RESCALE_NORMAL");
     }
     // Transforms after the lights, so the lights stay where the anchors say (eye coordinates).
     if (space == Space::Frustum) {
-      if (r.chance(0.5)) line("LookAt 0 0 3  0 0 0  0 1 0");
-      else line("Translate 0 0 -3");
+      if (r.chance(0.5))
+        line("LookAt 0 0 3  0 0 0  0 1 0");
+      else
+        line("Translate 0 0 -3");
     } else if (r.chance(0.15)) {
       int t = r.range(0, 3);
       if (t == 0) line("Rotate " + n(r.pick(std::vector<double>{90, 180, 45, 30})) + " 0 0 1");
@@ -331,12 +343,12 @@ struct Gen {
         double sx = r.pick(std::vector<double>{2, 0.5, -1});
         line("Scale " + n(sx) + " " + n(r.pick(std::vector<double>{1, 2, -1})) + " 1");
       }
-      if (t == 2) line("MultMatrix 1 0 0 0  0 1 0 0  0 0 0.000001 0  0 0 0 1");   // normals: inverse transpose 1e6
+      if (t == 2) line("MultMatrix 1 0 0 0  0 1 0 0  0 0 0.000001 0  0 0 0 1");  // normals: inverse transpose 1e6
       if (t == 3) line("LookAt 0 0 1  0 0 0  " + std::string(r.pick({"0 1 0", "1 0 0", "0 -1 0"})));
     }
     flat = r.chance(0.2);
     if (flat) line("ShadeModel FLAT");
-    if (r.chance(0.1)) {   // a plane through pixel centres or edges
+    if (r.chance(0.1)) {  // a plane through pixel centres or edges
       int i = r.range(0, 5);
       double k = space == Space::Pixel ? pixel_coord(W) : ndc_coord(W);
       std::string plane = r.pick({"1 0 0 ", "-1 0 0 ", "0 1 0 ", "1 1 0 "});
@@ -352,7 +364,10 @@ struct Gen {
       // nothing visible, and coverage is read from the image.
       line(std::string("BlendFunc ") + r.pick({"SRC_ALPHA ONE_MINUS_SRC_ALPHA", "ONE ZERO"}));
     }
-    if (r.chance(0.08)) { line("Enable CULL_FACE"); line(std::string("CullFace ") + r.pick({"BACK", "FRONT"})); }
+    if (r.chance(0.08)) {
+      line("Enable CULL_FACE");
+      line(std::string("CullFace ") + r.pick({"BACK", "FRONT"}));
+    }
     if (r.chance(0.1)) line("FrontFace CW");
     if (r.chance(0.05)) {
       int x = r.range(0, W / 4), y = r.range(0, H / 4);

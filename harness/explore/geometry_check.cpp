@@ -10,7 +10,7 @@
 namespace ff::explore {
 namespace {
 
-using P = std::array<double, 4>;   // x y z w as given (z = 0, w = 1 when left out)
+using P = std::array<double, 4>;  // x y z w as given (z = 0, w = 1 when left out)
 
 double cross(const P& o, const P& a, const P& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
@@ -76,13 +76,14 @@ int undefined_primitives(const std::string& text) {
     } else if (op == "End") {
       n += count_block(mode, verts);
       mode.clear();
-    } else if (op == "Color" || op == "Material") {   // alpha 0: see the header
+    } else if (op == "Color" || op == "Material") {  // alpha 0: see the header
       std::vector<std::string> w;
       for (std::string x; words >> x;) w.push_back(x);
-      const bool diffuse = op == "Color" || (w.size() == 6 && (w[1] == "DIFFUSE" || w[1] == "AMBIENT_AND_DIFFUSE" ||
-                                                              w[1] == "GL_DIFFUSE" || w[1] == "GL_AMBIENT_AND_DIFFUSE"));
+      const bool diffuse =
+          op == "Color" || (w.size() == 6 && (w[1] == "DIFFUSE" || w[1] == "AMBIENT_AND_DIFFUSE" ||
+                                              w[1] == "GL_DIFFUSE" || w[1] == "GL_AMBIENT_AND_DIFFUSE"));
       if (diffuse && w.size() >= 4 && std::strtod(w.back().c_str(), nullptr) == 0) ++n;
-    } else if (op == "Light") {   // a zero direction has no unit vector (§2.14.1 normalises it)
+    } else if (op == "Light") {  // a zero direction has no unit vector (§2.14.1 normalises it)
       std::string light, pname;
       double v[4] = {1, 1, 1, 1};
       words >> light >> pname;

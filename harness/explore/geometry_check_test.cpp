@@ -8,10 +8,11 @@ namespace {
 // Each expectation by hand: the shapes are drawn on squared paper.
 TEST(ExploreGeometryCheck, ConvexDefinedShapesCountZero) {
   EXPECT_EQ(undefined_primitives("Begin QUADS\nVertex 0 0\nVertex 2 0\nVertex 2 1\nVertex 0 1\nEnd\n"), 0);
-  EXPECT_EQ(undefined_primitives("Begin POLYGON\nVertex 0 0\nVertex 2 0\nVertex 3 1\nVertex 1 2\nVertex -1 1\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin POLYGON\nVertex 0 0\nVertex 2 0\nVertex 3 1\nVertex 1 2\nVertex -1 1\nEnd\n"),
+            0);
   EXPECT_EQ(undefined_primitives("Begin QUAD_STRIP\nVertex 0 0\nVertex 0 1\nVertex 1 0\nVertex 1 1\nEnd\n"), 0);
   EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0\nVertex 1 0\nVertex 0 1 0 2\nEnd\n"), 0);
-  EXPECT_EQ(undefined_primitives("Begin LINES\nVertex 0 0\nVertex 0 0\nEnd\n"), 0);   // lines: no area needed
+  EXPECT_EQ(undefined_primitives("Begin LINES\nVertex 0 0\nVertex 0 0\nEnd\n"), 0);  // lines: no area needed
 }
 
 TEST(ExploreGeometryCheck, UndefinedShapesAreCounted) {
@@ -24,14 +25,18 @@ TEST(ExploreGeometryCheck, UndefinedShapesAreCounted) {
             1);
   // A pentagram turns one way but twice round.
   EXPECT_EQ(undefined_primitives("Begin POLYGON\nVertex 0 1\nVertex 0.5878 -0.809\nVertex -0.9511 0.309\n"
-                                 "Vertex 0.9511 0.309\nVertex -0.5878 -0.809\nEnd\n"), 1);
+                                 "Vertex 0.9511 0.309\nVertex -0.5878 -0.809\nEnd\n"),
+            1);
   // Zero-area triangles (a repeated vertex, collinear points) and two bad vertices.
   EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0\nVertex 0 0\nVertex 1 1\n"
-                                 "Vertex 0 0\nVertex 1 1\nVertex 2 2\nEnd\n"), 2);
+                                 "Vertex 0 0\nVertex 1 1\nVertex 2 2\nEnd\n"),
+            2);
   EXPECT_EQ(undefined_primitives("Color 0 0 0 0\nColor 1 0 0\nMaterial FRONT DIFFUSE 1 1 1 0\n"
-                                 "Material FRONT EMISSION 1 1 1 0\nColor 1 1 1 0.5\n"), 2);
+                                 "Material FRONT EMISSION 1 1 1 0\nColor 1 1 1 0.5\n"),
+            2);
   EXPECT_EQ(undefined_primitives("Light LIGHT1 POSITION 0 0 0 0\nLight LIGHT1 SPOT_DIRECTION 0 0 0\n"
-                                 "Light LIGHT2 POSITION 0 0 0 1\nLight LIGHT2 SPOT_DIRECTION 0 0 -1\n"), 2);
+                                 "Light LIGHT2 POSITION 0 0 0 1\nLight LIGHT2 SPOT_DIRECTION 0 0 -1\n"),
+            2);
   EXPECT_EQ(undefined_primitives("Begin POINTS\nVertex 1 2 3 0\nVertex 0 0 0 -1\nVertex 0 0 0 1\nEnd\n"), 2);
 }
 

@@ -56,8 +56,7 @@ std::pair<int, double> complexity(const std::string& t, double v) {
 class Reducer {
  public:
   Reducer(const TextPredicate& valid, const TextPredicate& interesting, const ReduceOptions& opt, ReduceStats& st)
-      : valid_(valid), interesting_(interesting), opt_(opt), st_(st),
-        start_(std::chrono::steady_clock::now()) {}
+      : valid_(valid), interesting_(interesting), opt_(opt), st_(st), start_(std::chrono::steady_clock::now()) {}
 
   bool out_of_budget() {
     double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -101,11 +100,15 @@ class Reducer {
         bool removedAny = false;
         for (size_t k = 0; k < cur.size(); ++k) {
           bool inChunk = k >= start && k < start + chunk && cur[k][0] != '@';
-          if (inChunk) removedAny = true;
-          else cand.push_back(cur[k]);
+          if (inChunk)
+            removedAny = true;
+          else
+            cand.push_back(cur[k]);
         }
-        if (removedAny && accept(cur, std::move(cand))) changed = true;   // same start: the next chunk slid in
-        else start += chunk;
+        if (removedAny && accept(cur, std::move(cand)))
+          changed = true;  // same start: the next chunk slid in
+        else
+          start += chunk;
       }
       if (chunk == 1 || out_of_budget()) break;
     }
@@ -143,7 +146,10 @@ class Reducer {
         if (target * target >= W * H) break;
         std::vector<std::string> cand = cur;
         cand[i] = "@size " + std::to_string(std::min(W, target)) + " " + std::to_string(std::min(H, target));
-        if (accept(cur, std::move(cand))) { changed = true; break; }
+        if (accept(cur, std::move(cand))) {
+          changed = true;
+          break;
+        }
       }
     }
     return changed;

@@ -13,8 +13,8 @@ namespace ff::explore {
 using TextPredicate = std::function<bool(const std::string& caseText)>;
 
 struct ReduceOptions {
-  int maxTests = 400;        // calls of `interesting` at most (valid() is not counted)
-  double maxSeconds = 1e9;   // wall-clock budget
+  int maxTests = 400;       // calls of `interesting` at most (valid() is not counted)
+  double maxSeconds = 1e9;  // wall-clock budget
 };
 
 struct ReduceStats {

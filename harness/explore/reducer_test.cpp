@@ -58,7 +58,7 @@ TEST(ExploreReducer, ShrinksPlantedDifferenceToThePlantedCall) {
   ReduceStats st;
   auto planted = [](const std::string& t) { return has_line(t, "LineWidth 3"); };
   std::string out = reduce_case(kScene, parses, planted, {}, &st);
-  EXPECT_EQ(out, "@size 4 4\nLineWidth 3\n");   // by hand: every other call dropped, the target shrunk
+  EXPECT_EQ(out, "@size 4 4\nLineWidth 3\n");  // by hand: every other call dropped, the target shrunk
   EXPECT_EQ(st.callsBefore, 26);
   EXPECT_EQ(st.callsAfter, 1);
   EXPECT_FALSE(st.budgetHit);
@@ -83,7 +83,8 @@ TEST(ExploreReducer, KeepsSignatureWhileSimplifyingNumbers) {
 
 TEST(ExploreReducer, TerminatesWhenEverythingIsInteresting) {
   ReduceStats st;
-  std::string out = reduce_case(kScene, parses, [](const std::string&) { return true; }, {}, &st);
+  std::string out = reduce_case(
+      kScene, parses, [](const std::string&) { return true; }, {}, &st);
   EXPECT_EQ(out, "@size 4 4\n");
   EXPECT_EQ(st.callsAfter, 0);
   EXPECT_LT(st.tests, 100);
@@ -94,14 +95,21 @@ TEST(ExploreReducer, StopsAtTheTestBudget) {
   ReduceStats st;
   ReduceOptions o;
   o.maxTests = 5;
-  reduce_case(kScene, parses, [&](const std::string&) { ++calls; return false; }, o, &st);
-  EXPECT_LE(calls, 6);   // five budgeted tests, and the one check of the comment-free original
+  reduce_case(
+      kScene, parses,
+      [&](const std::string&) {
+        ++calls;
+        return false;
+      },
+      o, &st);
+  EXPECT_LE(calls, 6);  // five budgeted tests, and the one check of the comment-free original
   EXPECT_TRUE(st.budgetHit);
 }
 
 TEST(ExploreReducer, NeverReturnsAnInvalidCase) {
   // Interesting only while a Begin is present: removing End alone would be invalid and must not win.
-  std::string out = reduce_case(kScene, parses, [](const std::string& t) { return t.find("Begin LINES") != std::string::npos; });
+  std::string out =
+      reduce_case(kScene, parses, [](const std::string& t) { return t.find("Begin LINES") != std::string::npos; });
   EXPECT_TRUE(parses(out));
   EXPECT_EQ(out, "@size 4 4\nBegin LINES\nEnd\n");
 }

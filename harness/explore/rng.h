@@ -30,7 +30,10 @@ class Rng {
   // Uniform in [0, 1) with 53 random bits.
   double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
   bool chance(double p) { return unit() < p; }
-  template <class T> const T& pick(const std::vector<T>& v) { return v[next() % v.size()]; }
+  template <class T>
+  const T& pick(const std::vector<T>& v) {
+    return v[next() % v.size()];
+  }
   const char* pick(std::initializer_list<const char*> v) { return v.begin()[next() % v.size()]; }
 
  private:

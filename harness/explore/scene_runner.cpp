@@ -8,7 +8,7 @@
 namespace ff::explore {
 
 SceneRunner::SceneRunner(const RunOptions& base, std::string workFile) : opt_(base), work_(std::move(workFile)) {
-  opt_.useGolden = false;   // a generated scene has none; a found case is judged as explore judged it
+  opt_.useGolden = false;  // a generated scene has none; a found case is judged as explore judged it
   std::filesystem::create_directories(std::filesystem::path(work_).parent_path());
 }
 
@@ -19,7 +19,7 @@ CaseResult SceneRunner::run_text(const std::string& caseText, const std::string&
 
 CaseResult SceneRunner::run_file(const std::string& caseFile, const std::string& backend) const {
   RunOptions o = opt_;
-  o.useGolden = true;   // a catalogue case: judged as `ffconform run` judges it
+  o.useGolden = true;  // a catalogue case: judged as `ffconform run` judges it
   return run_one(caseFile, backend, o, false);
 }
 

@@ -26,9 +26,12 @@ std::string vertex_kind(const CompareResult& cmp) {
   for (const VertexRow& r : cmp.rows) {
     if (r.pass) continue;
     ++failingRows;
-    if (r.field == "x" || r.field == "y") pos = true;
-    else if (r.field == "z") depth = true;
-    else (r.diff < 0 || r.actual != r.actual ? low : high) = true;   // a NaN colour counts as low
+    if (r.field == "x" || r.field == "y")
+      pos = true;
+    else if (r.field == "z")
+      depth = true;
+    else
+      (r.diff < 0 || r.actual != r.actual ? low : high) = true;  // a NaN colour counts as low
   }
   // compare_vertices counts each count or kind mismatch as one failure without a row.
   if (cmp.vertices.failures > failingRows) return "vertices-count";
@@ -43,7 +46,7 @@ std::string coverage_kind(const CompareResult& cmp) {
     extra |= m == kExtra;
     missing |= m == kMissing;
   }
-  if (!extra && !missing) return "coverage";   // the layer failed without a mask (no image)
+  if (!extra && !missing) return "coverage";  // the layer failed without a mask (no image)
   return std::string("coverage-") + (extra && missing ? "extra+missing" : extra ? "extra" : "missing");
 }
 
@@ -66,7 +69,7 @@ std::string outcome_kind(const CaseResult& c) {
   if (cmp.coverage.ran && !cmp.coverage.pass) return coverage_kind(cmp);
   if (cmp.color.ran && !cmp.color.pass) return "color";
   if (cmp.image.ran && !cmp.image.pass) return "image";
-  return "fail";   // e.g. NaN pixels in a robustness case
+  return "fail";  // e.g. NaN pixels in a robustness case
 }
 
 std::string Signature::name() const { return backend + "." + kind + "." + describe(features); }

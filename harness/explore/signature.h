@@ -20,8 +20,8 @@ namespace ff::explore {
 std::string outcome_kind(const CaseResult& c);
 
 struct Signature {
-  std::string backend;   // CaseResult::backend, e.g. "osmesa-llvmpipe"
-  std::string kind;      // outcome_kind()
+  std::string backend;  // CaseResult::backend, e.g. "osmesa-llvmpipe"
+  std::string kind;     // outcome_kind()
   FeatureSet features = 0;
   bool empty() const { return kind.empty(); }
   // "osmesa-llvmpipe.vertices-color-low.lighting+spot+points": safe as a file name.

@@ -29,7 +29,7 @@ TEST(ExploreSignature, VertexKinds) {
   EXPECT_EQ(outcome_kind(failing_vertices({row("r", 1, 0, false), row("g", 0, 1, false)})), "vertices-color-mixed");
   EXPECT_EQ(outcome_kind(failing_vertices({row("y", 22.0469, 22, false), row("r", 1, 0, false)})), "vertices-pos");
   EXPECT_EQ(outcome_kind(failing_vertices({row("z", 0.5, 0.6, false)})), "vertices-depth");
-  EXPECT_EQ(outcome_kind(failing_vertices({}, 1)), "vertices-count");   // a count mismatch has no row
+  EXPECT_EQ(outcome_kind(failing_vertices({}, 1)), "vertices-count");  // a count mismatch has no row
 }
 
 TEST(ExploreSignature, OtherKinds) {
@@ -54,13 +54,15 @@ TEST(ExploreSignature, OtherKinds) {
 // the material's specular is black, so a lit draw has no specular term until Material SPECULAR is set.
 TEST(ExploreSignature, FeaturesFromText) {
   EXPECT_EQ(describe(scan_features("Begin POINTS\nVertex 0 0\nEnd\n")), "points");
-  EXPECT_EQ(describe(scan_features("Begin POINTS\nEnd\n")), "none");   // no vertex: no draw
-  const char* spot = "Enable LIGHTING\nEnable LIGHT0\nLight LIGHT0 POSITION 1 2 3 1\nLight LIGHT0 SPOT_CUTOFF 90\n"
-                     "Begin LINES\nVertex 0 0\nVertex 1 1\nEnd\n";
+  EXPECT_EQ(describe(scan_features("Begin POINTS\nEnd\n")), "none");  // no vertex: no draw
+  const char* spot =
+      "Enable LIGHTING\nEnable LIGHT0\nLight LIGHT0 POSITION 1 2 3 1\nLight LIGHT0 SPOT_CUTOFF 90\n"
+      "Begin LINES\nVertex 0 0\nVertex 1 1\nEnd\n";
   EXPECT_EQ(describe(scan_features(spot)), "lighting+positional+spot+lines");
-  const char* back = "Enable LIGHTING\nEnable LIGHT0\nLightModel LIGHT_MODEL_TWO_SIDE 1\n"
-                     "Material BACK SPECULAR 1 1 1 1\nShadeModel FLAT\nLineWidth 2\n"
-                     "Begin TRIANGLES\nMaterial BACK DIFFUSE 1 0 0 1\nVertex 0 0\nEnd\n";
+  const char* back =
+      "Enable LIGHTING\nEnable LIGHT0\nLightModel LIGHT_MODEL_TWO_SIDE 1\n"
+      "Material BACK SPECULAR 1 1 1 1\nShadeModel FLAT\nLineWidth 2\n"
+      "Begin TRIANGLES\nMaterial BACK DIFFUSE 1 0 0 1\nVertex 0 0\nEnd\n";
   EXPECT_EQ(describe(scan_features(back)), "lighting+specular+two-side+back-material+flat+polygons");
   const char* off = "Enable LIGHTING\nDisable LIGHTING\nPointSize 3\nBegin POINTS\nVertex 0 0 0 2\nEnd\n";
   EXPECT_EQ(describe(scan_features(off)), "wide-point+clip-w+points");
@@ -77,9 +79,10 @@ TEST(ExploreSignature, ExplainedAndKnown) {
   Signature other = scene;
   other.kind = "vertices-color-high";
   EXPECT_FALSE(explained_by(other, minimal));
-  Signature known{"osmesa-llvmpipe", "vertices-color-low", bit(kLighting) | bit(kSpot) | bit(kPositional) | bit(kPoints)};
+  Signature known{"osmesa-llvmpipe", "vertices-color-low",
+                  bit(kLighting) | bit(kSpot) | bit(kPositional) | bit(kPoints)};
   Signature found{"osmesa-llvmpipe", "vertices-color-low", bit(kLighting) | bit(kSpot) | bit(kLines)};
-  EXPECT_TRUE(matches_known(found, known));   // the primitive kind is where it shows, not why
+  EXPECT_TRUE(matches_known(found, known));  // the primitive kind is where it shows, not why
   found.features |= bit(kTwoSide);
   EXPECT_FALSE(matches_known(found, known));
   // Pure geometry: the primitive kind must match (a polygon's clip is not the far-endpoint line clip).

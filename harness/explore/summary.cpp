@@ -12,12 +12,22 @@ namespace ff::explore {
 namespace {
 
 json found_json(const Found& f) {
-  json j{{"signature", f.sig.name()},   {"backend", f.sig.backend},     {"kind", f.sig.kind},
-         {"features", describe(f.sig.features)}, {"firstSignature", f.first.name()},
-         {"firstScene", f.firstScene},  {"firstSeconds", f.firstSeconds}, {"scenes", f.count},
-         {"reduced", f.reduced},        {"callsBefore", f.callsBefore}, {"callsAfter", f.callsAfter},
-         {"reduceRuns", f.tests},       {"reduceSeconds", f.reduceSeconds}, {"differs", f.message},
-         {"file", f.file},              {"case", f.text}};
+  json j{{"signature", f.sig.name()},
+         {"backend", f.sig.backend},
+         {"kind", f.sig.kind},
+         {"features", describe(f.sig.features)},
+         {"firstSignature", f.first.name()},
+         {"firstScene", f.firstScene},
+         {"firstSeconds", f.firstSeconds},
+         {"scenes", f.count},
+         {"reduced", f.reduced},
+         {"callsBefore", f.callsBefore},
+         {"callsAfter", f.callsAfter},
+         {"reduceRuns", f.tests},
+         {"reduceSeconds", f.reduceSeconds},
+         {"differs", f.message},
+         {"file", f.file},
+         {"case", f.text}};
   j["known"] = f.known ? json{{"case", f.known->caseName}, {"section", f.known->section}} : json(nullptr);
   return j;
 }
@@ -57,7 +67,11 @@ std::string summary_json(const ExploreSummary& s, const ExploreOptions& o) {
     for (const Found& f : s.found)
       if (f.known == &k && (!first || f.firstSeconds < first->firstSeconds)) first = &f;
     c["rediscovered"] = first != nullptr;
-    if (first) { c["bySignature"] = first->sig.name(); c["afterSeconds"] = first->firstSeconds; c["scene"] = first->firstScene; }
+    if (first) {
+      c["bySignature"] = first->sig.name();
+      c["afterSeconds"] = first->firstSeconds;
+      c["scene"] = first->firstScene;
+    }
     classes.push_back(c);
   }
   j["knownClasses"] = classes;
@@ -73,8 +87,8 @@ std::string summary_html(const ExploreSummary& s, const ExploreOptions& o) {
   h += "<h1>ffconform explore</h1>\n<p>" + esc(o.command) + "</p>\n<p>seed " + std::to_string(o.seed) + ", " +
        std::to_string(s.scenes) + " scenes in " + fmt(s.searchSeconds) + " s (" +
        fmt(s.searchSeconds > 0 ? s.scenes / s.searchSeconds : 0, "%.2f") + " scenes/s), " +
-       std::to_string(s.failingOutcomes) + " non-PASS outcomes, " + std::to_string(s.found.size()) +
-       " signatures; " + fmt(s.totalSeconds) + " s with reductions.";
+       std::to_string(s.failingOutcomes) + " non-PASS outcomes, " + std::to_string(s.found.size()) + " signatures; " +
+       fmt(s.totalSeconds) + " s with reductions.";
   if (s.invalidScenes) h += " <b>" + std::to_string(s.invalidScenes) + " invalid generated scenes.</b>";
   h += "</p>\n<h2>Known deviation classes</h2>\n<table><tr><th>case</th><th>section</th><th>signature</th>"
        "<th>rediscovered</th></tr>\n";

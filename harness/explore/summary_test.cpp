@@ -11,7 +11,9 @@ ExploreSummary sample() {
   ExploreSummary s;
   s.scenes = 10;
   s.searchSeconds = 4;
-  s.knownClasses.push_back({"extreme/spot_cutoff0_aligned", "GL 2.1 §2.14.1", "strict",
+  s.knownClasses.push_back({"extreme/spot_cutoff0_aligned",
+                            "GL 2.1 §2.14.1",
+                            "strict",
                             {"osmesa-llvmpipe", "vertices-color-low", bit(kLighting) | bit(kSpot)}});
   Found f;
   f.sig = {"osmesa-llvmpipe", "vertices-color-low", bit(kLighting) | bit(kSpot)};
