@@ -16,6 +16,7 @@
 #include "harness/base/suggest.h"
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
+#include "harness/explore/explore_cli.h"
 #include "harness/golden/golden.h"
 #include "harness/report/report.h"
 #include "harness/report/results.h"
@@ -317,6 +318,39 @@ int ff_main(int argc, char** argv) {
   mu->add_option("--out", mutOut, "also write the tables to this Markdown file");
   mu->add_option("--root", mutRoot, "project root (default: found above the cases)")->check(CLI::ExistingDirectory);
 
+  explore::ExploreOptions ex;
+  std::vector<std::string> exClassify;
+  bool exClassifying = false;
+  long exPrint = -1;
+  CLI::App* exp = app.add_subcommand("explore",
+                                     "differential random search: generate scenes, judge them as `run` does, reduce the "
+                                     "first scene of each new signature to DIR/found/<signature>.case");
+  exp->footer(kExitStatus);
+  exp->add_option("--backend,--backends", ex.backends, backend_help() + " (default osmesa)")
+      ->delimiter(',')
+      ->check(cli::backend_name());
+  exp->add_option("--seconds", ex.seconds, "search this many seconds")->check(cli::seconds(7 * 86400));
+  exp->add_option("--scenes", ex.scenes, "exactly scenes 0..N-1 (deterministic per seed)")
+      ->check(cli::whole_number("scenes", 1, 1000000000));
+  exp->add_option("--seed", ex.seed, "the scene stream (default 1)");
+  exp->add_option("--out", ex.outDir, "explore.json, explore.html, found/ (default out/explore)");
+  exp->add_option("-j,--jobs", ex.jobs, "parallel search jobs (processes), default 1")
+      ->check(cli::whole_number("jobs", 1, 256));
+  exp->add_option("--timeout", ex.timeoutSeconds, "per-run worker timeout in seconds, default 10")
+      ->check(cli::seconds(86400));
+  exp->add_option("--reduce-runs", ex.reduceTests, "oracle runs per reduction at most (default 300)")
+      ->check(cli::whole_number("reduce-runs", 1, 1000000));
+  exp->add_option("--reduce-seconds", ex.reduceSeconds, "wall clock per reduction (default 120)")
+      ->check(cli::seconds(86400));
+  exp->add_option("--max-reductions", ex.maxReductions, "new signatures reduced at most (default 40)")
+      ->check(cli::whole_number("max-reductions", 0, 1000000));
+  exp->add_option("--root", ex.root, "project root holding cases/ and golden/ (default .)")->check(CLI::ExistingDirectory);
+  exp->add_flag("--quiet", ex.quiet, "no progress lines");
+  exp->add_flag("--classify", exClassifying, "judge the given case files and print their signatures instead");
+  exp->add_option("files", exClassify, "case files for --classify")->check(cli::existing_path());
+  exp->add_option("--print", exPrint, "print generated scene I of --seed and exit")
+      ->check(cli::whole_number("print", 0, 1000000000));
+
   std::vector<std::string> listIn;
   CLI::App* li = app.add_subcommand("list", "list the cases that would run");
   li->add_option("cases", listIn, "case files or folders (default: cases)")->check(cli::existing_path());
@@ -337,6 +371,11 @@ int ff_main(int argc, char** argv) {
     if (app.got_subcommand(rep)) return cmd_report(reportIn, reportOut, reportBench, reportBaseline);
     if (app.got_subcommand(mu)) return cmd_mutants(mutIn, mutOut, mutRoot);
     if (app.got_subcommand(li)) return cmd_list(listIn);
+    if (app.got_subcommand(exp)) {
+      ex.command = "ffconform";
+      for (int i = 1; i < argc; ++i) ex.command += " " + std::string(argv[i]);
+      return explore::explore_command(ex, exClassify, exClassifying, exPrint);
+    }
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "ffconform: %s\n", e.what());
     return exit_code(ExitStatus::Usage);
