@@ -208,7 +208,9 @@ template <class S> class Machine {
       if (!batch_.has_pending()) return;
       const simd::BatchState st =
           simd::make_state(lighting_, features_, modelview_.top(), projection_.top().m, viewport_, depthRange_);
-      batch_.flush(opt_.batch, opt_.batchThreads, st, verts_, [&](const Vec4<S>& c) { track_ndc(c); });
+      // The batch tier plays an implementation under test, whose bounds are never used (a verdict's
+      // bounds are the oracle's or the live double tier's); only the clip magnitudes are tracked.
+      batch_.flush(opt_.batch, opt_.batchThreads, st, verts_, [&](const Vec4<S>& c) { track_clip_magnitude(c); });
     }
   }
 
