@@ -47,7 +47,8 @@ inline LooseBounds loose_bounds(const ErrorBounds& tight, const Magnitudes& m) {
   LooseBounds b;
   const double mag = std::isfinite(m.clip) ? m.clip : 0;
   // §2.1.1 per operation, §2.11.1 (divide, viewport), §2.12 (clip): window x/y and z.
-  b.position = std::max(tight.position, kOpsLoosePosition * kEps * m.extent * (1 + mag) + std::ldexp(1.0, -m.subpixelBits));
+  b.position =
+      std::max(tight.position, kOpsLoosePosition * kEps * m.extent * (1 + mag) + std::ldexp(1.0, -m.subpixelBits));
   b.depth = std::max(tight.depth, kOpsLoosePosition * kEps * (1 + mag) + std::ldexp(1.0, -24));
   // §2.14.1: the lighting terms scale with the light vector's conditioning (|P| + |V|) / |P − V|.
   const double eye = std::isfinite(m.eye) ? std::max(1.0, m.eye) : 1.0;

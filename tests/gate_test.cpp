@@ -112,8 +112,8 @@ TEST(Gate, KilledJobMakesTheRunIncompleteAndNamesTheMissingCases) {
     std::ofstream(out / stale) << R"({"cases":[{"case":"stale/from_another_run","backend":"osmesa-llvmpipe",)"
                                << R"("verdict":"PASS","file":"x.case"}],"environment":{},"seconds":0,"command":""})";
   }
-  const pid_t run = spawn_run("--backend osmesa -j 2 --quiet --no-report --out " + out.string() + " " + kSlowCases,
-                              out / "log.txt");
+  const pid_t run =
+      spawn_run("--backend osmesa -j 2 --quiet --no-report --out " + out.string() + " " + kSlowCases, out / "log.txt");
   std::vector<pid_t> jobs;
   for (int i = 0; i < 200 && jobs.size() < 2; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -178,8 +178,8 @@ TEST(Gate, VerdictsDoNotDependOnTheWorkingDirectory) {
                                   "lighting/material_back_per_vertex"});
   const Ran fromRoot = sh("cd " + kSrc + " && " + kBin + " run --backend osmesa,egl --require-agreement -j 2 --out " +
                           (out / "root").string() + list);
-  const Ran fromTmp = sh("cd " + out.string() + " && " + kBin + " run --backend osmesa,egl --require-agreement -j 2 --out " +
-                         (out / "tmp").string() + list);
+  const Ran fromTmp = sh("cd " + out.string() + " && " + kBin +
+                         " run --backend osmesa,egl --require-agreement -j 2 --out " + (out / "tmp").string() + list);
   EXPECT_EQ(fromRoot.status, 0) << fromRoot.output;
   EXPECT_EQ(fromTmp.status, fromRoot.status) << fromTmp.output;
   auto verdicts = [](const fs::path& p) {
@@ -234,7 +234,8 @@ TEST(Gate, NoCaseSelectedIsIncomplete) {
   const fs::path d = temp_dir("empty");
   fs::create_directories(d / "x.case");
   EXPECT_EQ(sh(kBin + " run --backend ref:float --out " + (d / "out").string() + " " + d.string()).status, 3);
-  EXPECT_EQ(sh(kBin + " run --backend ref:float --out " + (d / "out").string() + " " + (d / "x.case").string()).status, 3);
+  EXPECT_EQ(sh(kBin + " run --backend ref:float --out " + (d / "out").string() + " " + (d / "x.case").string()).status,
+            3);
   fs::remove_all(d);
 }
 
@@ -265,7 +266,25 @@ TEST(Gate, QuietShowsTheFailingCaseAndItsMessage) {
   EXPECT_NE(r.output.find("FAIL             extreme/spot_cutoff0_aligned [mutant:spot-strict-edge]"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("values within bounds"), std::string::npos) << r.output;  // the vertex layer's summary
-  EXPECT_EQ(r.output.find("clip/line_in_to_out"), std::string::npos) << r.output;    // a PASS stays quiet
+  EXPECT_EQ(r.output.find("clip/line_in_to_out"), std::string::npos) << r.output;   // a PASS stays quiet
+  fs::remove_all(out);
+}
+
+// llvmpipe's clipped vertex from 1e6 w is 0.047 px off: beyond the tight bound, within the loose one
+// (docs/error-model.md §6). QUALITY-WARNING is green unless --warnings-fail, and JUnit shows it.
+TEST(Gate, QualityWarningIsShownAndFailsOnlyWhenAsked) {
+#ifndef FFCONFORM_WITH_GL
+  GTEST_SKIP() << "built with FFCONFORM_WITH_GL=OFF";
+#endif
+  const fs::path out = temp_dir("qw");
+  const std::string c =
+      " --backend osmesa --quiet --no-report --out " + out.string() + cases({"clip/line_far_endpoint_1e6"});
+  const Ran plain = sh(kBin + " run" + c);
+  EXPECT_EQ(plain.status, 0) << plain.output;
+  EXPECT_NE(plain.output.find("QUALITY-WARNING  clip/line_far_endpoint_1e6 [osmesa-llvmpipe]"), std::string::npos)
+      << plain.output;
+  EXPECT_NE(slurp(out / "junit.xml").find("QUALITY-WARNING"), std::string::npos);
+  EXPECT_EQ(sh(kBin + " run --warnings-fail" + c).status, 1);
   fs::remove_all(out);
 }
 
@@ -276,7 +295,8 @@ TEST(Gate, StaleGoldenIsAnInputError) {
   fs::create_directories(root / "cases" / "clip");
   fs::create_directories(root / "golden" / "cases" / "clip");
   fs::copy_file(kSrc + "/golden/cases/clip/line_in_to_out.golden", root / "golden/cases/clip/line_in_to_out.golden");
-  std::ofstream(root / "cases/clip/line_in_to_out.case") << slurp(kSrc + "/cases/clip/line_in_to_out.case") << "# edit\n";
+  std::ofstream(root / "cases/clip/line_in_to_out.case")
+      << slurp(kSrc + "/cases/clip/line_in_to_out.case") << "# edit\n";
   const std::string c = " --backend ref:double --quiet --no-report --out " + (root / "out").string() + " " +
                         (root / "cases/clip/line_in_to_out.case").string();
   const Ran stale = sh(kBin + " run" + c);

@@ -50,8 +50,8 @@ void shard_from_environment(RunOptions& o) {
   const char* n = std::getenv("GTEST_TOTAL_SHARDS");
   const char* k = std::getenv("GTEST_SHARD_INDEX");
   if (!n && !k) return;
-  cli::parse_shard(std::string(k ? k : "0") + "/" + (n ? n : "1"), "GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS",
-                   o.shardIndex, o.shardCount);
+  cli::parse_shard(std::string(k ? k : "0") + "/" + (n ? n : "1"), "GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS", o.shardIndex,
+                   o.shardCount);
 }
 
 struct RunArgs {
@@ -66,7 +66,8 @@ void add_run(CLI::App& app, RunArgs& a) {
   r->add_option("cases", a.o.inputs, "case files or folders (default: <root>/cases)")->check(cli::existing_path());
   r->add_option("--backend,--backends", a.backends, backend_help())->delimiter(',')->check(cli::backend_name());
   r->add_option("--out", a.o.outDir, "results.json, junit.xml, report.html, images/ (default: out)");
-  r->add_option("-j,--jobs", a.o.jobs, "parallel jobs (processes), default 1")->check(cli::whole_number("jobs", 1, 256));
+  r->add_option("-j,--jobs", a.o.jobs, "parallel jobs (processes), default 1")
+      ->check(cli::whole_number("jobs", 1, 256));
   r->add_option("--timeout", a.o.timeoutSeconds, "per-case worker timeout in seconds, default 60")
       ->check(cli::seconds(86400));
   r->add_option("--tier", a.tier, "the live reference tier for --live-reference: " + join_names(tier_names()))
@@ -78,10 +79,12 @@ void add_run(CLI::App& app, RunArgs& a) {
       ->check(CLI::ExistingDirectory);
   r->add_flag("--require-agreement", a.o.requireAgreement,
               "fail the run when the real-GL backends disagree on a case's verdict");
-  r->add_flag("--allow-unsupported", a.o.allowUnsupported, "a backend that cannot run does not make the run incomplete");
+  r->add_flag("--allow-unsupported", a.o.allowUnsupported,
+              "a backend that cannot run does not make the run incomplete");
   r->add_flag("--warnings-fail", a.o.warningsFail, "QUALITY-WARNING counts as a failure");
   r->add_option("--bench-json", a.o.benchJson, "bench results to embed in the report (if the file exists)");
-  r->add_flag("--no-report", [&a](std::int64_t) { a.o.writeReport = false; }, "write no report.html");
+  r->add_flag(
+      "--no-report", [&a](std::int64_t) { a.o.writeReport = false; }, "write no report.html");
   r->add_flag("--quiet", a.o.quiet, "no progress; one line per result that is not PASS, and the summary");
 }
 
@@ -196,9 +199,10 @@ int cmd_list(const std::vector<std::string>& in) {
 }  // namespace
 
 int ff_main(int argc, char** argv) {
-  CLI::App app{"ffconform: a conformance suite for OpenGL fixed-function lighting, clipping and point/line "
-               "rasterization",
-               "ffconform"};
+  CLI::App app{
+      "ffconform: a conformance suite for OpenGL fixed-function lighting, clipping and point/line "
+      "rasterization",
+      "ffconform"};
   app.set_version_flag("--version", "ffconform " FFCONFORM_VERSION);
   app.require_subcommand(1, 1);
   app.footer(kExitStatus);
@@ -226,7 +230,8 @@ int ff_main(int argc, char** argv) {
   CLI::App* be = app.add_subcommand("bench", "speed/accuracy table per tier, side by side with Mesa");
   be->add_option("--out", bench.out, "where bench.json and bench.svg go (default: out/bench)");
   be->add_flag("--quick", bench.quick, "shorter timings and smaller scenes");
-  be->add_flag("--no-mesa", [&bench](std::int64_t) { bench.mesa = false; }, "skip the Mesa section");
+  be->add_flag(
+      "--no-mesa", [&bench](std::int64_t) { bench.mesa = false; }, "skip the Mesa section");
 
   std::vector<std::string> reportIn;
   std::string reportOut = "report.html", reportBench;
@@ -237,8 +242,9 @@ int ff_main(int argc, char** argv) {
 
   std::vector<std::string> mutIn;
   std::string mutOut, mutRoot;
-  CLI::App* mu = app.add_subcommand("mutants", "run every mutant reference; print the kill table and the legal "
-                                               "controls; exit 1 if a mutant survives or a control fails");
+  CLI::App* mu = app.add_subcommand("mutants",
+                                    "run every mutant reference; print the kill table and the legal "
+                                    "controls; exit 1 if a mutant survives or a control fails");
   mu->add_option("cases", mutIn, "case files or folders (default: cases)")->check(cli::existing_path());
   mu->add_option("--out", mutOut, "also write the tables to this Markdown file");
   mu->add_option("--root", mutRoot, "project root (default: found above the cases)")->check(CLI::ExistingDirectory);

@@ -6,8 +6,8 @@
 
 namespace ff {
 
-// The valid spelling closest to `word` (Levenshtein distance, case-insensitive), or "" when none is within max(2, |word|/3) edits (a guess
-// that far off would mislead more than it helps).
+// The valid spelling closest to `word` (Levenshtein distance, case-insensitive), or "" when none is within max(2,
+// |word|/3) edits (a guess that far off would mislead more than it helps).
 std::string suggest(std::string_view word, const std::vector<std::string>& valid);
 
 // "did you mean 'x'? " when suggest() finds one, else "".

@@ -25,9 +25,12 @@ bool any_call(const Scene& s, const std::function<bool(const Call&)>& p) {
 bool any_call_in_begin_end(const Scene& s, const std::function<bool(const Call&)>& p) {
   bool inside = false;
   for (const Call& c : s.calls) {
-    if (c.op == Op::Begin) inside = true;
-    else if (c.op == Op::End) inside = false;
-    else if (inside && p(c)) return true;
+    if (c.op == Op::Begin)
+      inside = true;
+    else if (c.op == Op::End)
+      inside = false;
+    else if (inside && p(c))
+      return true;
   }
   return false;
 }
@@ -61,9 +64,8 @@ size_t primitive_count(const Outputs& o) { return o.primitives.size(); }
 PartSet pred_FeedbackNotFlat(const RuleInput& in) {
   // GL 2.1 §2.14.7: with FLAT shading every vertex of a primitive takes the provoking vertex's colour,
   // and §5.3 feedback reports the colours as they go to rasterisation.
-  const bool flat = any_call(in.scene, [](const Call& c) {
-    return c.op == Op::ShadeModel && !c.e.empty() && c.e[0] == gl::FLAT;
-  });
+  const bool flat =
+      any_call(in.scene, [](const Call& c) { return c.op == Op::ShadeModel && !c.e.empty() && c.e[0] == gl::FLAT; });
   return flat ? part_bit(FailurePart::VertexColor) : 0;
 }
 
@@ -83,16 +85,15 @@ PartSet pred_PowZeroZero(const RuleInput& in) {
   // specular material and a specular light (LIGHT0's is (1,1,1,1) unless set) can show it.
   const Scene& s = in.scene;
   auto rgb_nonzero = [](const Call& c) { return c.v.size() >= 3 && (c.v[0] != 0 || c.v[1] != 0 || c.v[2] != 0); };
-  const bool zero = enabled(s, gl::LIGHTING) && any_call(s, [](const Call& c) {
-                      return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SHININESS && !c.v.empty() &&
-                             c.v[0] == 0;
-                    });
+  const bool zero =
+      enabled(s, gl::LIGHTING) && any_call(s, [](const Call& c) {
+        return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SHININESS && !c.v.empty() && c.v[0] == 0;
+      });
   const bool specMaterial = any_call(s, [&](const Call& c) {
     return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
   });
-  const bool lightSpecSet = any_call(s, [](const Call& c) {
-    return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR;
-  });
+  const bool lightSpecSet =
+      any_call(s, [](const Call& c) { return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR; });
   const bool specLight = !lightSpecSet || any_call(s, [&](const Call& c) {
     return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
   });
@@ -106,9 +107,8 @@ PartSet pred_BackMaterialStale(const RuleInput& in) {
   const bool twoSide = any_call(s, [](const Call& c) {
     return c.op == Op::LightModel && !c.e.empty() && c.e[0] == gl::LIGHT_MODEL_TWO_SIDE && !c.v.empty() && c.v[0] != 0;
   });
-  const bool materialPerVertex = any_call_in_begin_end(s, [](const Call& c) {
-    return c.op == Op::Material && !c.e.empty() && c.e[0] == gl::BACK;
-  });
+  const bool materialPerVertex = any_call_in_begin_end(
+      s, [](const Call& c) { return c.op == Op::Material && !c.e.empty() && c.e[0] == gl::BACK; });
   const bool colorMaterialBack =
       enabled(s, gl::COLOR_MATERIAL) &&
       any_call(s, [](const Call& c) { return c.op == Op::ColorMaterial && !c.e.empty() && c.e[0] == gl::BACK; }) &&

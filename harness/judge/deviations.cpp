@@ -38,8 +38,7 @@ Deviation parse_line(const std::string& raw, const std::string& path, int line) 
   size_t from = 0;
   for (int k = 0; k < 3; ++k) {
     cut[k] = raw.find('|', from);
-    if (cut[k] == std::string::npos)
-      fail(path, line, std::to_string(k) + " '|' where 3 are needed: " + form);
+    if (cut[k] == std::string::npos) fail(path, line, std::to_string(k) + " '|' where 3 are needed: " + form);
     from = cut[k] + 1;
   }
   Deviation d;
@@ -51,9 +50,10 @@ Deviation parse_line(const std::string& raw, const std::string& path, int line) 
   d.file = path;
   if (!valid_id(d.rule)) fail(path, line, "rule id '" + d.rule + "' must be [a-z0-9-]+: " + form);
   if (!is_deviation_predicate(d.predicate))
-    fail(path, line, "unknown predicate '" + d.predicate + "' for rule '" + d.rule + "'; " +
-                         did_you_mean(d.predicate, deviation_predicate_names()) +
-                         "predicates: " + join_names(deviation_predicate_names()));
+    fail(path, line,
+         "unknown predicate '" + d.predicate + "' for rule '" + d.rule + "'; " +
+             did_you_mean(d.predicate, deviation_predicate_names()) +
+             "predicates: " + join_names(deviation_predicate_names()));
   if (d.section.empty()) fail(path, line, "empty spec section for rule '" + d.rule + "': " + form);
   if (d.reason.empty()) fail(path, line, "empty reason for rule '" + d.rule + "': " + form);
   return d;
@@ -96,7 +96,7 @@ DeviationList parse_deviations(const std::string& text, const std::string& path)
 }
 
 DeviationList load_deviations(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     if (errno != ENOENT) throw DeviationFileError(path + ": " + std::strerror(errno));
     DeviationList empty;

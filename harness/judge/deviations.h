@@ -14,18 +14,19 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ff {
 
 // The parts a failing comparison is made of; a rule explains some of them.
-#define FF_FAILURE_PARTS(X)                                                   \
-  X(VertexColor, "vertex colours")                                            \
-  X(VertexPosition, "vertex positions")                                       \
-  X(VertexStructure, "primitive structure (count, kind or vertex count)")     \
-  X(Coverage, "coverage")                                                     \
-  X(PixelColor, "pixel colours")                                              \
-  X(Image, "image budget")                                                    \
+#define FF_FAILURE_PARTS(X)                                               \
+  X(VertexColor, "vertex colours")                                        \
+  X(VertexPosition, "vertex positions")                                   \
+  X(VertexStructure, "primitive structure (count, kind or vertex count)") \
+  X(Coverage, "coverage")                                                 \
+  X(PixelColor, "pixel colours")                                          \
+  X(Image, "image budget")                                                \
   X(NaN, "NaN pixels")
 
 enum class FailurePart : unsigned {
@@ -43,6 +44,11 @@ struct Deviation {
   int line = 0;           // where it is listed
   std::string predicate;  // FF_DEVIATION_PREDICATES name
   std::string file;       // which list it came from
+  Deviation() = default;
+  Deviation(std::string rule_, std::string section_, std::string reason_, int line_ = 0, std::string predicate_ = {},
+            std::string file_ = {})
+      : rule(std::move(rule_)), section(std::move(section_)), reason(std::move(reason_)), line(line_),
+        predicate(std::move(predicate_)), file(std::move(file_)) {}
 };
 
 struct DeviationList {

@@ -89,8 +89,8 @@ bool requirement_met(const std::string& req, const Outputs& gl) {
 
 bool within_loose_bound(const Scene& scene, const CompareResult& cmp, const CompareBounds& tight,
                         const ref::LooseBounds& loose) {
-  const PartSet precision = part_bit(FailurePart::VertexColor) | part_bit(FailurePart::VertexPosition) |
-                            part_bit(FailurePart::PixelColor);
+  const PartSet precision =
+      part_bit(FailurePart::VertexColor) | part_bit(FailurePart::VertexPosition) | part_bit(FailurePart::PixelColor);
   const PartSet failing = failing_parts(scene, cmp);
   if (!failing || (failing & ~precision)) return false;
   for (const VertexRow& r : cmp.rows) {
@@ -123,7 +123,7 @@ Judgement judge(const Scene& scene, const WorkerOutcome& worker, const CompareRe
       }
   if (!cmp) {
     if (scene.expect.noCrash) {
-      j.verdict = scene.expectFail ? Verdict::Fail : Verdict::Pass;
+      j.verdict = scene.expectFail ? Verdict::UnexpectedPass : Verdict::Pass;
       j.message = "defined outcome (no comparison needed)";
     } else {
       j.verdict = Verdict::BadOutput;
@@ -134,8 +134,10 @@ Judgement judge(const Scene& scene, const WorkerOutcome& worker, const CompareRe
   bool passed = cmp->passed() && !nan_failure(scene, cmp);
   const std::string why = failure_text(scene, *cmp);
   if (scene.expectFail) {
-    j.verdict = passed ? Verdict::Fail : Verdict::Pass;
-    j.message = "expect_fail case: " + (passed ? std::string("all layers within bounds") : why);
+    j.verdict = passed ? Verdict::UnexpectedPass : Verdict::Pass;
+    j.message = "expect_fail case: " + (passed ? std::string("all layers within bounds, so the checker let a wrong "
+                                                             "scene through")
+                                               : why);
     return j;
   }
   if (passed) {
@@ -160,8 +162,8 @@ Judgement judge(const Scene& scene, const WorkerOutcome& worker, const CompareRe
   }
   if (ctx.loose && ctx.bounds && within_loose_bound(scene, *cmp, *ctx.bounds, *ctx.loose)) {
     j.verdict = Verdict::QualityWarning;
-    j.message = "beyond the tight bound, within §2.1.1's loose bound (position " + std::to_string(ctx.loose->position) +
-                " px, colour " + std::to_string(ctx.loose->color) + "): " + why;
+    j.message = "beyond the tight bound, within §2.1.1's loose bound (position " +
+                std::to_string(ctx.loose->position) + " px, colour " + std::to_string(ctx.loose->color) + "): " + why;
     return j;
   }
   j.verdict = Verdict::Fail;

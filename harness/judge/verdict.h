@@ -15,15 +15,15 @@
 namespace ff {
 
 // id, name in results/reports, whether CI counts it as a failure
-#define FF_VERDICTS(X)                         \
-  X(Pass, "PASS", false)                       \
-  X(Fail, "FAIL", true)                        \
-  X(KnownDeviation, "KNOWN-DEVIATION", false)  \
-  X(QualityWarning, "QUALITY-WARNING", false)  \
-  X(UnexpectedPass, "UNEXPECTED-PASS", true)   \
-  X(Crash, "CRASH", true)                      \
-  X(Timeout, "TIMEOUT", true)                  \
-  X(Unsupported, "UNSUPPORTED", false)         \
+#define FF_VERDICTS(X)                        \
+  X(Pass, "PASS", false)                      \
+  X(Fail, "FAIL", true)                       \
+  X(KnownDeviation, "KNOWN-DEVIATION", false) \
+  X(QualityWarning, "QUALITY-WARNING", false) \
+  X(UnexpectedPass, "UNEXPECTED-PASS", true)  \
+  X(Crash, "CRASH", true)                     \
+  X(Timeout, "TIMEOUT", true)                 \
+  X(Unsupported, "UNSUPPORTED", false)        \
   X(BadOutput, "BAD-OUTPUT", true)
 
 enum class Verdict {
@@ -49,8 +49,8 @@ bool verdict_is_failure(Verdict);
 // How the implementation under test ended.
 struct WorkerOutcome {
   WorkerStatus status = WorkerStatus::Ok;
-  std::string message;           // the worker's words for a non-Ok status
-  const Outputs* gl = nullptr;   // its outputs when Ok (GL_VERSION, GL_EXTENSIONS for @requires)
+  std::string message;          // the worker's words for a non-Ok status
+  const Outputs* gl = nullptr;  // its outputs when Ok (GL_VERSION, GL_EXTENSIONS for @requires)
 };
 
 // What the reference side knows beyond the comparison: its outputs and the draws' magnitudes.
@@ -64,8 +64,8 @@ struct JudgeContext {
 
 struct Judgement {
   Verdict verdict = Verdict::Fail;
-  std::string message;                  // one line: why
-  std::optional<Deviation> deviation;   // the first rule that explained the failure, copied
+  std::string message;                 // one line: why
+  std::optional<Deviation> deviation;  // the first rule that explained the failure, copied
 };
 
 // The rules, in order:
@@ -76,7 +76,7 @@ struct Judgement {
 //      (scene.expect.noCrash) needs none;
 //   4. passed = cmp->passed(), and for a robustness case also no NaN in GL's image (the message says
 //      so: §2.14.9 converts final colours to fixed point, which has no NaN);
-//   5. scene.expectFail inverts it: an expect_fail case must fail;
+//   5. scene.expectFail inverts it: an expect_fail case must fail (one that passes is UnexpectedPass);
 //   6. failed: when the deviation rules explain every failing part, KnownDeviation naming the rule;
 //      else when every failure is a value within the loose precision bound, QualityWarning; else Fail,
 //      saying which parts a rule explains and which it does not;

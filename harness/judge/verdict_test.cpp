@@ -67,8 +67,8 @@ TEST(Verdict, ExpectFailInverts) {
   Scene s;
   s.expectFail = true;
   CompareResult p = passing(), f = failing_colour();
-  EXPECT_EQ(verdict_of(s, WorkerStatus::Ok, &f), Verdict::Pass);  // it must fail, and it does
-  EXPECT_EQ(verdict_of(s, WorkerStatus::Ok, &p), Verdict::Fail);  // the checker let a wrong scene through
+  EXPECT_EQ(verdict_of(s, WorkerStatus::Ok, &f), Verdict::Pass);            // it must fail, and it does
+  EXPECT_EQ(verdict_of(s, WorkerStatus::Ok, &p), Verdict::UnexpectedPass);  // the checker let a wrong scene through
 }
 
 TEST(Verdict, WorkerFatesWinOverEverything) {

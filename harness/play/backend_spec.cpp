@@ -24,8 +24,8 @@ std::span<const ref::Mutant> mutant_list(int k) {
 }
 
 [[noreturn]] void reject(const std::string& s, const std::vector<std::string>& valid, const std::string& what) {
-  throw std::invalid_argument("unknown " + what + " '" + s + "'; " + did_you_mean(s, valid) +
-                              "expected " + join_names(valid));
+  throw std::invalid_argument("unknown " + what + " '" + s + "'; " + did_you_mean(s, valid) + "expected " +
+                              join_names(valid));
 }
 
 }  // namespace

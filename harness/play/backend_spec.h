@@ -13,13 +13,13 @@
 namespace ff {
 
 // spelling, window system, Gallium driver ("" = the device's own GPU driver), EGL platform
-#define FF_GL_BACKENDS(X)                                \
-  X("osmesa", "osmesa", "llvmpipe", "")                  \
-  X("osmesa:llvmpipe", "osmesa", "llvmpipe", "")         \
-  X("osmesa:softpipe", "osmesa", "softpipe", "")         \
-  X("egl", "egl", "llvmpipe", "surfaceless")             \
-  X("egl:llvmpipe", "egl", "llvmpipe", "surfaceless")    \
-  X("egl:softpipe", "egl", "softpipe", "surfaceless")    \
+#define FF_GL_BACKENDS(X)                             \
+  X("osmesa", "osmesa", "llvmpipe", "")               \
+  X("osmesa:llvmpipe", "osmesa", "llvmpipe", "")      \
+  X("osmesa:softpipe", "osmesa", "softpipe", "")      \
+  X("egl", "egl", "llvmpipe", "surfaceless")          \
+  X("egl:llvmpipe", "egl", "llvmpipe", "surfaceless") \
+  X("egl:softpipe", "egl", "softpipe", "surfaceless") \
   X("egl-device", "egl", "", "device")
 
 // A real-GL backend: the worker opens it (harness/worker).

@@ -8,11 +8,11 @@
 namespace ff {
 
 // id, name on the command line and in goldens
-#define FF_TIERS(X)              \
-  X(Float, "float")              \
-  X(Double, "double")            \
-  X(LongDouble, "long-double")   \
-  X(Float128, "float128")        \
+#define FF_TIERS(X)            \
+  X(Float, "float")            \
+  X(Double, "double")          \
+  X(LongDouble, "long-double") \
+  X(Float128, "float128")      \
   X(Mpfr, "mpfr")
 
 enum class Tier {
@@ -30,8 +30,7 @@ inline constexpr Tier kAllTiers[] = {
 constexpr std::string_view tier_name(Tier t) {
   switch (t) {
 #define FF_X(id, name) \
-  case Tier::id:       \
-    return name;
+  case Tier::id: return name;
     FF_TIERS(FF_X)
 #undef FF_X
   }

@@ -58,8 +58,8 @@ std::string find_project_root(const std::vector<std::string>& caseFiles, const s
       root = r;
       first = f;
     } else if (r != root) {
-      throw std::invalid_argument("the cases come from two project roots (" + root.string() + " for " + first +
-                                  ", " + r.string() + " for " + f + "); run them separately or pass --root");
+      throw std::invalid_argument("the cases come from two project roots (" + root.string() + " for " + first + ", " +
+                                  r.string() + " for " + f + "); run them separately or pass --root");
     }
   }
   return root.string();

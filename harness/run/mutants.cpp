@@ -57,10 +57,13 @@ MutantTable run_mutant_table(const std::vector<std::string>& files, const CaseCo
   t.controlTable = "| legal control | cases that fail it (must be none) | count |\n|---|---|---|\n";
   for (ref::Mutant m : ref::kLegalControls) {
     Killers k = killers_of(m, eligible, ctx);
-    if (k.n == 0) k.list = "none";
-    else k.list = "**REJECTED** " + k.list, ++t.rejectedControls;
+    if (k.n == 0)
+      k.list = "none";
+    else
+      k.list = "**REJECTED** " + k.list, ++t.rejectedControls;
     t.controlTable += "| `" + std::string(ref::mutant_name(m)) + "` | " + k.list + " | " + std::to_string(k.n) + " |\n";
-    std::fprintf(stderr, "%-26s (legal control) failed by %zu case(s)\n", std::string(ref::mutant_name(m)).c_str(), k.n);
+    std::fprintf(stderr, "%-26s (legal control) failed by %zu case(s)\n", std::string(ref::mutant_name(m)).c_str(),
+                 k.n);
   }
   return t;
 }

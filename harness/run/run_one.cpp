@@ -40,7 +40,10 @@ CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
   b.pixelColor = e.color + 1.5 * e.gradient;
   b.derivation = e.derivation;
   for (const ToleranceOverride& t : s.tolerances) {
-    if (t.name == "color") { b.color = t.value; b.pixelColor = std::max(b.pixelColor, t.value); }
+    if (t.name == "color") {
+      b.color = t.value;
+      b.pixelColor = std::max(b.pixelColor, t.value);
+    }
     if (t.name == "position") b.position = t.value;
     if (t.name == "depth") b.depth = t.value;
     b.derivation += "; @tolerance " + t.name + " (" + t.reason + ")";

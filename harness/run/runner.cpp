@@ -51,7 +51,7 @@ void print_progress(const Progress& p, bool final) {
 
 std::map<std::string, std::string> run_environment() {
   std::map<std::string, std::string> env;
-  struct utsname u{};
+  struct utsname u {};
   if (uname(&u) == 0) env["host"] = std::string(u.sysname) + " " + u.release + " " + u.machine;
   env["cpus"] = std::to_string(sysconf(_SC_NPROCESSORS_ONLN));
   for (const char* v : {"GALLIUM_DRIVER", "LIBGL_ALWAYS_SOFTWARE", "EGL_PLATFORM", "LP_NUM_THREADS", "LP_PERF",
@@ -105,7 +105,7 @@ void print_sources(const RunOptions& opt, const CaseContext& ctx, const std::map
   line += "; deviation rules:";
   for (const Backend& b : opt.backends) {
     auto it = rules.find(b.label());
-    if (it == rules.end()) continue;
+    if (it == rules.end() || !b.is_gl()) continue;
     std::error_code ec;
     const bool exists = fs::exists(it->second.file, ec);
     line += " " + it->second.file + (exists ? " (" + std::to_string(it->second.rules.size()) + " rules)" : " (none)");
@@ -199,9 +199,9 @@ ExitStatus run_cases(const RunOptions& optIn) {
     if (static_cast<int>(i % opt.shardCount) == opt.shardIndex) files.push_back(all[i]);
   if (files.empty()) {
     std::fprintf(stderr, "ffconform: no case selected (%zu found%s); nothing was tested\n", all.size(),
-                 opt.shardCount > 1 ? (", shard " + std::to_string(opt.shardIndex) + "/" +
-                                       std::to_string(opt.shardCount)).c_str()
-                                    : "");
+                 opt.shardCount > 1
+                     ? (", shard " + std::to_string(opt.shardIndex) + "/" + std::to_string(opt.shardCount)).c_str()
+                     : "");
     return ExitStatus::Incomplete;
   }
   print_sources(opt, ctx, rules);
@@ -301,8 +301,8 @@ ExitStatus run_cases(const RunOptions& optIn) {
                  unavailable);
     incomplete = true;
   }
-  if (results.cases.size() == files.size() * opt.backends.size() && all.size() == files.size() &&
-      !ctx.root.empty() && !opt.quiet && discover_cases({(fs::path(ctx.root) / "cases").string()}).size() == all.size())
+  if (results.cases.size() == files.size() * opt.backends.size() && all.size() == files.size() && !ctx.root.empty() &&
+      !opt.quiet && discover_cases({(fs::path(ctx.root) / "cases").string()}).size() == all.size())
     warn_unused_rules(rules, results);
   std::string line;
   for (auto& [v, n] : counts) line += " " + std::string(verdict_name(v)) + "=" + std::to_string(n);

@@ -21,29 +21,29 @@ struct CaseContext {
   bool liveReference = false;    // compare against the live tier; no golden required
   Tier liveTier = Tier::Double;  // that tier
   double timeoutSeconds = 60;
-  std::string imagesDir;         // where non-PASS images go ("" = none written)
+  std::string imagesDir;  // where non-PASS images go ("" = none written)
   // The deviation rules per backend label, loaded once per run (run_cases fills it; run_one loads
   // a missing entry itself).
   const std::map<std::string, DeviationList>* rules = nullptr;
 };
 
 struct RunOptions {
-  std::vector<std::string> inputs;          // case files or folders (recursive); default: <root>/cases
-  std::vector<Backend> backends;            // parsed once by the CLI; default osmesa, egl
+  std::vector<std::string> inputs;  // case files or folders (recursive); default: <root>/cases
+  std::vector<Backend> backends;    // parsed once by the CLI; default osmesa, egl
   std::string outDir = "out";
-  std::string root;                         // --root; "" = the nearest folder above the cases with cases/ and golden/
+  std::string root;  // --root; "" = the nearest folder above the cases with cases/ and golden/
   int jobs = 1;
   double timeoutSeconds = 60;
-  Tier tier = Tier::Double;                 // the live reference tier (--live-reference, or --tier alone)
-  bool liveReference = false;               // no golden required: compare against the live tier
+  Tier tier = Tier::Double;    // the live reference tier (--live-reference, or --tier alone)
+  bool liveReference = false;  // no golden required: compare against the live tier
   bool quiet = false;
   bool writeReport = true;
-  bool requireAgreement = false;            // the real-GL backends must give every case the same verdict
-  bool allowUnsupported = false;            // a backend that cannot run is not an incomplete run
-  bool warningsFail = false;                // QUALITY-WARNING counts as a failure
+  bool requireAgreement = false;                   // the real-GL backends must give every case the same verdict
+  bool allowUnsupported = false;                   // a backend that cannot run is not an incomplete run
+  bool warningsFail = false;                       // QUALITY-WARNING counts as a failure
   std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
-  int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
-  std::string command;                      // the command line, for the record
+  int shardIndex = 0, shardCount = 1;              // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
+  std::string command;                             // the command line, for the record
 };
 
 // Sorted, de-duplicated list of *.case files under the inputs (a named file is kept as given).

@@ -21,7 +21,8 @@ CaseResult result(const std::string& name, const std::string& backend, Verdict v
 TEST(BackendAgreement, SameVerdictsAgree) {
   RunResults r;
   r.cases = {result("a", "osmesa-llvmpipe", Verdict::Pass), result("a", "egl-llvmpipe", Verdict::Pass),
-             result("b", "osmesa-llvmpipe", Verdict::KnownDeviation), result("b", "egl-llvmpipe", Verdict::KnownDeviation)};
+             result("b", "osmesa-llvmpipe", Verdict::KnownDeviation),
+             result("b", "egl-llvmpipe", Verdict::KnownDeviation)};
   EXPECT_TRUE(backend_disagreements(r).empty());
 }
 
@@ -47,8 +48,8 @@ TEST(BackendAgreement, ReferenceAndMutantBackendsAreNotCompared) {
 TEST(RunOne, RobustnessFailureForNaNPixelsSaysWhy) {
   CaseContext ctx;
   ctx.root = FF_SOURCE_DIR;
-  const CaseResult c =
-      run_one(std::string(FF_SOURCE_DIR) + "/cases/extreme/attenuation_all_zero.case", parse_any_backend("ref:double"), ctx);
+  const CaseResult c = run_one(std::string(FF_SOURCE_DIR) + "/cases/extreme/attenuation_all_zero.case",
+                               parse_any_backend("ref:double"), ctx);
   EXPECT_EQ(c.verdict, Verdict::Fail);
   EXPECT_GT(c.cmp.nanPixels, 0);
   EXPECT_NE(c.message.find("NaN pixel(s) in the image"), std::string::npos) << c.message;
@@ -61,7 +62,7 @@ TEST(Discovery, FindsCaseFilesRecursivelySortedAndKeepsExplicitFiles) {
   fs::create_directories(dir / "b");
   for (const char* f : {"b/z.case", "a.case", "b/notes.txt"}) std::ofstream(dir / f) << "# x\n";
   auto files = discover_cases({dir.string(), (dir / "missing.case").string()});
-  ASSERT_EQ(files.size(), 3u);   // a.case, b/z.case, and the named missing file (reported later as its error)
+  ASSERT_EQ(files.size(), 3u);  // a.case, b/z.case, and the named missing file (reported later as its error)
   EXPECT_NE(files[0].find("a.case"), std::string::npos);
   EXPECT_NE(files[1].find("b/z.case"), std::string::npos);
   EXPECT_NE(files[2].find("missing.case"), std::string::npos);
@@ -78,7 +79,8 @@ TEST(Root, FoundAboveTheCaseFilesAndCheckedWhenGiven) {
   fs::path other = fs::temp_directory_path() / "ff_root_test";
   fs::create_directories(other / "cases");
   fs::create_directories(other / "golden");
-  EXPECT_THROW(find_project_root({src + "/cases/a.case", (other / "cases/b.case").string()}, ""), std::invalid_argument);
+  EXPECT_THROW(find_project_root({src + "/cases/a.case", (other / "cases/b.case").string()}, ""),
+               std::invalid_argument);
   fs::remove_all(other);
 }
 
