@@ -31,8 +31,7 @@ inline constexpr Tier kAllTiers[] = {
 constexpr std::string_view tier_name(Tier t) {
   switch (t) {
 #define FF_X(id, name) \
-  case Tier::id:       \
-    return name;
+  case Tier::id: return name;
     FF_TIERS(FF_X)
 #undef FF_X
   }

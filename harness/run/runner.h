@@ -32,10 +32,10 @@ struct CaseContext {
 };
 
 struct RunOptions {
-  std::vector<std::string> inputs;          // case files or folders (recursive); default: <root>/cases
-  std::vector<Backend> backends;            // parsed once by the CLI; default osmesa, egl
+  std::vector<std::string> inputs;  // case files or folders (recursive); default: <root>/cases
+  std::vector<Backend> backends;    // parsed once by the CLI; default osmesa, egl
   std::string outDir = "out";
-  std::string root;                         // --root; "" = the nearest folder above the cases with cases/ and golden/
+  std::string root;  // --root; "" = the nearest folder above the cases with cases/ and golden/
   int jobs = 1;
   double timeoutSeconds = 60;               // per child: the reference's, then each backend's
   std::size_t maxMemoryBytes = 0;           // per child (RLIMIT_AS); 0: default_max_memory(jobs)
@@ -44,9 +44,9 @@ struct RunOptions {
   bool liveReference = false;               // no golden required: compare against the live tier
   bool quiet = false;
   bool writeReport = true;
-  bool requireAgreement = false;            // the real-GL backends must give every case the same verdict
-  bool allowUnsupported = false;            // a backend that cannot run is not an incomplete run
-  bool warningsFail = false;                // QUALITY-WARNING counts as a failure
+  bool requireAgreement = false;                   // the real-GL backends must give every case the same verdict
+  bool allowUnsupported = false;                   // a backend that cannot run is not an incomplete run
+  bool warningsFail = false;                       // QUALITY-WARNING counts as a failure
   std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
   std::string variant;                      // --variant NAME: also draw that reference variant (not judged)
   int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
