@@ -15,11 +15,15 @@ namespace ff {
 struct EnumName {
   std::string_view name;  // canonical spelling, no GL_ prefix
   gl::Enum value;
+  gl::arg::Kinds kinds;   // the arguments it may fill (ref/glenum.h)
 };
 
-// Every enum the suite knows, in glenum.h order. Values are not unique (POINTS == NO_ERROR == 0,
+// Every enum the suite knows, in the order of ref/glenum.h's FF_GL_ENUMS. Values are not unique (POINTS == NO_ERROR == 0,
 // LIGHT0 == COLOR_BUFFER_BIT == 0x4000): a value's name depends on the argument it fills.
 std::span<const EnumName> all_enum_names();
+
+// The names that may fill an argument of this kind, in list order (for the parser and its hints).
+std::vector<std::string_view> enum_names_of(gl::arg::Kinds kind);
 
 // "GL_LIGHT0" or "LIGHT0" -> LIGHT0's value; exact (case-sensitive) match only.
 std::optional<gl::Enum> enum_value(std::string_view name);

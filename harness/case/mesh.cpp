@@ -7,6 +7,9 @@
 #include <numbers>
 #include <utility>
 
+#include "harness/case/lexer.h"
+#include "harness/case/suggest.h"
+
 namespace ff {
 namespace {
 
@@ -193,6 +196,7 @@ Call make_call(Op op, std::vector<float> v, int line, int column, std::vector<gl
   c.v = std::move(v);
   c.line = line;
   c.column = column;
+  complete_call(c);
   return c;
 }
 
@@ -245,6 +249,78 @@ std::vector<Call> mesh_calls(const MeshSpec& s, int line, int column) {
   }
   calls.push_back(make_call(Op::End, {}, line, column));
   return calls;
+}
+
+// ----- @mesh vocabulary -----
+
+namespace {
+
+struct MeshKey {
+  std::string_view key;
+  unsigned kinds;  // bit per MeshKind
+};
+constexpr unsigned kAll = 0xF, kSph = 1, kEll = 2, kTor = 4, kImp = 8;
+constexpr MeshKey kMeshKeys[] = {
+    {"normals", kAll}, {"mode", kAll}, {"slices", kSph | kEll | kTor}, {"stacks", kSph | kEll | kTor},
+    {"grid", kImp}, {"surface", kImp}, {"radius", kSph | kImp}, {"a", kEll | kImp}, {"b", kEll | kImp},
+    {"c", kEll | kImp}, {"R", kTor | kImp}, {"r", kTor | kImp}};
+constexpr std::string_view kMeshKinds[] = {"sphere", "ellipsoid", "torus", "implicit"};
+
+}  // namespace
+
+std::span<const std::string_view> mesh_kind_names() { return kMeshKinds; }
+
+std::vector<std::string_view> mesh_keys_of(MeshKind kind) {
+  std::vector<std::string_view> v;
+  for (const MeshKey& k : kMeshKeys)
+    if (k.kinds & (1u << static_cast<unsigned>(kind))) v.push_back(k.key);
+  return v;
+}
+
+void set_mesh_key(MeshSpec& spec, const std::string& key, const std::string& val, const SourceLoc& at) {
+  const std::string usage = "expected: @mesh sphere|ellipsoid|torus|implicit key=value... (see docs/case-format.md)";
+  auto fail = [&](const std::string& msg, const std::string& hint) { throw UserError(at, msg, val, hint); };
+  auto integer = [&](int lo, int hi) {
+    if (val.find_first_not_of("0123456789") != std::string::npos || val.size() > 6 || std::stoi(val) < lo ||
+        std::stoi(val) > hi)
+      fail(key + " must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", usage);
+    return std::stoi(val);
+  };
+  auto positive = [&]() {
+    if (classify_number(val) == NumKind::Special) fail(key + " must be finite", usage);
+    const float f = parse_binary32(at.file, at.line, at.column, val, false);
+    if (!(f > 0)) fail(key + " must be positive", usage);
+    return static_cast<double>(f);
+  };
+  auto choice = [&](std::span<const std::string_view> names) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == val || (key == "mode" && strip_gl_prefix(val) == names[k])) return static_cast<int>(k);
+    fail("`" + val + "` is not a value of " + key, suggest(val, names) + "expected one of: " + join(names));
+    return 0;
+  };
+  static constexpr std::string_view normalsNames[] = {"face", "average", "gradient"};
+  static constexpr std::string_view modeNames[] = {"TRIANGLES"};
+  static constexpr std::string_view surfaceNames[] = {"sphere", "ellipsoid", "torus"};
+  if (key == "normals") spec.normals = static_cast<MeshNormals>(choice(normalsNames));
+  else if (key == "mode") choice(modeNames);
+  else if (key == "surface") spec.surface = static_cast<MeshKind>(choice(surfaceNames));
+  else if (key == "slices") spec.slices = integer(3, 1024);
+  else if (key == "stacks") spec.stacks = integer(spec.kind == MeshKind::Torus ? 3 : 2, 1024);
+  else if (key == "grid") spec.grid = integer(2, 128);
+  else if (key == "radius") spec.radius = positive();
+  else if (key == "a") spec.a = positive();
+  else if (key == "b") spec.b = positive();
+  else if (key == "c") spec.c = positive();
+  else if (key == "R") spec.R = positive();
+  else spec.r = positive();
+}
+
+long mesh_triangle_count(const MeshSpec& spec) {
+  switch (spec.kind) {
+    case MeshKind::Torus: return 2L * spec.slices * spec.stacks;
+    case MeshKind::Implicit: return -1;
+    default: return 2L * spec.slices * (spec.stacks - 1);
+  }
 }
 
 }  // namespace ff

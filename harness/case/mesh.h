@@ -4,8 +4,12 @@
 // computed from those rounded positions, in double, then rounded to binary32.
 #pragma once
 #include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
+#include "harness/case/error.h"
 #include "harness/case/scene.h"
 #include "ref/normals.h"
 
@@ -39,6 +43,21 @@ TriMesh tessellate(const MeshSpec& spec);
 // f(p) and grad f(p) of the spec's algebraic surface (implicit: of spec.surface).
 double surface_f(const MeshSpec& spec, const ref::Vec3<double>& p);
 ref::Vec3<double> surface_gradient(const MeshSpec& spec, const ref::Vec3<double>& p);
+
+// ---- @mesh's vocabulary (docs/case-format.md), for the directive's parser ----
+
+// "sphere" "ellipsoid" "torus" "implicit", in MeshKind order.
+std::span<const std::string_view> mesh_kind_names();
+// The keys a kind takes ("slices", "radius", ...), in documentation order.
+std::vector<std::string_view> mesh_keys_of(MeshKind kind);
+// Sets key=value (a key of spec.kind) on spec with its range check; a UserError at `at` (the value's
+// column) when the value is out of range or of the wrong form.
+void set_mesh_key(MeshSpec& spec, const std::string& key, const std::string& value, const SourceLoc& at);
+
+// Triangles the spec makes at most (rounding may drop a degenerate one), counted before any work: sphere/ellipsoid 2*slices*(stacks-1) (two fans
+// of `slices` at the poles, 2*slices per inner band), torus 2*slices*stacks; implicit: its lattice
+// cells grid^3 bound the work instead (the result is counted after polygonizing), so -1.
+long mesh_triangle_count(const MeshSpec& spec);
 
 // The calls @mesh expands to; each carries the directive's line and column.
 std::vector<Call> mesh_calls(const MeshSpec& spec, int line, int column);

@@ -1,5 +1,5 @@
-// The case-format parser: one test per class of malformed input, each checking the reported line,
-// column (1-based, counted by hand from the test's text) and hint; plus what well-formed text becomes.
+// The case-format parser: what well-formed text becomes, and the error tests that are more than
+// "this text gives this error" (those are files in testdata/errors, run by parser_errors_test.cpp).
 #include "harness/case/parser.h"
 
 #include <gmock/gmock.h>
@@ -42,144 +42,20 @@ TEST(ParserError, WhatHasLocationTokenAndHint) {
 
 // ---------------------------------------------------------------- unknown command
 
-TEST(ParserError, UnknownCommandSuggestsNearest) {
-  const UserError e = error_of("# comment\n\n  Lihgt LIGHT0 AMBIENT 1 1 1 1\n");
-  EXPECT_ERROR_AT(e, 3, 3);  // two spaces of indent
-  EXPECT_EQ(e.token, "Lihgt");
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `Light`?"));
-}
-
-TEST(ParserError, WrongCaseCommandIsAnErrorWithTheSpelling) {
-  const UserError e = error_of("enable LIGHTING\n");
-  EXPECT_ERROR_AT(e, 1, 1);
-  EXPECT_THAT(e.hint, HasSubstr("case-sensitive: write `Enable`"));
-}
-
-TEST(ParserError, CSpellingSuggestsTheSuiteSpelling) {
-  const UserError e = error_of("Begin POINTS\nglVertex3f 0 0 0\nEnd\n");
-  EXPECT_ERROR_AT(e, 2, 1);
-  EXPECT_THAT(e.hint, HasSubstr("write `Vertex`"));
-  EXPECT_THAT(error_of("Lightfv LIGHT0 AMBIENT 1 1 1 1\n").hint, HasSubstr("write `Light`"));
-}
-
-TEST(ParserError, FarOffCommandListsTheCommands) {
-  const UserError e = error_of("Xyzzyplugh\n");
-  EXPECT_ERROR_AT(e, 1, 1);
-  EXPECT_THAT(e.hint, HasSubstr("known commands: Enable, Disable"));
-}
-
 // ---------------------------------------------------------------- unknown enum
-
-TEST(ParserError, UnknownEnumSuggestsNearestValidForTheArgument) {
-  // "Enable " is 7 columns, so the enum starts at column 8.
-  const UserError e = error_of("Enable LIGTHING\n");
-  EXPECT_ERROR_AT(e, 1, 8);
-  EXPECT_EQ(e.token, "LIGTHING");
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `LIGHTING`?"));
-}
-
-TEST(ParserError, UnknownEnumSuggestionIsFromTheArgumentsClass) {
-  // POSITON is nearest to POSITION among light parameters. "Light LIGHT0 " = 13 columns.
-  const UserError e = error_of("Light LIGHT0 POSITON 0 0 1 0\n");
-  EXPECT_ERROR_AT(e, 1, 14);
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `POSITION`?"));
-}
-
-TEST(ParserError, LowerCaseEnumSaysUpperCase) {
-  const UserError e = error_of("Enable lighting\n");
-  EXPECT_ERROR_AT(e, 1, 8);
-  EXPECT_THAT(e.hint, HasSubstr("write `LIGHTING`"));
-}
 
 // ---------------------------------------------------------------- enum of the wrong class
 
-TEST(ParserError, EnumOfTheWrongClass) {
-  const UserError e = error_of("Enable DIFFUSE\n");
-  EXPECT_ERROR_AT(e, 1, 8);
-  EXPECT_THAT(e.what(), HasSubstr("is a GL enum but not a capability"));
-  EXPECT_THAT(e.hint, HasSubstr("expected one of: LIGHTING, LIGHT0"));
-}
-
-TEST(ParserError, MaterialParameterIsNotALightParameter) {
-  // "Light LIGHT0 " = 13 columns; SHININESS is a Material parameter.
-  const UserError e = error_of("Light LIGHT0 SHININESS 3\n");
-  EXPECT_ERROR_AT(e, 1, 14);
-  EXPECT_THAT(e.hint, HasSubstr("expected one of: AMBIENT, DIFFUSE, SPECULAR, POSITION"));
-}
-
-TEST(ParserError, NumberWhereAnEnumBelongs) {
-  const UserError e = error_of("Light 0 AMBIENT 1 1 1 1\n");
-  EXPECT_ERROR_AT(e, 1, 7);
-  EXPECT_THAT(e.what(), HasSubstr("expected a light, found the number `0`"));
-  EXPECT_THAT(e.hint, HasSubstr("LIGHT0"));
-}
-
 // ---------------------------------------------------------------- argument counts
 
-TEST(ParserError, TooFewArgumentsNamesTheMissingOneAndTheShape) {
-  // "Light LIGHT0 POSITION 0 0 1": the last token "1" is at column 27, so the missing w goes at 28.
-  const UserError e = error_of("Light LIGHT0 POSITION 0 0 1\n");
-  EXPECT_ERROR_AT(e, 1, 28);
-  EXPECT_EQ(e.token, "Light");
-  EXPECT_THAT(e.what(), HasSubstr("missing `w`"));
-  EXPECT_EQ(e.hint, "expected: Light LIGHTi POSITION x y z w");
-}
-
-TEST(ParserError, TooFewForAScalarParameter) {
-  // "Material FRONT SHININESS" ends at column 24, so the missing value is at 25.
-  const UserError e = error_of("Material FRONT SHININESS\n");
-  EXPECT_ERROR_AT(e, 1, 25);
-  EXPECT_EQ(e.hint, "expected: Material FACE SHININESS exponent");
-}
-
-TEST(ParserError, TooManyArgumentsPointsAtTheFirstExtra) {
-  // "Normal 0 0 1 5": tokens at 1, 8, 10, 12, 14.
-  const UserError e = error_of("Normal 0 0 1 5\n");
-  EXPECT_ERROR_AT(e, 1, 14);
-  EXPECT_EQ(e.token, "5");
-  EXPECT_EQ(e.hint, "expected: Normal nx ny nz");
-}
-
-TEST(ParserError, TrailingTokenAfterANoArgumentCommand) {
-  const UserError e = error_of("Begin POINTS\nEnd POINTS\n");
-  EXPECT_ERROR_AT(e, 2, 5);
-  EXPECT_EQ(e.hint, "expected: End");
-}
-
-TEST(ParserError, ColorTakesThreeOrFourButNotFive) {
-  EXPECT_NO_THROW(parse_case_text("Color 1 0 0\nColor 1 0 0 0.5\n", "t.case"));
-  const UserError e = error_of("Color 1 0 0 1 1\n");  // tokens at 1, 7, 9, 11, 13, 15
-  EXPECT_ERROR_AT(e, 1, 15);
-  EXPECT_EQ(e.hint, "expected: Color r g b [a]");
+TEST(Parser, ColorTakesThreeOrFourAndAlphaDefaultsToOne) {
+  // §2.7: Color3 sets alpha to 1; complete_call fills it, so every call holds four values.
+  const Scene s = parse_case_text("Color 1 0 0\nColor 1 0 0 0.5\n", "t.case");
+  EXPECT_EQ(s.calls[0].v, (std::vector<float>{1, 0, 0, 1}));
+  EXPECT_EQ(s.calls[1].v, (std::vector<float>{1, 0, 0, 0.5f}));
 }
 
 // ---------------------------------------------------------------- numbers
-
-TEST(ParserError, BadNumber) {
-  const UserError e = error_of("Normal 0 1.2.3 0\n");  // "Normal 0 " = 9 columns
-  EXPECT_ERROR_AT(e, 1, 10);
-  EXPECT_EQ(e.token, "1.2.3");
-  EXPECT_THAT(e.hint, HasSubstr("decimal"));
-  EXPECT_THAT(e.hint, HasSubstr("hex floats"));
-}
-
-TEST(ParserError, DecimalOverflowAndUnderflow) {
-  UserError e = error_of("Normal 1e39 0 0\n");
-  EXPECT_ERROR_AT(e, 1, 8);
-  EXPECT_THAT(e.what(), HasSubstr("outside the binary32 range"));
-  e = error_of("Normal 0 1e-50 0\n");
-  EXPECT_ERROR_AT(e, 1, 10);
-  EXPECT_THAT(e.what(), HasSubstr("underflows to zero"));
-  EXPECT_THAT(e.hint, HasSubstr("0x1p-149"));
-}
-
-TEST(ParserError, NanWithoutRobustness) {
-  const UserError e = error_of("Normal nan 0 1\n");
-  EXPECT_ERROR_AT(e, 1, 8);
-  EXPECT_THAT(e.hint, HasSubstr("@robustness"));
-  const UserError f = error_of("Normal 0 -inf 1\n");
-  EXPECT_ERROR_AT(f, 1, 10);
-}
 
 TEST(Parser, NanAndInfUnderRobustness) {
   // @robustness may come after the line it permits: it applies to the whole file.
@@ -200,13 +76,6 @@ TEST(Parser, HexFloatsAreExact) {
   EXPECT_EQ(bits(s.calls[0].v[0]), 0x3F7FFFFFu);
   EXPECT_EQ(bits(s.calls[0].v[1]), 0x80000001u);
   EXPECT_EQ(bits(s.calls[0].v[2]), 0x41400000u);
-}
-
-TEST(ParserError, InexactHexFloatIsAnError) {
-  // 0x1.0000001p0 needs 28 significand bits; binary32 has 24. "Normal 0 0 " = 11 columns.
-  const UserError e = error_of("Normal 0 0 0x1.0000001p0\n");
-  EXPECT_ERROR_AT(e, 1, 12);
-  EXPECT_THAT(e.hint, HasSubstr("nearest one is 0x1p+0"));
 }
 
 TEST(Parser, DecimalsRoundToNearestBinary32) {
@@ -260,13 +129,6 @@ TEST(Parser, CutoffAt180And90AreInRange) {
   EXPECT_NO_THROW(parse_case_text("Light LIGHT0 SPOT_CUTOFF 180\nLight LIGHT0 SPOT_CUTOFF 90\n", "t.case"));
 }
 
-TEST(ParserError, ViewportTakesIntegers) {
-  // glViewport takes GLint. "Viewport 0 0 " = 13 columns.
-  const UserError e = error_of("Viewport 0 0 1.5 64\n");
-  EXPECT_ERROR_AT(e, 1, 14);
-  EXPECT_THAT(e.hint, HasSubstr("GLint"));
-}
-
 TEST(Parser, ViewportTakesAnyNumberUnderRobustness) {
   // The player converts to GLint (saturating); the parser passes the floats through unchanged.
   const Scene s = parse_case_text("@robustness\nViewport nan 1e38 1.5 -inf\n", "t.case");
@@ -275,13 +137,6 @@ TEST(Parser, ViewportTakesAnyNumberUnderRobustness) {
   EXPECT_EQ(s.calls[0].v[1], 1e38f);
   EXPECT_EQ(s.calls[0].v[2], 1.5f);
   EXPECT_EQ(s.calls[0].v[3], -INFINITY);
-}
-
-TEST(ParserError, ProjectionStackOverflow) {
-  // The projection stack holds 2 matrices (GL's minimum): the second push overflows.
-  const UserError e = error_of("MatrixMode PROJECTION\nPushMatrix\nPushMatrix\n");
-  EXPECT_ERROR_AT(e, 3, 1);
-  EXPECT_THAT(e.what(), HasSubstr("overflow"));
 }
 
 TEST(Parser, BlendFuncTakesTwoFactorsAndKeepsItsLocation) {
@@ -295,45 +150,7 @@ TEST(Parser, BlendFuncTakesTwoFactorsAndKeepsItsLocation) {
   EXPECT_EQ(parse_case_text("BlendFunc GL_SRC_ALPHA ZERO\n", "t.case").calls[0].e[0], gl::SRC_ALPHA);
 }
 
-TEST(ParserError, BlendFuncRejectsUnmodelledFactorsWithTheirColumn) {
-  // "BlendFunc ONE " = 14 columns: SRC_COLOR (not modelled) is at column 15; nearest is SRC_ALPHA.
-  const UserError e = error_of("BlendFunc ONE SRC_COLOR\n");
-  EXPECT_ERROR_AT(e, 1, 15);
-  EXPECT_THAT(e.hint, HasSubstr("SRC_ALPHA"));
-  // A GL enum of another class (LIGHTING) at column 11; a missing DFACTOR goes after "BlendFunc ONE" (col 14).
-  EXPECT_ERROR_AT(error_of("BlendFunc LIGHTING ONE\n"), 1, 11);
-  EXPECT_ERROR_AT(error_of("BlendFunc ONE\n"), 1, 14);
-}
-
 // ---------------------------------------------------------------- Begin/End structure
-
-TEST(ParserError, FileEndingInsideBeginPointsAtTheBegin) {
-  const UserError e = error_of("Enable LIGHTING\n  Begin POINTS\n  Vertex 0 0\n");
-  EXPECT_ERROR_AT(e, 2, 3);
-  EXPECT_EQ(e.token, "Begin");
-  EXPECT_THAT(e.hint, HasSubstr("add `End`"));
-}
-
-TEST(ParserError, EndWithoutBegin) {
-  const UserError e = error_of("Begin POINTS\nEnd\nEnd\n");
-  EXPECT_ERROR_AT(e, 3, 1);
-  EXPECT_THAT(e.what(), HasSubstr("`End` without `Begin`"));
-  EXPECT_THAT(e.hint, HasSubstr("add `Begin MODE`"));
-}
-
-TEST(ParserError, NestedBegin) {
-  const UserError e = error_of("Begin POINTS\n Vertex 0 0\n Begin LINES\nEnd\n");
-  EXPECT_ERROR_AT(e, 3, 2);
-  EXPECT_THAT(e.hint, HasSubstr("`Begin` at line 1"));
-}
-
-TEST(ParserError, IllegalCallInsideBeginEnd) {
-  const UserError e = error_of("Begin TRIANGLES\n  Vertex 0 0\n  Enable LIGHTING\nEnd\n");
-  EXPECT_ERROR_AT(e, 3, 3);
-  EXPECT_EQ(e.token, "Enable");
-  EXPECT_THAT(e.hint, HasSubstr("only Normal, Color, SecondaryColor, Vertex and Material"));
-  EXPECT_THAT(e.hint, HasSubstr("line 1"));
-}
 
 TEST(Parser, MaterialIsAllowedInsideBeginEnd) {
   const Scene s = parse_case_text("Begin POINTS\nMaterial FRONT DIFFUSE 1 0 0 1\nVertex 0 0\nEnd\n", "t.case");
@@ -341,92 +158,7 @@ TEST(Parser, MaterialIsAllowedInsideBeginEnd) {
   EXPECT_EQ(s.calls[1].op, Op::Material);
 }
 
-TEST(ParserError, VertexOutsideBeginEnd) {
-  const UserError e = error_of("Vertex 0 0\n");
-  EXPECT_ERROR_AT(e, 1, 1);
-  EXPECT_THAT(e.hint, HasSubstr("between `Begin MODE` and `End`"));
-}
-
 // ---------------------------------------------------------------- directives
-
-TEST(ParserError, UnknownDirective) {
-  const UserError e = error_of("@titel spot edge\n");
-  EXPECT_ERROR_AT(e, 1, 1);
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `@title`?"));
-}
-
-TEST(ParserError, BadExpectBudgetRange) {
-  // "@expect image fuzzy " = 20 columns; "maxDifference=" = 14 more, so "3-1" starts at column 35.
-  const UserError e = error_of("@expect image fuzzy maxDifference=3-1 totalPixels=0-10\n");
-  EXPECT_ERROR_AT(e, 1, 35);
-  EXPECT_EQ(e.token, "3-1");
-  EXPECT_THAT(e.what(), HasSubstr("low end is above the high end"));
-  EXPECT_THAT(e.hint, HasSubstr("units of 1/255"));
-}
-
-TEST(ParserError, BadExpectBudgetKeyAndMissingKey) {
-  UserError e = error_of("@expect image fuzzy maxDiff=1 totalPixels=2\n");
-  EXPECT_ERROR_AT(e, 1, 21);
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `maxDifference=...`?"));
-  e = error_of("@expect image fuzzy maxDifference=1\n");  // the last token ends at column 36
-  EXPECT_ERROR_AT(e, 1, 36);
-  EXPECT_THAT(e.what(), HasSubstr("lacks `totalPixels`"));
-  e = error_of("@expect image fuzzy maxDifference=0-1 totalPixels=x\n");  // "totalPixels=" at 39, x at 51
-  EXPECT_ERROR_AT(e, 1, 51);
-  e = error_of("@expect image exact\n");
-  EXPECT_ERROR_AT(e, 1, 15);
-  EXPECT_THAT(e.hint, HasSubstr("@expect image fuzzy maxDifference=a-b totalPixels=c-d"));
-}
-
-TEST(ParserError, UnknownExpectation) {
-  const UserError e = error_of("@expect vertex\n");
-  EXPECT_ERROR_AT(e, 1, 9);
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `vertices`?"));
-}
-
-TEST(ParserError, ToleranceWithoutReason) {
-  // "@tolerance color 2": the value ends at column 18, so the missing reason is at 19.
-  const UserError e = error_of("@tolerance color 2\n");
-  EXPECT_ERROR_AT(e, 1, 19);
-  EXPECT_THAT(e.hint, HasSubstr("say why"));
-  // A comment is not a reason.
-  EXPECT_ERROR_AT(error_of("@tolerance color 2   # llvmpipe\n"), 1, 19);
-}
-
-TEST(ParserError, ToleranceUnknownNameAndNegativeValue) {
-  UserError e = error_of("@tolerance colour 2 because\n");
-  EXPECT_ERROR_AT(e, 1, 12);
-  EXPECT_THAT(e.hint, HasSubstr("did you mean `color`?"));
-  e = error_of("@tolerance depth -1 because\n");
-  EXPECT_ERROR_AT(e, 1, 18);
-}
-
-TEST(ParserError, BadSize) {
-  UserError e = error_of("@size 0 64\n");
-  EXPECT_ERROR_AT(e, 1, 7);
-  EXPECT_THAT(e.hint, HasSubstr("1 <= W, H <= 4096"));
-  e = error_of("@size 64 4097\n");
-  EXPECT_ERROR_AT(e, 1, 10);
-  e = error_of("@size 64\n");  // missing height after column 8
-  EXPECT_ERROR_AT(e, 1, 9);
-  e = error_of("@size 64 6.5\n");
-  EXPECT_ERROR_AT(e, 1, 10);
-  e = error_of("@size 64 64 1\n");
-  EXPECT_ERROR_AT(e, 1, 13);
-}
-
-TEST(ParserError, BadRequires) {
-  UserError e = error_of("@requires GL two\n");
-  EXPECT_ERROR_AT(e, 1, 14);
-  EXPECT_THAT(e.hint, HasSubstr("MAJOR.MINOR"));
-  e = error_of("@requires EXT_foo\n");
-  EXPECT_ERROR_AT(e, 1, 11);
-}
-
-TEST(ParserError, RobustnessTakesNoArguments) {
-  const UserError e = error_of("@robustness please\n");
-  EXPECT_ERROR_AT(e, 1, 13);
-}
 
 TEST(ParserError, ControlCharacter) {
   const UserError e = error_of("Enable\x01 LIGHTING\n");
@@ -525,7 +257,7 @@ TEST(Parser, DesignExampleScene) {
   EXPECT_EQ(s.calls[7].line, 12);
   EXPECT_EQ(s.calls[7].column, 2);  // after a tab, which counts as one column
   EXPECT_EQ(s.calls[8].op, Op::Vertex);
-  EXPECT_EQ(s.calls[8].v, (std::vector<float>{0, 0.5f, 0}));
+  EXPECT_EQ(s.calls[8].v, (std::vector<float>{0, 0.5f, 0, 1}));  // w = 1 filled in (§2.7)
   EXPECT_EQ(s.calls[8].column, 3);
   EXPECT_EQ(s.calls[10].e, std::vector<gl::Enum>{0x4100u});  // 0x4000 | 0x0100
   EXPECT_TRUE(s.expect.vertices);
@@ -633,7 +365,6 @@ TEST(Parser, MeshExpandsIntoCallsAtTheDirectivesLocation) {
   EXPECT_EQ(s.calls[50].op, Op::End);
   EXPECT_EQ(s.calls[51].op, Op::Disable);
 }
-
 
 // ---------------------------------------------------------------- robustness of the parser itself
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "harness/case/commands.h"
 #include "ref/glenum.h"
 
 namespace ff {
@@ -19,19 +20,11 @@ struct SourceLoc {
   std::string str() const { return file + ":" + std::to_string(line) + ":" + std::to_string(column); }
 };
 
-// GL 1.x entry points the suite supports, without the gl prefix and type suffix.
-enum class Op : std::uint8_t {
-  Enable, Disable, Light, LightModel, Material, ColorMaterial, FrontFace, CullFace, ShadeModel,
-  Normal, Color, SecondaryColor, Vertex, Begin, End,
-  MatrixMode, LoadIdentity, LoadMatrix, MultMatrix, Translate, Rotate, Scale, Ortho, Frustum,
-  LookAt, PushMatrix, PopMatrix,
-  Viewport, Scissor, DepthRange, ClipPlane, PointSize, LineWidth, ClearColor, Clear,
-  BlendFunc,
-};
 
-// One call. `e` holds enum arguments in order, `v` the numeric ones in order.
+// One call. `e` holds enum arguments in order, `v` the numeric ones in order, complete (every
+// optional value filled in by complete_call, harness/case/commands.h).
 // Examples: Light LIGHT0 POSITION 0 0 1 0 -> e={LIGHT0, POSITION}, v={0,0,1,0}
-//           Vertex 1 2 -> v={1,2} (z=0, w=1 are filled in by the player as GL does)
+//           Vertex 1 2 -> v={1,2,0,1}
 struct Call {
   Op op{};
   std::vector<gl::Enum> e;

@@ -1,3 +1,3 @@
 add_library(ff_golden STATIC golden.cpp bless.cpp)
-target_link_libraries(ff_golden PUBLIC ff_play ff_base PRIVATE ff_warnings)
+target_link_libraries(ff_golden PUBLIC ff_play ff_base PkgConfig::OIIO PRIVATE ff_warnings)
 ff_unit_tests(ff_golden golden_test.cpp)

@@ -1,4 +1,4 @@
-add_library(ff_play STATIC backend_spec.cpp ref_context.cpp ref_tier_float.cpp ref_tier_double.cpp
+add_library(ff_play STATIC backend_spec.cpp dispatch.cpp ref_context.cpp ref_tier_float.cpp ref_tier_double.cpp
                            ref_tier_long_double.cpp ref_tier_float128.cpp ref_tier_mpfr.cpp)
 target_link_libraries(ff_play PUBLIC ff_case PRIVATE ff_warnings)
 if(FFCONFORM_WITH_GL)

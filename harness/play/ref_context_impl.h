@@ -1,13 +1,16 @@
-// RefContext<S>: dispatches parsed calls to ref::Machine<S>. Included by the per-tier .cpp files only.
+// RefContext<S>: the reference as a Sink; dispatch() plays each call onto ref::Machine<S>.
+// Included by the per-tier .cpp files only.
 #pragma once
+#include <array>
 #include <optional>
 
 #include "harness/play/ref_context.h"
+#include "harness/play/sink.h"
 #include "ref/machine.h"
 
 namespace ff {
 
-template <class S> class RefContextT final : public RefContext {
+template <class S> class RefContextT final : public RefContext, private Sink {
  public:
   explicit RefContextT(const RefOptions& o) : opt_(o) {}
 
@@ -15,51 +18,60 @@ template <class S> class RefContextT final : public RefContext {
     machine_.emplace(w, h, ref::MachineOptions{opt_.variants, opt_.specialised});
   }
 
-  void call(const Call& c) override {
-    ref::Machine<S>& m = *machine_;
-    const float* v = c.v.data();
-    auto e = [&](size_t i) { return i < c.e.size() ? c.e[i] : gl::Enum(0); };
-    auto f = [&](size_t i, float def) { return i < c.v.size() ? c.v[i] : def; };
-    float pad[16] = {0, 0, 0, 1};   // GL pads 3-value colours with alpha 1
-    switch (c.op) {
-      case Op::Enable: m.enable(e(0), true); break;
-      case Op::Disable: m.enable(e(0), false); break;
-      case Op::Light: m.light(e(0), e(1), padded(c, pad)); break;
-      case Op::LightModel: m.light_model(e(0), padded(c, pad), e(1)); break;
-      case Op::Material: m.material(e(0), e(1), padded(c, pad)); break;
-      case Op::ColorMaterial: m.color_material(e(0), e(1)); break;
-      case Op::FrontFace: m.front_face(e(0)); break;
-      case Op::CullFace: m.cull_face(e(0)); break;
-      case Op::ShadeModel: m.shade_model(e(0)); break;
-      case Op::Normal: m.normal(f(0, 0), f(1, 0), f(2, 1)); break;
-      case Op::Color: m.color(f(0, 1), f(1, 1), f(2, 1), f(3, 1)); break;
-      case Op::SecondaryColor: m.secondary_color(f(0, 0), f(1, 0), f(2, 0)); break;
-      case Op::Vertex: m.vertex(f(0, 0), f(1, 0), f(2, 0), f(3, 1)); break;
-      case Op::Begin: m.begin(e(0)); break;
-      case Op::End: m.end(); break;
-      case Op::MatrixMode: m.matrix_mode(e(0)); break;
-      case Op::LoadIdentity: m.load_identity(); break;
-      case Op::LoadMatrix: m.load_matrix(v); break;
-      case Op::MultMatrix: m.mult_matrix(v); break;
-      case Op::Translate: m.translate(f(0, 0), f(1, 0), f(2, 0)); break;
-      case Op::Rotate: m.rotate(f(0, 0), f(1, 0), f(2, 0), f(3, 1)); break;
-      case Op::Scale: m.scale(f(0, 1), f(1, 1), f(2, 1)); break;
-      case Op::Ortho: m.ortho(v); break;
-      case Op::Frustum: m.frustum(v); break;
-      case Op::LookAt: m.look_at(v); break;
-      case Op::PushMatrix: m.push_matrix(); break;
-      case Op::PopMatrix: m.pop_matrix(); break;
-      case Op::Viewport: m.viewport(gl_int(f(0, 0)), gl_int(f(1, 0)), gl_int(f(2, 0)), gl_int(f(3, 0))); break;
-      case Op::Scissor: m.scissor(gl_int(f(0, 0)), gl_int(f(1, 0)), gl_int(f(2, 0)), gl_int(f(3, 0))); break;
-      case Op::DepthRange: m.depth_range(f(0, 0), f(1, 1)); break;
-      case Op::ClipPlane: m.clip_plane(e(0), padded(c, pad)); break;
-      case Op::PointSize: m.point_size(f(0, 1)); break;
-      case Op::LineWidth: m.line_width(f(0, 1)); break;
-      case Op::ClearColor: m.clear_color(padded(c, pad)); break;
-      case Op::Clear: m.clear(); break;
-      case Op::BlendFunc: m.blend_func(e(0), e(1)); break;
-    }
+  void call(const Call& c) override { dispatch(c, *this); }
+
+  // ---- Sink: each entry point onto ref::Machine<S> ----
+  void enable(gl::Enum cap) override { m().enable(cap, true); }
+  void disable(gl::Enum cap) override { m().enable(cap, false); }
+  void lightfv(gl::Enum light, gl::Enum pname, const float* v) override { m().light(light, pname, v); }
+  void light_modelfv(gl::Enum pname, const float* v) override { m().light_model(pname, v); }
+  void light_modeli(gl::Enum pname, int value) override {
+    const float none[4] = {0, 0, 0, 0};
+    m().light_model(pname, none, static_cast<gl::Enum>(value));
   }
+  void materialfv(gl::Enum face, gl::Enum pname, const float* v) override { m().material(face, pname, v); }
+  void color_material(gl::Enum face, gl::Enum mode) override { m().color_material(face, mode); }
+  void front_face(gl::Enum mode) override { m().front_face(mode); }
+  void cull_face(gl::Enum mode) override { m().cull_face(mode); }
+  void shade_model(gl::Enum mode) override { m().shade_model(mode); }
+  void normal3f(float x, float y, float z) override { m().normal(x, y, z); }
+  void color4f(float r, float g, float b, float a) override { m().color(r, g, b, a); }
+  void secondary_color3f(float r, float g, float b) override { m().secondary_color(r, g, b); }
+  void vertex4f(float x, float y, float z, float w) override { m().vertex(x, y, z, w); }
+  void begin(gl::Enum mode) override { m().begin(mode); }
+  void end() override { m().end(); }
+  void matrix_mode(gl::Enum mode) override { m().matrix_mode(mode); }
+  void load_identity() override { m().load_identity(); }
+  void load_matrixf(const float* v) override { m().load_matrix(v); }
+  void mult_matrixf(const float* v) override { m().mult_matrix(v); }
+  void translatef(float x, float y, float z) override { m().translate(x, y, z); }
+  void rotatef(float a, float x, float y, float z) override { m().rotate(a, x, y, z); }
+  void scalef(float x, float y, float z) override { m().scale(x, y, z); }
+  // Ortho/Frustum/ClipPlane take GLdouble; the case's values are binary32, so narrowing is exact.
+  void ortho(double l, double r, double b, double t, double n, double f) override {
+    m().ortho(floats(l, r, b, t, n, f).data());
+  }
+  void frustum(double l, double r, double b, double t, double n, double f) override {
+    m().frustum(floats(l, r, b, t, n, f).data());
+  }
+  void look_at(const float* v) override { m().look_at(v); }
+  void push_matrix() override { m().push_matrix(); }
+  void pop_matrix() override { m().pop_matrix(); }
+  void viewport(int x, int y, int w, int h) override { m().viewport(x, y, w, h); }
+  void scissor(int x, int y, int w, int h) override { m().scissor(x, y, w, h); }
+  void depth_range(double n, double f) override { m().depth_range(static_cast<float>(n), static_cast<float>(f)); }
+  void clip_plane(gl::Enum plane, const double* eq) override {
+    const float q[4] = {float(eq[0]), float(eq[1]), float(eq[2]), float(eq[3])};
+    m().clip_plane(plane, q);
+  }
+  void point_size(float size) override { m().point_size(size); }
+  void line_width(float width) override { m().line_width(width); }
+  void clear_color(float r, float g, float b, float a) override {
+    const float c[4] = {r, g, b, a};
+    m().clear_color(c);
+  }
+  void clear(gl::Enum) override { m().clear(); }
+  void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { m().blend_func(sfactor, dfactor); }
 
   Outputs finish() override {
     bounds_ = machine_->bounds();
@@ -70,17 +82,9 @@ template <class S> class RefContextT final : public RefContext {
   std::vector<ref::Features> draw_features() const override { return features_; }
 
  private:
-  // A GLint argument held as float: truncated toward zero, saturated to the int range, NaN -> 0
-  // (int(NaN) or int(1e38) would be undefined behaviour; the parser only admits |n| <= 2^24).
-  static int gl_int(float v) {
-    if (!(v == v)) return 0;
-    if (v >= 2147483520.0f) return 2147483520;   // largest float below 2^31
-    if (v <= -2147483648.0f) return -2147483647 - 1;
-    return static_cast<int>(v);
-  }
-  static const float* padded(const Call& c, float* pad) {
-    for (size_t i = 0; i < c.v.size() && i < 16; ++i) pad[i] = c.v[i];
-    return pad;
+  ref::Machine<S>& m() { return *machine_; }
+  static std::array<float, 6> floats(double a, double b, double c, double d, double e, double f) {
+    return {float(a), float(b), float(c), float(d), float(e), float(f)};
   }
   RefOptions opt_;
   std::optional<ref::Machine<S>> machine_;

@@ -13,37 +13,19 @@
 #include <stdexcept>
 
 #include "harness/play/gl/gl_context.h"
+#include "harness/play/sink.h"
 #include "ref/glenum.h"
 
 namespace ff {
 
 // ---- ref/glenum.h must equal the GL headers, value by value. ----
-#define FF_SAME_ENUM(name) static_assert(gl::name == GL_##name, "ref/glenum.h: " #name " differs from <GL/gl.h>");
-FF_SAME_ENUM(POINTS) FF_SAME_ENUM(LINES) FF_SAME_ENUM(LINE_LOOP) FF_SAME_ENUM(LINE_STRIP)
-FF_SAME_ENUM(TRIANGLES) FF_SAME_ENUM(TRIANGLE_STRIP) FF_SAME_ENUM(TRIANGLE_FAN) FF_SAME_ENUM(QUADS)
-FF_SAME_ENUM(QUAD_STRIP) FF_SAME_ENUM(POLYGON)
-FF_SAME_ENUM(FRONT) FF_SAME_ENUM(BACK) FF_SAME_ENUM(FRONT_AND_BACK) FF_SAME_ENUM(CW) FF_SAME_ENUM(CCW)
-FF_SAME_ENUM(POINT_SMOOTH) FF_SAME_ENUM(LINE_SMOOTH) FF_SAME_ENUM(LINE_STIPPLE) FF_SAME_ENUM(POLYGON_SMOOTH)
-FF_SAME_ENUM(CULL_FACE) FF_SAME_ENUM(LIGHTING) FF_SAME_ENUM(COLOR_MATERIAL) FF_SAME_ENUM(DEPTH_TEST)
-FF_SAME_ENUM(NORMALIZE) FF_SAME_ENUM(DITHER) FF_SAME_ENUM(BLEND) FF_SAME_ENUM(SCISSOR_TEST)
-FF_SAME_ENUM(RESCALE_NORMAL) FF_SAME_ENUM(MULTISAMPLE) FF_SAME_ENUM(COLOR_SUM)
-FF_SAME_ENUM(CLIP_PLANE0) FF_SAME_ENUM(LIGHT0)
-FF_SAME_ENUM(LIGHT_MODEL_LOCAL_VIEWER) FF_SAME_ENUM(LIGHT_MODEL_TWO_SIDE) FF_SAME_ENUM(LIGHT_MODEL_AMBIENT)
-FF_SAME_ENUM(LIGHT_MODEL_COLOR_CONTROL) FF_SAME_ENUM(SINGLE_COLOR) FF_SAME_ENUM(SEPARATE_SPECULAR_COLOR)
-FF_SAME_ENUM(AMBIENT) FF_SAME_ENUM(DIFFUSE) FF_SAME_ENUM(SPECULAR) FF_SAME_ENUM(POSITION)
-FF_SAME_ENUM(SPOT_DIRECTION) FF_SAME_ENUM(SPOT_EXPONENT) FF_SAME_ENUM(SPOT_CUTOFF)
-FF_SAME_ENUM(CONSTANT_ATTENUATION) FF_SAME_ENUM(LINEAR_ATTENUATION) FF_SAME_ENUM(QUADRATIC_ATTENUATION)
-FF_SAME_ENUM(EMISSION) FF_SAME_ENUM(SHININESS) FF_SAME_ENUM(AMBIENT_AND_DIFFUSE)
-FF_SAME_ENUM(MODELVIEW) FF_SAME_ENUM(PROJECTION) FF_SAME_ENUM(TEXTURE) FF_SAME_ENUM(FLAT) FF_SAME_ENUM(SMOOTH)
-FF_SAME_ENUM(NO_ERROR) FF_SAME_ENUM(INVALID_ENUM) FF_SAME_ENUM(INVALID_VALUE) FF_SAME_ENUM(INVALID_OPERATION)
-FF_SAME_ENUM(STACK_OVERFLOW) FF_SAME_ENUM(STACK_UNDERFLOW)
-FF_SAME_ENUM(RENDER) FF_SAME_ENUM(FEEDBACK) FF_SAME_ENUM(PASS_THROUGH_TOKEN) FF_SAME_ENUM(POINT_TOKEN)
-FF_SAME_ENUM(LINE_TOKEN) FF_SAME_ENUM(POLYGON_TOKEN) FF_SAME_ENUM(BITMAP_TOKEN) FF_SAME_ENUM(DRAW_PIXEL_TOKEN)
-FF_SAME_ENUM(COPY_PIXEL_TOKEN) FF_SAME_ENUM(LINE_RESET_TOKEN)
-FF_SAME_ENUM(ZERO) FF_SAME_ENUM(ONE) FF_SAME_ENUM(SRC_ALPHA) FF_SAME_ENUM(ONE_MINUS_SRC_ALPHA) FF_SAME_ENUM(FUNC_ADD)
-FF_SAME_ENUM(SUBPIXEL_BITS) FF_SAME_ENUM(MAX_LIGHTS) FF_SAME_ENUM(CLAMP_VERTEX_COLOR)
+#define FF_SAME_ENUM(name, value, kinds) \
+  static_assert(gl::name == GL_##name, "ref/glenum.h: " #name " differs from <GL/gl.h>");
+#define FF_SAME_ENUM_Y(ident, name, value, kinds) \
+  static_assert(gl::ident == GL_##name, "ref/glenum.h: " #name " differs from <GL/gl.h>");
+FF_GL_ENUMS(FF_SAME_ENUM, FF_SAME_ENUM_Y)
 #undef FF_SAME_ENUM
-static_assert(gl::FB_4D_COLOR_TEXTURE == GL_4D_COLOR_TEXTURE, "ref/glenum.h: FB_4D_COLOR_TEXTURE");
+#undef FF_SAME_ENUM_Y
 
 namespace {
 
@@ -76,103 +58,58 @@ GLFns load_gl(GLPlatform& p) {
   return f;
 }
 
-// glLight*/glMaterial*/glLightModel* read up to four values; unused slots are 0, and a colour given
-// as RGB gets alpha 1 (the initial alpha of every colour parameter, Table 2.11).
-std::array<GLfloat, 4> padded(const std::vector<float>& v, bool isColour) {
-  std::array<GLfloat, 4> a{0, 0, 0, 0};
-  for (std::size_t i = 0; i < v.size() && i < 4; ++i) a[i] = v[i];
-  if (isColour && v.size() == 3) a[3] = 1;
-  return a;
-}
-
-bool is_colour_pname(GLenum p) {
-  return p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR || p == GL_EMISSION ||
-         p == GL_AMBIENT_AND_DIFFUSE || p == GL_LIGHT_MODEL_AMBIENT;
-}
-
-float arg(const Call& c, std::size_t i, float dflt) { return i < c.v.size() ? c.v[i] : dflt; }
-GLenum en(const Call& c, std::size_t i) { return i < c.e.size() ? c.e[i] : 0; }
-
-void light_model(const GLFns& gl, const Call& c) {
-  // LightModel COLOR_CONTROL SEPARATE_SPECULAR_COLOR arrives as two enums; the rest as values.
-  if (c.e.size() >= 2) { gl.glLightModeli(c.e[0], static_cast<GLint>(c.e[1])); return; }
-  const auto a = padded(c.v, is_colour_pname(en(c, 0)));
-  gl.glLightModelfv(en(c, 0), a.data());
-}
-
-GLbitfield clear_mask(const Call& c) {
-  GLbitfield m = 0;
-  for (gl::Enum e : c.e) m |= e;
-  if (m == 0 && !c.v.empty()) m = static_cast<GLbitfield>(c.v[0]);
-  return m != 0 ? m : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT;
-}
-
-void look_at(const GLFns& gl, const Call& c) {
-  const auto m = look_at_rotation(c.v);
-  gl.glMultMatrixf(m.data());
-  gl.glTranslatef(-arg(c, 0, 0), -arg(c, 1, 0), -arg(c, 2, 0));
-}
-
-void transform_call(const GLFns& gl, const Call& c) {
-  switch (c.op) {
-    case Op::MatrixMode: gl.glMatrixMode(en(c, 0)); break;
-    case Op::LoadIdentity: gl.glLoadIdentity(); break;
-    case Op::LoadMatrix: gl.glLoadMatrixf(c.v.data()); break;   // column-major, as the parser stores it
-    case Op::MultMatrix: gl.glMultMatrixf(c.v.data()); break;
-    case Op::Translate: gl.glTranslatef(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0)); break;
-    case Op::Rotate: gl.glRotatef(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 0)); break;
-    case Op::Scale: gl.glScalef(arg(c, 0, 1), arg(c, 1, 1), arg(c, 2, 1)); break;
-    case Op::Ortho: gl.glOrtho(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 0), arg(c, 4, 0), arg(c, 5, 0)); break;
-    case Op::Frustum: gl.glFrustum(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 0), arg(c, 4, 0), arg(c, 5, 0)); break;
-    case Op::LookAt: look_at(gl, c); break;
-    case Op::PushMatrix: gl.glPushMatrix(); break;
-    case Op::PopMatrix: gl.glPopMatrix(); break;
-    default: break;
+// Real GL as a Sink: each entry point 1:1 onto the context's GL (dispatch() decodes the calls).
+class GLSink final : public Sink {
+ public:
+  explicit GLSink(const GLFns& gl) : gl_(gl) {}
+  void enable(gl::Enum cap) override { gl_.glEnable(cap); }
+  void disable(gl::Enum cap) override { gl_.glDisable(cap); }
+  void lightfv(gl::Enum light, gl::Enum pname, const float* v) override { gl_.glLightfv(light, pname, v); }
+  void light_modelfv(gl::Enum pname, const float* v) override { gl_.glLightModelfv(pname, v); }
+  void light_modeli(gl::Enum pname, int value) override { gl_.glLightModeli(pname, value); }
+  void materialfv(gl::Enum face, gl::Enum pname, const float* v) override { gl_.glMaterialfv(face, pname, v); }
+  void color_material(gl::Enum face, gl::Enum mode) override { gl_.glColorMaterial(face, mode); }
+  void front_face(gl::Enum mode) override { gl_.glFrontFace(mode); }
+  void cull_face(gl::Enum mode) override { gl_.glCullFace(mode); }
+  void shade_model(gl::Enum mode) override { gl_.glShadeModel(mode); }
+  void normal3f(float x, float y, float z) override { gl_.glNormal3f(x, y, z); }
+  void color4f(float r, float g, float b, float a) override { gl_.glColor4f(r, g, b, a); }
+  void secondary_color3f(float r, float g, float b) override {
+    if (gl_.glSecondaryColor3f) gl_.glSecondaryColor3f(r, g, b);
   }
-}
-
-void state_call(const GLFns& gl, const Call& c) {
-  switch (c.op) {
-    case Op::Enable: gl.glEnable(en(c, 0)); break;
-    case Op::Disable: gl.glDisable(en(c, 0)); break;
-    case Op::Light: gl.glLightfv(en(c, 0), en(c, 1), padded(c.v, is_colour_pname(en(c, 1))).data()); break;
-    case Op::LightModel: light_model(gl, c); break;
-    case Op::Material: gl.glMaterialfv(en(c, 0), en(c, 1), padded(c.v, is_colour_pname(en(c, 1))).data()); break;
-    case Op::ColorMaterial: gl.glColorMaterial(en(c, 0), en(c, 1)); break;
-    case Op::FrontFace: gl.glFrontFace(en(c, 0)); break;
-    case Op::CullFace: gl.glCullFace(en(c, 0)); break;
-    case Op::ShadeModel: gl.glShadeModel(en(c, 0)); break;
-    case Op::Viewport: gl.glViewport(GLint(arg(c, 0, 0)), GLint(arg(c, 1, 0)), GLsizei(arg(c, 2, 0)), GLsizei(arg(c, 3, 0))); break;
-    case Op::Scissor: gl.glScissor(GLint(arg(c, 0, 0)), GLint(arg(c, 1, 0)), GLsizei(arg(c, 2, 0)), GLsizei(arg(c, 3, 0))); break;
-    case Op::DepthRange: gl.glDepthRange(arg(c, 0, 0), arg(c, 1, 1)); break;
-    case Op::ClipPlane: {
-      const GLdouble eq[4] = {arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 0)};
-      gl.glClipPlane(en(c, 0), eq);
-      break;
-    }
-    case Op::PointSize: gl.glPointSize(arg(c, 0, 1)); break;
-    case Op::LineWidth: gl.glLineWidth(arg(c, 0, 1)); break;
-    case Op::ClearColor: gl.glClearColor(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 0)); break;
-    case Op::Clear: gl.glClear(clear_mask(c)); break;
-    case Op::BlendFunc: gl.glBlendFunc(en(c, 0), en(c, 1)); break;   // §4.1.8; the equation stays FUNC_ADD
-    default: transform_call(gl, c); break;
+  void vertex4f(float x, float y, float z, float w) override { gl_.glVertex4f(x, y, z, w); }
+  void begin(gl::Enum mode) override { gl_.glBegin(mode); }
+  void end() override { gl_.glEnd(); }
+  void matrix_mode(gl::Enum mode) override { gl_.glMatrixMode(mode); }
+  void load_identity() override { gl_.glLoadIdentity(); }
+  void load_matrixf(const float* m) override { gl_.glLoadMatrixf(m); }
+  void mult_matrixf(const float* m) override { gl_.glMultMatrixf(m); }
+  void translatef(float x, float y, float z) override { gl_.glTranslatef(x, y, z); }
+  void rotatef(float a, float x, float y, float z) override { gl_.glRotatef(a, x, y, z); }
+  void scalef(float x, float y, float z) override { gl_.glScalef(x, y, z); }
+  void ortho(double l, double r, double b, double t, double n, double f) override { gl_.glOrtho(l, r, b, t, n, f); }
+  void frustum(double l, double r, double b, double t, double n, double f) override { gl_.glFrustum(l, r, b, t, n, f); }
+  // gluLookAt without GLU: its rotation, then the eye's translation.
+  void look_at(const float* v) override {
+    const auto m = look_at_rotation(std::vector<float>(v, v + 9));
+    gl_.glMultMatrixf(m.data());
+    gl_.glTranslatef(-v[0], -v[1], -v[2]);
   }
-}
+  void push_matrix() override { gl_.glPushMatrix(); }
+  void pop_matrix() override { gl_.glPopMatrix(); }
+  void viewport(int x, int y, int w, int h) override { gl_.glViewport(x, y, w, h); }
+  void scissor(int x, int y, int w, int h) override { gl_.glScissor(x, y, w, h); }
+  void depth_range(double n, double f) override { gl_.glDepthRange(n, f); }
+  void clip_plane(gl::Enum plane, const double* eq) override { gl_.glClipPlane(plane, eq); }
+  void point_size(float size) override { gl_.glPointSize(size); }
+  void line_width(float width) override { gl_.glLineWidth(width); }
+  void clear_color(float r, float g, float b, float a) override { gl_.glClearColor(r, g, b, a); }
+  void clear(gl::Enum mask) override { gl_.glClear(mask); }
+  void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { gl_.glBlendFunc(sfactor, dfactor); }
 
-// One call, 1:1 onto GL. Vertex fills z = 0, w = 1 and Color a = 1 as the GL entry points do (§2.7).
-void dispatch(const GLFns& gl, const Call& c) {
-  switch (c.op) {
-    case Op::Begin: gl.glBegin(en(c, 0)); break;
-    case Op::End: gl.glEnd(); break;
-    case Op::Vertex: gl.glVertex4f(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0), arg(c, 3, 1)); break;
-    case Op::Normal: gl.glNormal3f(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 1)); break;
-    case Op::Color: gl.glColor4f(arg(c, 0, 1), arg(c, 1, 1), arg(c, 2, 1), arg(c, 3, 1)); break;
-    case Op::SecondaryColor:
-      if (gl.glSecondaryColor3f) gl.glSecondaryColor3f(arg(c, 0, 0), arg(c, 1, 0), arg(c, 2, 0));
-      break;
-    default: state_call(gl, c); break;
-  }
-}
+ private:
+  const GLFns& gl_;
+};
 
 // Reads every raised error flag (§2.5: several may be set; each glGetError clears one).
 void drain_errors(const GLFns& gl, std::vector<std::uint32_t>* errors, std::vector<std::pair<std::string, std::string>>* info,
@@ -211,6 +148,7 @@ struct ErrorSink {
 // Plays the calls; with markDraws, a glPassThrough(k) precedes the k-th Begin so feedback tells
 // which draw produced which primitive. glGetError after every call outside Begin/End.
 void replay(const GLFns& gl, const std::vector<Call>& calls, bool markDraws, ErrorSink sink) {
+  GLSink glSink(gl);
   bool inBegin = false;
   int draws = 0;
   for (std::size_t i = 0; i < calls.size(); ++i) {
@@ -220,7 +158,7 @@ void replay(const GLFns& gl, const std::vector<Call>& calls, bool markDraws, Err
       ++draws;
       inBegin = true;
     }
-    dispatch(gl, c);
+    dispatch(c, glSink);
     if (c.op == Op::End) inBegin = false;
     if (!inBegin) drain_errors(gl, sink.errors, sink.info, i, c);
   }

@@ -1,0 +1,117 @@
+// The parser's inside, shared by its files (parser.cpp: the driver; commands.cpp: the command
+// table and arguments; directives.cpp: the @ lines). Not for use outside harness/case.
+#pragma once
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/case/enum_names.h"
+#include "harness/case/error.h"
+#include "harness/case/lexer.h"
+#include "harness/case/parser.h"
+
+namespace ff::parse {
+
+// An enum argument: what it is called in messages, and which enums fill it (ref/glenum.h kinds).
+struct EnumClass {
+  std::string_view what;
+  gl::arg::Kinds kind;
+};
+
+class Parser;
+
+// Reads one command's arguments left to right against a usage string such as
+// "Light LIGHTi POSITION x y z w": usage word k names argument k, so a missing one is named.
+class Args {
+ public:
+  Args(Parser& p, const Line& L) : p_(p), L_(L) {}
+  void usage(std::string u) { usage_ = std::move(u); }
+  const std::string& usage() const { return usage_; }
+  bool more() const { return i_ < L_.tokens.size(); }
+  const Token& command() const { return L_.tokens[0]; }
+  const Token& last() const { return L_.tokens[i_ - 1]; }  // the token read most recently
+  const Line& line() const { return L_; }
+  const Token& raw() { return next(); }  // the next token, unparsed
+
+  gl::Enum enum_arg(const EnumClass& cls);
+  float number();
+  float integer();
+  std::vector<float> numbers(int n) {
+    std::vector<float> v;
+    for (int k = 0; k < n; ++k) v.push_back(number());
+    return v;
+  }
+  void done();  // no trailing token
+
+ private:
+  [[noreturn]] void missing();
+  const Token& next() {
+    if (!more()) missing();
+    return L_.tokens[i_++];
+  }
+  Parser& p_;
+  const Line& L_;
+  std::size_t i_ = 1;
+  std::string usage_;
+};
+
+class Parser {
+ public:
+  Parser(Scene& s, bool robust, const ParseLimits& limits) : s_(s), robust_(robust), limits_(limits) {}
+
+  [[noreturn]] void fail(int line, int col, std::string msg, std::string token, std::string hint) const {
+    throw UserError({s_.file, line, col}, std::move(msg), std::move(token), std::move(hint));
+  }
+  [[noreturn]] void fail(int line, const Token& t, std::string msg, std::string hint) const {
+    fail(line, t.col, std::move(msg), t.text, std::move(hint));
+  }
+  // An out-of-range value: an error unless the case is a @robustness case (GL then reports it).
+  void require(bool ok, int line, const Token& t, std::string msg, std::string hint) const {
+    if (!ok && !robust_) fail(line, t, std::move(msg), hint + " (allowed in an @robustness case)");
+  }
+  bool robust() const { return robust_; }
+  float parse_number(int line, int col, std::string_view text) const {
+    return parse_binary32(s_.file, line, col, text, robust_);
+  }
+
+  void parse_line(const Line& L) {
+    if (L.tokens.empty()) return;
+    if (L.tokens[0].text.starts_with("@"))
+      directive(L);
+    else
+      command(L);
+  }
+  void finish();
+
+  // State the validation needs (GL's rules on Begin/End and the matrix stacks).
+  std::optional<Token> openBegin;
+  int beginLine = 0;
+  gl::Enum matrixMode = gl::MODELVIEW;
+  int modelviewDepth = 1, projectionDepth = 1;
+
+ private:
+  void command(const Line& L);  // commands.cpp
+  void unknown_command(const Line& L) const;
+  void directive(const Line& L);  // directives.cpp
+  void dir_title(const Line& L);
+  void dir_tags(const Line& L);
+  void dir_size(const Line& L);
+  void dir_expect(const Line& L);
+  void dir_expect_image(const Line& L, std::size_t i);
+  void dir_tolerance(const Line& L);
+  void dir_requires(const Line& L);
+  void dir_robustness(const Line& L);
+  void dir_mesh(const Line& L);
+  int directive_int(const Line& L, const Token& t, const std::string& what) const;
+
+  Scene& s_;
+  bool robust_;
+  ParseLimits limits_;
+  bool sawExpect_ = false;
+  int titleLine_ = 0, sizeLine_ = 0, robustLine_ = 0;
+  std::set<std::string> tolNames_;
+};
+
+}  // namespace ff::parse

@@ -1,0 +1,60 @@
+// The GL-shaped sink a case's calls are played into (the dEQP sglr::Context pattern): one typed
+// virtual per entry point, implemented by the reference (ref_context_impl.h) and by real GL
+// (gl/gl_context.cpp) under the same names. dispatch() is the one decoder from a Call to them.
+#pragma once
+#include "harness/case/scene.h"
+
+namespace ff {
+
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  virtual void enable(gl::Enum cap) = 0;
+  virtual void disable(gl::Enum cap) = 0;
+  virtual void lightfv(gl::Enum light, gl::Enum pname, const float* v) = 0;  // four values
+  virtual void light_modelfv(gl::Enum pname, const float* v) = 0;            // four values
+  virtual void light_modeli(gl::Enum pname, int value) = 0;
+  virtual void materialfv(gl::Enum face, gl::Enum pname, const float* v) = 0;  // four values
+  virtual void color_material(gl::Enum face, gl::Enum mode) = 0;
+  virtual void front_face(gl::Enum mode) = 0;
+  virtual void cull_face(gl::Enum mode) = 0;
+  virtual void shade_model(gl::Enum mode) = 0;
+  virtual void normal3f(float x, float y, float z) = 0;
+  virtual void color4f(float r, float g, float b, float a) = 0;
+  virtual void secondary_color3f(float r, float g, float b) = 0;
+  virtual void vertex4f(float x, float y, float z, float w) = 0;
+  virtual void begin(gl::Enum mode) = 0;
+  virtual void end() = 0;
+  virtual void matrix_mode(gl::Enum mode) = 0;
+  virtual void load_identity() = 0;
+  virtual void load_matrixf(const float* m) = 0;  // column-major
+  virtual void mult_matrixf(const float* m) = 0;
+  virtual void translatef(float x, float y, float z) = 0;
+  virtual void rotatef(float angle, float x, float y, float z) = 0;
+  virtual void scalef(float x, float y, float z) = 0;
+  virtual void ortho(double l, double r, double b, double t, double n, double f) = 0;
+  virtual void frustum(double l, double r, double b, double t, double n, double f) = 0;
+  virtual void look_at(const float* eyeCenterUp) = 0;  // gluLookAt's nine values
+  virtual void push_matrix() = 0;
+  virtual void pop_matrix() = 0;
+  virtual void viewport(int x, int y, int w, int h) = 0;
+  virtual void scissor(int x, int y, int w, int h) = 0;
+  virtual void depth_range(double n, double f) = 0;
+  virtual void clip_plane(gl::Enum plane, const double* eq) = 0;
+  virtual void point_size(float size) = 0;
+  virtual void line_width(float width) = 0;
+  virtual void clear_color(float r, float g, float b, float a) = 0;
+  virtual void clear(gl::Enum mask) = 0;
+  virtual void blend_func(gl::Enum sfactor, gl::Enum dfactor) = 0;
+};
+
+// A GLint argument held as float: truncated toward zero, saturated to the int range, NaN -> 0
+// (int(NaN) or int(1e38) would be undefined behaviour; the parser only admits |n| <= 2^24 outside
+// @robustness).
+int to_gl_int(float v);
+
+// Turns one call into the sink's method call. A call not yet complete (a hand-built one) is
+// completed first by complete_call, so defaults have one home (harness/case/commands.cpp).
+void dispatch(const Call& c, Sink& sink);
+
+}  // namespace ff
