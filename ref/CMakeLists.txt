@@ -11,4 +11,4 @@ target_link_libraries(ffref PUBLIC glm::glm PkgConfig::MPFR quadmath ff_strict_f
 
 ff_unit_tests(ffref
   clip_test.cpp cohen_sutherland_test.cpp coverage_test.cpp lighting_test.cpp machine_test.cpp
-  normals_test.cpp raster_line_test.cpp raster_point_test.cpp raster_polygon_test.cpp strict_fp_test.cpp)
+  arrays_test.cpp normals_test.cpp raster_line_test.cpp raster_point_test.cpp raster_polygon_test.cpp strict_fp_test.cpp)

@@ -45,10 +45,18 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
   X(CLIP_PLANE0, 0x3000, arg::Cap | arg::ClipPlane) X(CLIP_PLANE1, 0x3001, arg::Cap | arg::ClipPlane) \
   X(CLIP_PLANE2, 0x3002, arg::Cap | arg::ClipPlane) X(CLIP_PLANE3, 0x3003, arg::Cap | arg::ClipPlane) \
   X(CLIP_PLANE4, 0x3004, arg::Cap | arg::ClipPlane) X(CLIP_PLANE5, 0x3005, arg::Cap | arg::ClipPlane) \
-  X(DITHER, 0x0BD0, arg::Cap) X(LINE_SMOOTH, 0x0B20, arg::Cap) X(POINT_SMOOTH, 0x0B10, arg::Cap)   \
-  X(POLYGON_SMOOTH, 0x0B41, arg::Cap) X(MULTISAMPLE, 0x809D, arg::Cap)                               \
-  X(SCISSOR_TEST, 0x0C11, arg::Cap) X(DEPTH_TEST, 0x0B71, arg::Cap) X(BLEND, 0x0BE2, arg::Cap)       \
-  X(LINE_STIPPLE, 0x0B24, arg::Cap) X(COLOR_SUM, 0x8458, arg::Cap)                                   \
+  X(SCISSOR_TEST, 0x0C11, arg::Cap) X(BLEND, 0x0BE2, arg::Cap) X(COLOR_SUM, 0x8458, arg::Cap)       \
+  /* Pinned off by the harness and refused in cases (harness/case/refused.h) */                      \
+  X(DITHER, 0x0BD0, arg::None) X(LINE_SMOOTH, 0x0B20, arg::None) X(POINT_SMOOTH, 0x0B10, arg::None)  \
+  X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None)                             \
+  X(DEPTH_TEST, 0x0B71, arg::None) X(LINE_STIPPLE, 0x0B24, arg::None)                                \
+  /* Vertex arrays (§2.8): client arrays, component types, index types */                            \
+  X(VERTEX_ARRAY, 0x8074, arg::ClientArray) X(NORMAL_ARRAY, 0x8075, arg::ClientArray)                \
+  X(COLOR_ARRAY, 0x8076, arg::ClientArray) X(SECONDARY_COLOR_ARRAY, 0x845E, arg::ClientArray)        \
+  X(BYTE, 0x1400, arg::ArrayType) X(UNSIGNED_BYTE, 0x1401, arg::ArrayType | arg::IndexType)          \
+  X(SHORT, 0x1402, arg::ArrayType) X(UNSIGNED_SHORT, 0x1403, arg::ArrayType | arg::IndexType)        \
+  X(INT, 0x1404, arg::ArrayType) X(UNSIGNED_INT, 0x1405, arg::ArrayType | arg::IndexType)            \
+  X(FLOAT, 0x1406, arg::ArrayType) X(DOUBLE, 0x140A, arg::ArrayType)                                 \
   /* Light model (§2.14.1, Table 2.11) */                                                            \
   X(LIGHT_MODEL_LOCAL_VIEWER, 0x0B51, arg::LightModel) X(LIGHT_MODEL_TWO_SIDE, 0x0B52, arg::LightModel) \
   X(LIGHT_MODEL_AMBIENT, 0x0B53, arg::LightModel) X(LIGHT_MODEL_COLOR_CONTROL, 0x81F8, arg::LightModel) \

@@ -9,6 +9,7 @@
 
 #include "harness/case/commands.h"
 #include "harness/case/parser_impl.h"
+#include "harness/case/refused.h"
 #include "harness/case/suggest.h"
 
 namespace ff {
@@ -91,6 +92,9 @@ gl::Enum Args::enum_arg(const EnumClass& cls) {
               "enums are upper case: write `" + std::string(n) + "`");
   if (classify_number(t.text) != NumKind::Bad)
     p_.fail(L_.number, t, "expected a " + std::string(cls.what) + ", found the number `" + t.text + "`", expected);
+  if (const auto where = refused_enum(name))
+    p_.fail(L_.number, t,
+            "`" + std::string(name) + "` is not modelled by the reference (GL 2.1 " + std::string(*where) + ")",
             "the suite refuses state the reference would ignore; docs/case-format.md lists what is modelled");
   if (enum_value(name))
     p_.fail(L_.number, t,
@@ -415,6 +419,10 @@ void Parser::unknown_command(const Line& L) const {
       fail(L.number, t, "unknown command `" + t.text + "`",
            "commands are case-sensitive: write `" + std::string(d.name) + "`");
   const std::string plain = strip_c_spelling(t.text);
+  for (const std::string& n : {t.text, plain})
+    if (const auto where = refused_command(n))
+      fail(L.number, t, "`" + n + "` is not modelled by the reference (GL 2.1 " + std::string(*where) + ")",
+           "the suite refuses what the reference would ignore; docs/case-format.md lists what is modelled");
   if (plain != t.text && find_command(plain))
     fail(L.number, t, "unknown command `" + t.text + "`",
          "write `" + plain + "`: commands drop the gl prefix and the type suffix");

@@ -47,7 +47,17 @@
   X(LineWidth, false, parse_size, 1, 1)                                  \
   X(ClearColor, false, parse_clear_color, 4, 4)                          \
   X(Clear, false, parse_clear, 0, 0)                                     \
-  X(BlendFunc, false, parse_blend_func, 0, 0)
+  X(BlendFunc, false, parse_blend_func, 0, 0)                            \
+  X(EnableClientState, false, parse_client_state, 0, 0)                  \
+  X(DisableClientState, false, parse_client_state, 0, 0)                 \
+  X(VertexPointer, false, parse_pointer, 3, 3)                           \
+  X(NormalPointer, false, parse_pointer, 3, 3)                           \
+  X(ColorPointer, false, parse_pointer, 3, 3)                            \
+  X(SecondaryColorPointer, false, parse_pointer, 3, 3)                   \
+  X(ArrayElement, true, parse_array_element, 1, 1)                       \
+  X(DrawArrays, false, parse_draw_arrays, 2, 2)                          \
+  X(DrawElements, false, parse_draw_elements, 2, 2)                      \
+  X(DrawRangeElements, false, parse_draw_elements, 4, 4)
 
 namespace ff {
 

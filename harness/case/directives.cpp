@@ -12,7 +12,7 @@
 namespace ff::parse {
 
 constexpr std::string_view kDirectiveNames[] = {"@title",     "@tags",     "@size",       "@expect",
-                                                "@tolerance", "@requires", "@robustness", "@mesh"};
+                                                "@tolerance", "@requires", "@robustness", "@mesh", "@array"};
 
 void Parser::directive(const Line& L) {
   const std::string& d = L.tokens[0].text;
@@ -24,6 +24,7 @@ void Parser::directive(const Line& L) {
   if (d == "@requires") return dir_requires(L);
   if (d == "@robustness") return dir_robustness(L);
   if (d == "@mesh") return dir_mesh(L);
+  if (d == "@array") return dir_array(L);
   const std::string near = trim(suggest(d, kDirectiveNames));
   fail(L.number, L.tokens[0], "unknown directive `" + d + "`",
        near.empty() ? "directives: " + join(kDirectiveNames) : near);

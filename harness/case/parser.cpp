@@ -20,6 +20,7 @@ void Parser::finish() {
   if (openBegin)
     fail(beginLine, *openBegin, "`Begin` without `End`: the file ends inside Begin/End",
          "add `End` after the last vertex of this primitive");
+  check_draws();
   if (!sawExpect_) {
     if (robust_)
       s_.expect.noCrash = true;

@@ -1,6 +1,8 @@
 // The parser's inside, shared by its files (parser.cpp: the driver; commands.cpp: the command
 // table and arguments; directives.cpp: the @ lines). Not for use outside harness/case.
 #pragma once
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -85,6 +87,31 @@ class Parser {
   }
   void finish();
 
+  // Vertex arrays (arrays.cpp): the @array blocks by name, each client array's pointer, and the
+  // draws whose reads are checked against the blocks' final sizes when the file ends.
+  struct Pointer {
+    bool enabled = false;
+    int size = 0, stride = 0;
+    gl::Enum type = 0;
+    std::string block;
+    long offset = 0;
+  };
+  struct DrawCheck {
+    int line = 0;
+    Token at;
+    Pointer arrays[4];
+    long first = 0, count = 0;   // DrawArrays / ArrayElement: elements first..first+count-1
+    std::string indexBlock;      // DrawElements: the indices' block, type and offset
+    gl::Enum indexType = 0;
+    long indexOffset = 0;
+    long start = -1, end = -1;   // DrawRangeElements: every index must lie in [start, end]
+  };
+  std::map<std::string, std::shared_ptr<std::vector<std::uint8_t>>> arrays;
+  Pointer pointers[4];   // VERTEX_ARRAY, NORMAL_ARRAY, COLOR_ARRAY, SECONDARY_COLOR_ARRAY
+  std::vector<DrawCheck> drawChecks;
+  void dir_array(const Line& L);
+  void check_draws() const;
+
   // State the validation needs (GL's rules on Begin/End and the matrix stacks).
   std::optional<Token> openBegin;
   int beginLine = 0;
@@ -113,5 +140,12 @@ class Parser {
   int titleLine_ = 0, sizeLine_ = 0, robustLine_ = 0;
   std::set<std::string> tolNames_;
 };
+
+// The vertex-array commands' argument parsers (arrays.cpp), named in FF_COMMANDS.
+void parse_client_state(Parser& p, Args& a, Call& c);
+void parse_pointer(Parser& p, Args& a, Call& c);
+void parse_array_element(Parser& p, Args& a, Call& c);
+void parse_draw_arrays(Parser& p, Args& a, Call& c);
+void parse_draw_elements(Parser& p, Args& a, Call& c);
 
 }  // namespace ff::parse

@@ -285,7 +285,7 @@ TEST(Parser, DefaultExpectationsAreVerticesCoverageColor) {
 }
 
 TEST(Parser, CrLfAndCommentsAnywhere) {
-  const Scene s = parse_case_text("Enable LIGHTING#no space needed\r\n\r\n# only a comment\r\nDisable DITHER\r\n", "t.case");
+  const Scene s = parse_case_text("Enable LIGHTING#no space needed\r\n\r\n# only a comment\r\nDisable LIGHTING\r\n", "t.case");
   ASSERT_EQ(s.calls.size(), 2u);
   EXPECT_EQ(s.calls[1].line, 4);
 }

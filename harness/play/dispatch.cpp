@@ -9,6 +9,16 @@ int to_gl_int(float v) {
   return static_cast<int>(v);
 }
 
+namespace {
+
+// The client-memory address a call names: its @array block plus a byte offset (null without one).
+const void* at(const Call& c, float offset) {
+  if (!c.data) return nullptr;
+  return c.data->data() + static_cast<std::size_t>(to_gl_int(offset));
+}
+
+}  // namespace
+
 void dispatch(const Call& in, Sink& s) {
   if (!is_complete(in)) {
     Call full = in;
@@ -64,6 +74,20 @@ void dispatch(const Call& in, Sink& s) {
     case Op::ClearColor: s.clear_color(v[0], v[1], v[2], v[3]); break;
     case Op::Clear: s.clear(e[0]); break;
     case Op::BlendFunc: s.blend_func(e[0], e[1]); break;
+    case Op::EnableClientState: s.enable_client_state(e[0]); break;
+    case Op::DisableClientState: s.disable_client_state(e[0]); break;
+    case Op::VertexPointer: s.vertex_pointer(to_gl_int(v[0]), e[0], to_gl_int(v[1]), at(in, v[2])); break;
+    case Op::NormalPointer: s.normal_pointer(e[0], to_gl_int(v[1]), at(in, v[2])); break;
+    case Op::ColorPointer: s.color_pointer(to_gl_int(v[0]), e[0], to_gl_int(v[1]), at(in, v[2])); break;
+    case Op::SecondaryColorPointer:
+      s.secondary_color_pointer(to_gl_int(v[0]), e[0], to_gl_int(v[1]), at(in, v[2]));
+      break;
+    case Op::ArrayElement: s.array_element(to_gl_int(v[0])); break;
+    case Op::DrawArrays: s.draw_arrays(e[0], to_gl_int(v[0]), to_gl_int(v[1])); break;
+    case Op::DrawElements: s.draw_elements(e[0], to_gl_int(v[0]), e[1], at(in, v[1])); break;
+    case Op::DrawRangeElements:
+      s.draw_range_elements(e[0], to_gl_int(v[0]), to_gl_int(v[1]), to_gl_int(v[2]), e[1], at(in, v[3]));
+      break;
   }
 }
 

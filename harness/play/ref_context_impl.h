@@ -6,6 +6,7 @@
 
 #include "harness/play/ref_context.h"
 #include "harness/play/sink.h"
+#include "ref/arrays.h"
 #include "ref/machine.h"
 
 namespace ff {
@@ -16,6 +17,7 @@ template <class S> class RefContextT final : public RefContext, private Sink {
 
   void begin_scene(int w, int h) override {
     machine_.emplace(w, h, ref::MachineOptions{opt_.variants, opt_.specialised});
+    for (ref::ClientArray& a : arrays_) a = {};
   }
 
   void call(const Call& c) override { dispatch(c, *this); }
@@ -73,6 +75,52 @@ template <class S> class RefContextT final : public RefContext, private Sink {
   void clear(gl::Enum) override { m().clear(); }
   void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { m().blend_func(sfactor, dfactor); }
 
+  // ---- vertex arrays (§2.8): ArrayElement as the per-vertex calls it stands for; DrawArrays and
+  // DrawElements as Begin, one ArrayElement per element, End (their definition in §2.8) ----
+  void enable_client_state(gl::Enum a) override { slot(a).enabled = true; }
+  void disable_client_state(gl::Enum a) override { slot(a).enabled = false; }
+  void vertex_pointer(int size, gl::Enum type, int stride, const void* p) override {
+    set_pointer(gl::VERTEX_ARRAY, size, type, stride, p);
+  }
+  void normal_pointer(gl::Enum type, int stride, const void* p) override {
+    set_pointer(gl::NORMAL_ARRAY, 3, type, stride, p);
+  }
+  void color_pointer(int size, gl::Enum type, int stride, const void* p) override {
+    set_pointer(gl::COLOR_ARRAY, size, type, stride, p);
+  }
+  void secondary_color_pointer(int size, gl::Enum type, int stride, const void* p) override {
+    set_pointer(gl::SECONDARY_COLOR_ARRAY, size, type, stride, p);
+  }
+  // §2.8: the normal, colours and then the vertex of element i, each converted as its immediate
+  // command converts it (ref/arrays.h); a colour of size 3 gets alpha 1, a vertex of size 2 z = 0.
+  void array_element(int i) override {
+    auto get = [&](const ref::ClientArray& a, int k, bool normalized) {
+      return static_cast<float>(ref::component(a.type, a.element(i) + k * ref::component_bytes(a.type), normalized));
+    };
+    const ref::ClientArray &n = arrays_[1], &c = arrays_[2], &sc = arrays_[3], &v = arrays_[0];
+    if (n.enabled) m().normal(get(n, 0, true), get(n, 1, true), get(n, 2, true));
+    if (c.enabled) m().color(get(c, 0, true), get(c, 1, true), get(c, 2, true), c.size == 4 ? get(c, 3, true) : 1.0f);
+    if (sc.enabled) m().secondary_color(get(sc, 0, true), get(sc, 1, true), get(sc, 2, true));
+    if (v.enabled)
+      m().vertex(get(v, 0, false), get(v, 1, false), v.size >= 3 ? get(v, 2, false) : 0.0f,
+                 v.size == 4 ? get(v, 3, false) : 1.0f);
+  }
+  void draw_arrays(gl::Enum mode, int first, int count) override {
+    m().begin(mode);
+    for (int i = 0; i < count; ++i) array_element(first + i);
+    m().end();
+  }
+  void draw_elements(gl::Enum mode, int count, gl::Enum type, const void* indices) override {
+    const auto* p = static_cast<const std::uint8_t*>(indices);
+    m().begin(mode);
+    for (int k = 0; k < count; ++k)
+      array_element(static_cast<int>(ref::component(type, p + k * ref::component_bytes(type), false)));
+    m().end();
+  }
+  void draw_range_elements(gl::Enum mode, int, int, int count, gl::Enum type, const void* indices) override {
+    draw_elements(mode, count, type, indices);   // §2.8: DrawElements with a promise about the indices
+  }
+
   Outputs finish() override {
     bounds_ = machine_->bounds();
     features_ = machine_->draw_features();
@@ -83,9 +131,17 @@ template <class S> class RefContextT final : public RefContext, private Sink {
 
  private:
   ref::Machine<S>& m() { return *machine_; }
+  ref::ClientArray& slot(gl::Enum a) {
+    return arrays_[a == gl::VERTEX_ARRAY ? 0 : a == gl::NORMAL_ARRAY ? 1 : a == gl::COLOR_ARRAY ? 2 : 3];
+  }
+  void set_pointer(gl::Enum a, int size, gl::Enum type, int stride, const void* p) {
+    ref::ClientArray& c = slot(a);
+    c.size = size, c.type = type, c.stride = stride, c.pointer = static_cast<const std::uint8_t*>(p);
+  }
   static std::array<float, 6> floats(double a, double b, double c, double d, double e, double f) {
     return {float(a), float(b), float(c), float(d), float(e), float(f)};
   }
+  ref::ClientArray arrays_[4];   // VERTEX, NORMAL, COLOR, SECONDARY_COLOR (§2.8, Table 6.6)
   RefOptions opt_;
   std::optional<ref::Machine<S>> machine_;
   ref::ErrorBounds bounds_;

@@ -46,6 +46,18 @@ class Sink {
   virtual void clear_color(float r, float g, float b, float a) = 0;
   virtual void clear(gl::Enum mask) = 0;
   virtual void blend_func(gl::Enum sfactor, gl::Enum dfactor) = 0;
+  // Vertex arrays (§2.8): pointers into client memory (the case's @array blocks).
+  virtual void enable_client_state(gl::Enum array) = 0;
+  virtual void disable_client_state(gl::Enum array) = 0;
+  virtual void vertex_pointer(int size, gl::Enum type, int stride, const void* p) = 0;
+  virtual void normal_pointer(gl::Enum type, int stride, const void* p) = 0;
+  virtual void color_pointer(int size, gl::Enum type, int stride, const void* p) = 0;
+  virtual void secondary_color_pointer(int size, gl::Enum type, int stride, const void* p) = 0;
+  virtual void array_element(int i) = 0;
+  virtual void draw_arrays(gl::Enum mode, int first, int count) = 0;
+  virtual void draw_elements(gl::Enum mode, int count, gl::Enum type, const void* indices) = 0;
+  virtual void draw_range_elements(gl::Enum mode, int start, int end, int count, gl::Enum type,
+                                   const void* indices) = 0;
 };
 
 // A GLint argument held as float: truncated toward zero, saturated to the int range, NaN -> 0

@@ -37,8 +37,10 @@ namespace {
   X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum)               \
   X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)         \
   X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)            \
-  X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc)
-#define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor)
+  X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc)     \
+  X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer) X(glColorPointer)     \
+  X(glArrayElement) X(glDrawArrays) X(glDrawElements) X(glDrawRangeElements)
+#define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
 
 struct GLFns {
 #define FF_GL_MEMBER(name) decltype(&::name) name = nullptr;
@@ -106,6 +108,27 @@ class GLSink final : public Sink {
   void clear_color(float r, float g, float b, float a) override { gl_.glClearColor(r, g, b, a); }
   void clear(gl::Enum mask) override { gl_.glClear(mask); }
   void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { gl_.glBlendFunc(sfactor, dfactor); }
+  // Vertex arrays: the driver's own array paths (§2.8), never an expansion into immediate mode.
+  void enable_client_state(gl::Enum a) override { gl_.glEnableClientState(a); }
+  void disable_client_state(gl::Enum a) override { gl_.glDisableClientState(a); }
+  void vertex_pointer(int size, gl::Enum type, int stride, const void* p) override {
+    gl_.glVertexPointer(size, type, stride, p);
+  }
+  void normal_pointer(gl::Enum type, int stride, const void* p) override { gl_.glNormalPointer(type, stride, p); }
+  void color_pointer(int size, gl::Enum type, int stride, const void* p) override {
+    gl_.glColorPointer(size, type, stride, p);
+  }
+  void secondary_color_pointer(int size, gl::Enum type, int stride, const void* p) override {
+    if (gl_.glSecondaryColorPointer) gl_.glSecondaryColorPointer(size, type, stride, p);
+  }
+  void array_element(int i) override { gl_.glArrayElement(i); }
+  void draw_arrays(gl::Enum mode, int first, int count) override { gl_.glDrawArrays(mode, first, count); }
+  void draw_elements(gl::Enum mode, int count, gl::Enum type, const void* indices) override {
+    gl_.glDrawElements(mode, count, type, indices);
+  }
+  void draw_range_elements(gl::Enum mode, int start, int end, int count, gl::Enum type, const void* indices) override {
+    gl_.glDrawRangeElements(mode, start, end, count, type, indices);
+  }
 
  private:
   const GLFns& gl_;
@@ -153,10 +176,11 @@ void replay(const GLFns& gl, const std::vector<Call>& calls, bool markDraws, Err
   int draws = 0;
   for (std::size_t i = 0; i < calls.size(); ++i) {
     const Call& c = calls[i];
-    if (c.op == Op::Begin && !inBegin) {
+    const bool arrayDraw = c.op == Op::DrawArrays || c.op == Op::DrawElements || c.op == Op::DrawRangeElements;
+    if ((c.op == Op::Begin || arrayDraw) && !inBegin) {   // each is one draw, as the reference counts them
       if (markDraws) gl.glPassThrough(static_cast<GLfloat>(draws));
       ++draws;
-      inBegin = true;
+      inBegin = c.op == Op::Begin;
     }
     dispatch(c, glSink);
     if (c.op == Op::End) inBegin = false;
