@@ -5,10 +5,12 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "harness/case/commands.h"
 #include "ref/glenum.h"
 
 namespace ff {
@@ -19,24 +21,19 @@ struct SourceLoc {
   std::string str() const { return file + ":" + std::to_string(line) + ":" + std::to_string(column); }
 };
 
-// GL 1.x entry points the suite supports, without the gl prefix and type suffix.
-enum class Op : std::uint8_t {
-  Enable, Disable, Light, LightModel, Material, ColorMaterial, FrontFace, CullFace, ShadeModel,
-  Normal, Color, SecondaryColor, Vertex, Begin, End,
-  MatrixMode, LoadIdentity, LoadMatrix, MultMatrix, Translate, Rotate, Scale, Ortho, Frustum,
-  LookAt, PushMatrix, PopMatrix,
-  Viewport, Scissor, DepthRange, ClipPlane, PointSize, LineWidth, ClearColor, Clear,
-  BlendFunc,
-};
 
-// One call. `e` holds enum arguments in order, `v` the numeric ones in order.
+// One call. `e` holds enum arguments in order, `v` the numeric ones in order, complete (every
+// optional value filled in by complete_call, harness/case/commands.h).
 // Examples: Light LIGHT0 POSITION 0 0 1 0 -> e={LIGHT0, POSITION}, v={0,0,1,0}
-//           Vertex 1 2 -> v={1,2} (z=0, w=1 are filled in by the player as GL does)
+//           Vertex 1 2 -> v={1,2,0,1}
 struct Call {
   Op op{};
   std::vector<gl::Enum> e;
   std::vector<float> v;
   int line = 0, column = 0;  // where it came from in the case file (0 for generated calls)
+  // The @array block a pointer or DrawElements call reads (client memory, §2.8), shared by every
+  // call that names it; null for all other calls. Byte offsets into it are in v.
+  std::shared_ptr<const std::vector<std::uint8_t>> data;
 };
 
 // WPT-style fuzzy budget: max per-channel difference in [lo,hi] (units of 1/255) and

@@ -69,6 +69,16 @@ PartSet pred_FeedbackNotFlat(const RuleInput& in) {
   return flat ? part_bit(FailurePart::VertexColor) : 0;
 }
 
+PartSet pred_IntegerNormalConversion(const RuleInput& in) {
+  // GL 2.1 §2.8, Table 2.9: a signed integer normal component c of b bits converts to (2c + 1)/(2^b - 1),
+  // so 0 is not 0. GL 4.2 changed the rule to max(c/(2^(b-1) - 1), -1), under which 0 stays 0; an
+  // implementation that follows it lights such normals differently, and only colours can show it.
+  const bool integerNormals = any_call(in.scene, [](const Call& c) {
+    return c.op == Op::NormalPointer && !c.e.empty() && (c.e[0] == gl::BYTE || c.e[0] == gl::SHORT || c.e[0] == gl::INT);
+  });
+  return integerNormals ? kColourParts : 0;
+}
+
 PartSet pred_SpotEdgeUnlit(const RuleInput& in) {
   // GL 2.1 §2.14.1: spot_i = 0 only where PV·ŝ < cos(c); a vertex with PV·ŝ = cos(c) is lit. A vertex
   // can meet the edge exactly only where cos(c) is exact in binary32: 90° (0) or where it rounds to 1.
