@@ -597,7 +597,7 @@ json targets(const json& j) {
         if (!r["tiers"][k]["bit_identical"].get<bool>()) return false;
     return true;
   }();
-  // FLOP count per lit vertex (numerics-and-performance.md §4): kernel only, 8 positional spot lights
+  // FLOP count per lit vertex: kernel only, 8 positional spot lights
   // with attenuation and specular, one face: 113 per light.
   const json& s8 = j["lighting"][8]["tiers"]["float"];
   const double flop = 113.0 * 8, ns = s8["specialised_ns"].get<double>();

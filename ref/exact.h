@@ -2,7 +2,7 @@
 // Every tier value is a dyadic rational, so a sign, a comparison or a grid snap can be decided
 // exactly: comparisons directly, products through a floating filter with an exact GMP fallback,
 // and snapped coordinates as integers. Clip and raster decisions go through here, so a tie is a
-// tie in every tier (numerics-and-performance.md §1b "Robust recipe").
+// tie in every tier (Shewchuk's adaptive predicates: a float filter, exact only when it cannot decide).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -121,7 +121,7 @@ inline i128 ceil_div(i128 a, i128 b) { return -floor_div(-a, b); }
 inline constexpr std::int64_t kMaxGridCoord = std::int64_t(1) << 40;
 
 // Snaps x to the grid of 2^bits per unit, rounding half to even (the rasterizer's fixed point,
-// numerics-and-performance.md §1c: coordinates at k/2^(bits+1) are ties). x·2^bits and x - floor(x)
+// coordinates at k/2^(bits+1) are ties). x·2^bits and x - floor(x)
 // are exact in a binary tier, so the snap is exact. False for NaN/Inf or |x·2^bits| > kMaxGridCoord.
 template <class S> bool snap_to_grid(const S& x, int bits, std::int64_t& out) {
   using T = Traits<S>;

@@ -82,7 +82,7 @@ void run(const BatchState& st, BatchIO& io, int threads) {
   for (auto& th : pool) th.join();
 }
 
-// The FLOP model of numerics-and-performance.md §4 (FMA = 2, a pow ≈ 25): fixed ≈90 per vertex
+// The FLOP model (an FMA counts 2, a pow about 25): fixed ≈90 per vertex
 // (transforms, normal, normalise, divide and viewport); a directional diffuse-only light 11, a positional
 // attenuated spot light with specular 113: +12 positional, +8 attenuation, +42 spot, +40 specular.
 double flops_per_vertex(const BatchState& st) {

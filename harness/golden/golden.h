@@ -4,7 +4,7 @@
 //
 // Layout: golden/cases/<folder>/<stem>.golden (text) and, when the image has a non-zero pixel,
 // golden/cases/<folder>/<stem>.exr (OpenEXR float RGBA, ZIP, top row first as viewers expect).
-// Text format, version 1 (one record per line, every double a C99 hex float, "0"/"1" for 0 and 1):
+// Text format (one record per line, every double a C99 hex float, "0"/"1" for 0 and 1):
 //   ffconform-golden 1
 //   case <name>
 //   input-hash fnv1a64:<16 hex digits over the case text, then each call's op, enums and float bits>
@@ -35,11 +35,10 @@
 namespace ff {
 
 // Bump when the reference's semantics change (any output of any case may move): every golden is
-// then stale until re-blessed. Format changes bump kGoldenFormat instead.
-// 2: line fragments are NEAR (3×3 neighbourhood, §3.4.1 rule 1), not MUST; coverage class 2 = Near, 3 = Must.
-// 3: per-vertex error bounds (ref/vertex_bounds.h): every scene's bounds moved.
+// then stale until re-blessed. Format changes bump kGoldenFormat instead (the history of both is in
+// the commit log). Coverage class 2 = Near, 3 = Must.
 inline constexpr std::string_view kRefVersion = "3";
-inline constexpr int kGoldenFormat = 3;   // 2: the writers record; 3: the color-ties record
+inline constexpr int kGoldenFormat = 3;
 // Limits on what is read back: the text file's size (a golden of the documented mesh maximum, about
 // 790,000 vertices of ~280 bytes, is ~220 MB) and the image side (the parser's @size range).
 inline constexpr std::size_t kMaxGoldenBytes = std::size_t{256} << 20;

@@ -1,5 +1,5 @@
 // Outputs <-> bytes, for the pipe between a GL worker child and the parent.
-// Format (version 2, little-endian): "FFOUT\0" magic, u32 version, u64 body length, body, u64 FNV-1a
+// Format (little-endian, kSerializeVersion): "FFOUT\0" magic, u32 version, u64 body length, body, u64 FNV-1a
 // of the body. Body: primitives, image, coverage, writers, glErrors, info, each count-prefixed. Doubles and
 // floats travel as their bit patterns, so values round-trip exactly (NaN payloads included).
 #pragma once
@@ -12,7 +12,7 @@
 
 namespace ff {
 
-inline constexpr unsigned kSerializeVersion = 2;   // 2: the writers map; coverage 2 = Near, 3 = Must
+inline constexpr unsigned kSerializeVersion = 2;  // coverage class 2 = Near, 3 = Must
 
 std::string serialize(const Outputs& out);
 

@@ -57,7 +57,7 @@ WorkerResult run_contained(const std::function<std::string()>& produce, const Wo
 
 // The environment a GL child sets before GL initialises, each only if the user has not set it:
 // LIBGL_ALWAYS_SOFTWARE=1 and GALLIUM_DRIVER=<driver> (software drivers only), EGL_PLATFORM=surfaceless
-// (egl surfaceless), LP_NUM_THREADS=1, LP_PERF=no_rast_linear (mesa-internals.md, "State to pin").
+// (egl surfaceless), LP_NUM_THREADS=1, LP_PERF=no_rast_linear: the state a conformance run pins, so that results do not move with the host.
 void pin_gl_environment(const BackendSpec& backend);
 
 namespace worker_detail {

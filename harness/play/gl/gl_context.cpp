@@ -149,7 +149,7 @@ void drain_errors(const GLFns& gl, std::vector<std::uint32_t>* errors, std::vect
   }
 }
 
-// GL's initial state for a width x height window, minus what the suite pins off (DESIGN: dithering,
+// GL's initial state for a width x height window, minus what the suite pins off (dithering,
 // multisampling and smoothing off unless a case asks), then a clear to (0,0,0,0).
 void pin_state(const GLFns& gl, int width, int height) {
   for (GLenum cap : {GL_DITHER, GL_MULTISAMPLE, GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH}) gl.glDisable(cap);
