@@ -3,8 +3,8 @@
 //   pixel per LineAlgo, clipped segments per second; the error of each tier against the MPFR oracle
 //   per term (colour per channel, window x/y, clipped endpoint) as max and 99.9th percentile, in float
 //   ULPs and in 1/255; the SIMD tier and llvmpipe's fast path (vertex arrays), which every llvmpipe ratio
-//   uses (harness/bench_simd.cpp); llvmpipe's harness path (immediate mode, two passes); growth curves. Writes a console table, bench.json
-//   and bench.svg (time against error, the Pareto front per tier) under --out.
+//   uses (harness/bench_simd.cpp); llvmpipe's harness path (immediate mode, two passes); growth curves. Writes a
+//   console table, bench.json and bench.svg (time against error, the Pareto front per tier) under --out.
 #include "bench/bench.h"
 
 #include <algorithm>
@@ -45,16 +45,23 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 using Opts = BenchOptions;
 
 // Runs f (which processes `items` items) until minTime has passed; seconds per item.
-template <class F> double time_per_item(F&& f, double items, double minTime) {
-  f();   // warm-up
+template <class F>
+double time_per_item(F&& f, double items, double minTime) {
+  f();  // warm-up
   size_t reps = 0;
   const auto t0 = Clock::now();
-  do { f(); ++reps; } while (since(t0) < minTime);
+  do {
+    f();
+    ++reps;
+  } while (since(t0) < minTime);
   return since(t0) / (double(reps) * items);
 }
 
 // Error samples -> max and 99.9th percentile.
-struct Stat { double max = 0, p999 = 0; size_t n = 0; };
+struct Stat {
+  double max = 0, p999 = 0;
+  size_t n = 0;
+};
 Stat stat_of(std::vector<double> v) {
   Stat s;
   s.n = v.size();
@@ -70,7 +77,11 @@ double float_ulp(double ref) {
   return double(std::nextafter(f, INFINITY)) - double(f);
 }
 json stat_json(const Stat& s, double ulpScale) {
-  return {{"max", s.max}, {"p999", s.p999}, {"n", s.n}, {"max_lsb255", s.max * 255}, {"p999_lsb255", s.p999 * 255},
+  return {{"max", s.max},
+          {"p999", s.p999},
+          {"n", s.n},
+          {"max_lsb255", s.max * 255},
+          {"p999_lsb255", s.p999 * 255},
           {"max_float_ulp", s.max / ulpScale}};
 }
 
@@ -84,7 +95,8 @@ const char* kTierNames[] = {
 // Lighting kernels: time and per-channel error against the MPFR kernel on the same inputs.
 // ---------------------------------------------------------------------------------------------
 
-template <class S> std::vector<double> kernel_colors(const LightRig& rig, const std::vector<RigVertex>& vs, bool spec) {
+template <class S>
+std::vector<double> kernel_colors(const LightRig& rig, const std::vector<RigVertex>& vs, bool spec) {
   const auto st = rig_state<S>(rig);
   const auto in = rig_inputs<S>(vs, st);
   const std::uint32_t key = ref::derive_features(st).kernel_key();
@@ -98,21 +110,25 @@ template <class S> std::vector<double> kernel_colors(const LightRig& rig, const 
   return c;
 }
 
-template <class S> double kernel_time(const LightRig& rig, const std::vector<RigVertex>& vs, bool spec, double minTime) {
+template <class S>
+double kernel_time(const LightRig& rig, const std::vector<RigVertex>& vs, bool spec, double minTime) {
   const auto st = rig_state<S>(rig);
   const auto in = rig_inputs<S>(vs, st);
   const std::uint32_t key = ref::derive_features(st).kernel_key();
   ref::LightKernel<S> k = spec ? ref::specialised_kernel<S>(key) : ref::generic_kernel<S>(key);
   volatile double sink = 0;
-  return time_per_item([&] {
-    S acc = S(0);
-    for (const auto& v : in) acc += k(st, v, {}).primary[0].x;
-    sink = sink + Traits<S>::to_double(acc);
-  }, double(in.size()), minTime);
+  return time_per_item(
+      [&] {
+        S acc = S(0);
+        for (const auto& v : in) acc += k(st, v, {}).primary[0].x;
+        sink = sink + Traits<S>::to_double(acc);
+      },
+      double(in.size()), minTime);
 }
 
-template <class S> json kernel_row(const LightRig& rig, const std::vector<RigVertex>& vs, const std::vector<double>& oracle,
-                                   const Opts& o, bool hardware) {
+template <class S>
+json kernel_row(const LightRig& rig, const std::vector<RigVertex>& vs, const std::vector<double>& oracle, const Opts& o,
+                bool hardware) {
   json row;
   const int nTime = hardware ? int(vs.size()) : std::min<int>(int(vs.size()), o.quick ? 50 : 400);
   std::vector<RigVertex> tv(vs.begin(), vs.begin() + nTime);
@@ -130,8 +146,9 @@ template <class S> json kernel_row(const LightRig& rig, const std::vector<RigVer
     ulps.push_back(err.back() / float_ulp(oracle[i]));
   }
   Stat e = stat_of(err), u = stat_of(ulps);
-  row["color_err"] = {{"max", e.max}, {"p999", e.p999}, {"max_lsb255", e.max * 255}, {"p999_lsb255", e.p999 * 255},
-                      {"max_float_ulp", u.max}, {"p999_float_ulp", u.p999}};
+  row["color_err"] = {
+      {"max", e.max},           {"p999", e.p999},          {"max_lsb255", e.max * 255}, {"p999_lsb255", e.p999 * 255},
+      {"max_float_ulp", u.max}, {"p999_float_ulp", u.p999}};
   return row;
 }
 
@@ -139,7 +156,8 @@ json lighting_section(const Opts& o) {
   json out = json::array();
   const int n = o.quick ? 256 : 4096;
   const auto vs = rig_vertices(n);
-  for (LightScenario sc : {LightScenario::DiffuseDirectional, LightScenario::FullSpecular, LightScenario::SpotAttenuated})
+  for (LightScenario sc :
+       {LightScenario::DiffuseDirectional, LightScenario::FullSpecular, LightScenario::SpotAttenuated})
     for (int lights : {1, 2, 8}) {
       LightRig rig{sc, lights};
       auto oracle = kernel_colors<Mpfr>(rig, vs, false);
@@ -148,7 +166,10 @@ json lighting_section(const Opts& o) {
       r["tiers"]["double"] = kernel_row<double>(rig, vs, oracle, o, true);
       r["tiers"]["long-double"] = kernel_row<long double>(rig, vs, oracle, o, true);
       r["tiers"]["float128"] = kernel_row<Quad>(rig, vs, oracle, o, false);
-      r["tiers"]["mpfr"] = {{"generic_ns", kernel_time<Mpfr>(rig, std::vector<RigVertex>(vs.begin(), vs.begin() + (o.quick ? 20 : 100)), false, o.minTime()) * 1e9}};
+      r["tiers"]["mpfr"] = {
+          {"generic_ns", kernel_time<Mpfr>(rig, std::vector<RigVertex>(vs.begin(), vs.begin() + (o.quick ? 20 : 100)),
+                                           false, o.minTime()) *
+                             1e9}};
       out.push_back(r);
     }
   return out;
@@ -167,14 +188,16 @@ std::string clip_scene_text(int n) {
   for (int i = 0; i < n; ++i) {
     float ox = out(rng), oy = out(rng);
     if (std::fabs(ox) < 1.5f) ox = ox < 0 ? ox - 1.5f : ox + 1.5f;
-    std::snprintf(b, sizeof b, "Color 1 0 0\nVertex %a %a\nColor 0 0 1\nVertex %a %a\n", double(in(rng)), double(in(rng)),
-                  double(ox), double(oy));
+    std::snprintf(b, sizeof b, "Color 1 0 0\nVertex %a %a\nColor 0 0 1\nVertex %a %a\n", double(in(rng)),
+                  double(in(rng)), double(ox), double(oy));
     t += b;
   }
   return t + "End\n";
 }
 
-struct PipeErr { std::vector<double> xy, color, clipXY; };
+struct PipeErr {
+  std::vector<double> xy, color, clipXY;
+};
 
 // Per-vertex errors of `a` against the oracle `o`; `prefix`: compare the common leading primitives
 // (a bigger scene whose first primitives are the oracle's scene), else only equal-length outputs.
@@ -208,7 +231,7 @@ json pipeline_section(const Opts& o, double& floatNsPerVertex, const Scene& lit,
     PipeErr e;
     collect_errors(run.out, litOracle, e);
     collect_errors(run_reference(clip, ro).out, clipOracle, e);
-    const double pxUlp = std::ldexp(1.0, -24) * 64;   // a float ULP of a 64-px window coordinate
+    const double pxUlp = std::ldexp(1.0, -24) * 64;  // a float ULP of a 64-px window coordinate
     r["window_xy_err_px"] = stat_json(stat_of(e.xy), pxUlp);
     r["clipped_endpoint_err_px"] = stat_json(stat_of(e.clipXY), pxUlp);
     r["color_err"] = stat_json(stat_of(e.color), std::ldexp(1.0, -24));
@@ -221,7 +244,8 @@ json pipeline_section(const Opts& o, double& floatNsPerVertex, const Scene& lit,
 // Lines and clipping throughput.
 // ---------------------------------------------------------------------------------------------
 
-template <class S> json line_rows(const Opts& o) {
+template <class S>
+json line_rows(const Opts& o) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0, 512), d(-200, 200);
   std::vector<std::pair<ref::WindowVertex<S>, ref::WindowVertex<S>>> lines(256);
@@ -231,13 +255,20 @@ template <class S> json line_rows(const Opts& o) {
                                 S(float(Traits<S>::to_double(l.first.win.y) + d(rng))), S(0));
   }
   json r;
-  for (auto [algo, name] : {std::pair{ref::LineAlgo::DiamondExit, "diamond-exit"}, {ref::LineAlgo::Bresenham, "bresenham"},
-                            {ref::LineAlgo::Midpoint, "midpoint"}, {ref::LineAlgo::DDA, "dda"}}) {
+  for (auto [algo, name] : {std::pair{ref::LineAlgo::DiamondExit, "diamond-exit"},
+                            {ref::LineAlgo::Bresenham, "bresenham"},
+                            {ref::LineAlgo::Midpoint, "midpoint"},
+                            {ref::LineAlgo::DDA, "dda"}}) {
     size_t pixels = 0;
     for (auto& l : lines) pixels += ref::rasterize_line(l.first, l.second, 1, 8, algo).size();
-    double s = time_per_item([&] {
-      for (auto& l : lines) { auto f = ref::rasterize_line(l.first, l.second, 1, 8, algo); if (f.size() == 7777777) std::abort(); }
-    }, double(pixels), o.minTime());
+    double s = time_per_item(
+        [&] {
+          for (auto& l : lines) {
+            auto f = ref::rasterize_line(l.first, l.second, 1, 8, algo);
+            if (f.size() == 7777777) std::abort();
+          }
+        },
+        double(pixels), o.minTime());
     r[name] = {{"ns_per_pixel", s * 1e9}};
   }
   std::uniform_real_distribution<double> c(-3, 3);
@@ -245,21 +276,26 @@ template <class S> json line_rows(const Opts& o) {
   for (auto& s : segs) s = {S(float(c(rng))), S(float(c(rng))), S(float(c(rng))), S(float(c(rng)))};
   ref::ClipPlanes<S> planes;
   volatile int kept = 0;
-  double hs = time_per_item([&] {
-    for (auto& s : segs) {
-      ref::PipeVertex<S> a, b;
-      a.clip = ref::Vec4<S>(s[0], s[1], S(0), S(1));
-      b.clip = ref::Vec4<S>(s[2], s[3], S(0), S(1));
-      a.eye = a.clip; b.eye = b.clip;
-      kept = kept + ref::clip_line(a, b, planes);
-    }
-  }, double(segs.size()), o.minTime());
-  double cs = time_per_item([&] {
-    for (auto& s : segs) {
-      ref::Segment2<S> out{};
-      kept = kept + ref::cohen_sutherland<S>({s[0], s[1], s[2], s[3]}, S(-1), S(-1), S(1), S(1), out);
-    }
-  }, double(segs.size()), o.minTime());
+  double hs = time_per_item(
+      [&] {
+        for (auto& s : segs) {
+          ref::PipeVertex<S> a, b;
+          a.clip = ref::Vec4<S>(s[0], s[1], S(0), S(1));
+          b.clip = ref::Vec4<S>(s[2], s[3], S(0), S(1));
+          a.eye = a.clip;
+          b.eye = b.clip;
+          kept = kept + ref::clip_line(a, b, planes);
+        }
+      },
+      double(segs.size()), o.minTime());
+  double cs = time_per_item(
+      [&] {
+        for (auto& s : segs) {
+          ref::Segment2<S> out{};
+          kept = kept + ref::cohen_sutherland<S>({s[0], s[1], s[2], s[3]}, S(-1), S(-1), S(1), S(1), out);
+        }
+      },
+      double(segs.size()), o.minTime());
   r["clip_line_segments_per_s"] = 1 / hs;
   r["cohen_sutherland_segments_per_s"] = 1 / cs;
   return r;
@@ -270,22 +306,26 @@ template <class S> json line_rows(const Opts& o) {
 // ---------------------------------------------------------------------------------------------
 
 // Clipped endpoint of the segment (0.25, 0.1) -> (d, 0.3·d) against x = w: y of the new vertex.
-template <class S> double clipped_y(double d) {
+template <class S>
+double clipped_y(double d) {
   ref::PipeVertex<S> a, b;
   a.clip = ref::Vec4<S>(S(0.25f), S(0.1f), S(0), S(1));
   b.clip = ref::Vec4<S>(S(float(d)), S(float(0.3 * d)), S(0), S(1));
-  a.eye = a.clip; b.eye = b.clip;
+  a.eye = a.clip;
+  b.eye = b.clip;
   ref::ClipPlanes<S> p;
   if (!ref::clip_line(a, b, p)) return NAN;
   return Traits<S>::to_double(b.clip.y / b.clip.w);
 }
 // The same endpoint interpolated from the FAR end (what a clipper that measures t from the outside
 // point computes): the mutant ClipFromFarEndpoint's rule, shown for contrast.
-template <class S> double clipped_y_far(double d) {
+template <class S>
+double clipped_y_far(double d) {
   ref::PipeVertex<S> a, b;
   a.clip = ref::Vec4<S>(S(0.25f), S(0.1f), S(0), S(1));
   b.clip = ref::Vec4<S>(S(float(d)), S(float(0.3 * d)), S(0), S(1));
-  a.eye = a.clip; b.eye = b.clip;
+  a.eye = a.clip;
+  b.eye = b.clip;
   ref::ClipPlanes<S> p;
   if (!ref::clip_line(a, b, p, true)) return NAN;
   return Traits<S>::to_double(b.clip.y / b.clip.w);
@@ -293,7 +333,8 @@ template <class S> double clipped_y_far(double d) {
 
 // (n⊙ĥ)^s through the kernel: directional light (0,0,1,0), infinite viewer, so ĥ = (0,0,1), and the
 // normal at angle θ from it with cos θ = nh (a float input, normalised in the tier).
-template <class S> double specular_at(double shin, double nh) {
+template <class S>
+double specular_at(double shin, double nh) {
   ref::LightingState<S> st;
   st.enabled = true;
   st.lights[0].enabled = true;
@@ -312,7 +353,8 @@ template <class S> double specular_at(double shin, double nh) {
 
 // Normalising (0.6, 0, 0.8)·m: the reference's scaled normalize and the naive n/√(n·n) most GL
 // implementations use; relative error of the x component.
-template <class S> std::pair<double, double> normalized_x(double m) {
+template <class S>
+std::pair<double, double> normalized_x(double m) {
   ref::Vec3<S> n(S(float(0.6 * m)), S(0), S(float(0.8 * m)));
   ref::Vec3<S> a = ref::eye_normal(n, ref::Mat3<S>(S(1)), false, true);
   S len = Traits<S>::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
@@ -321,7 +363,8 @@ template <class S> std::pair<double, double> normalized_x(double m) {
 
 // DDA along a slope-1/3 line of `len` px: largest drift of the accumulated minor coordinate from the
 // exact one, and the pixels that differ from the exact-arithmetic DDA (MPFR).
-template <class S> std::pair<double, long> dda_drift(double len, const std::vector<ref::DdaSample<Mpfr>>& exact) {
+template <class S>
+std::pair<double, long> dda_drift(double len, const std::vector<ref::DdaSample<Mpfr>>& exact) {
   ref::WindowVertex<S> a, b;
   a.win = ref::Vec3<S>(S(0.3f), S(0.7f), S(0));
   b.win = ref::Vec3<S>(S(float(0.3 + len)), S(float(0.7 + len / 3)), S(0));
@@ -336,8 +379,12 @@ template <class S> std::pair<double, long> dda_drift(double len, const std::vect
   return {drift, wrong};
 }
 
-template <class F> json per_tier(F&& f) {
-  return {{"float", f(float{})}, {"double", f(double{})}, {"long-double", f(static_cast<long double>(0))}, {"float128", f(Quad{})}};
+template <class F>
+json per_tier(F&& f) {
+  return {{"float", f(float{})},
+          {"double", f(double{})},
+          {"long-double", f(static_cast<long double>(0))},
+          {"float128", f(Quad{})}};
 }
 
 json growth_section() {
@@ -367,7 +414,7 @@ json growth_section() {
     row["scaled_rel_err"] = per_tier([&](auto t) { return std::fabs(normalized_x<decltype(t)>(m).first - o) / o; });
     row["naive_rel_err"] = per_tier([&](auto t) {
       double v = normalized_x<decltype(t)>(m).second;
-      return std::isfinite(v) ? std::fabs(v - o) / o : 1e300;   // NaN/Inf: total loss, shown as 1e300
+      return std::isfinite(v) ? std::fabs(v - o) / o : 1e300;  // NaN/Inf: total loss, shown as 1e300
     });
     norm.push_back(row);
   }
@@ -396,12 +443,17 @@ json mesa_section(const Opts&, const LightRig& rig, int n, double refFloatNs, co
   BackendSpec be = parse_backend("osmesa:llvmpipe");
   auto run = [&](int verts, const std::string& tag, WorkerResult* keep) {
     Scene s = parse_case_text(rig_case_text(rig, verts), "bench/" + tag + ".case");
-    if (verts == 0) {   // no draw at all: context creation and the two passes' fixed cost
-      s.calls.erase(std::remove_if(s.calls.begin(), s.calls.end(), [](const Call& c) {
-        return c.op == Op::Begin || c.op == Op::End || c.op == Op::Vertex || c.op == Op::Normal; }), s.calls.end());
+    if (verts == 0) {  // no draw at all: context creation and the two passes' fixed cost
+      s.calls.erase(std::remove_if(s.calls.begin(), s.calls.end(),
+                                   [](const Call& c) {
+                                     return c.op == Op::Begin || c.op == Op::End || c.op == Op::Vertex ||
+                                            c.op == Op::Normal;
+                                   }),
+                    s.calls.end());
     }
     WorkerResult r = run_in_worker(s, be, 120);
-    if (r.status != WorkerStatus::Ok) throw std::runtime_error(std::string("worker: ") + to_string(r.status) + " " + r.message);
+    if (r.status != WorkerStatus::Ok)
+      throw std::runtime_error(std::string("worker: ") + to_string(r.status) + " " + r.message);
     double sec = r.seconds;
     if (keep) *keep = std::move(r);
     return sec;
@@ -417,14 +469,22 @@ json mesa_section(const Opts&, const LightRig& rig, int n, double refFloatNs, co
     WorkerResult big;
     const double tn = run(n, "mesa_big", &big);
     const double steady = (tn - t1) / double(n - 1);
-    m = {{"backend", be.label()}, {"vertices", n}, {"empty_s", t0}, {"one_vertex_s", t1}, {"big_s", tn},
-         {"first_draw_jit_s", t1 - t0}, {"steady_ns_per_vertex", steady * 1e9},
-         {"path", "harness: immediate-mode calls, a feedback pass and a render pass (not a fast program's path; "
-                  "the llvmpipe ratios use llvmpipe_fast)"},
-         {"method", "worker wall times of a no-draw, a 1-vertex and an n-vertex scene of the same state: "
-                    "JIT = T1 - T0, steady = (Tn - T1)/(n - 1); each includes Mesa's two passes (feedback + render)"},
+    m = {{"backend", be.label()},
+         {"vertices", n},
+         {"empty_s", t0},
+         {"one_vertex_s", t1},
+         {"big_s", tn},
+         {"first_draw_jit_s", t1 - t0},
+         {"steady_ns_per_vertex", steady * 1e9},
+         {"path",
+          "harness: immediate-mode calls, a feedback pass and a render pass (not a fast program's path; "
+          "the llvmpipe ratios use llvmpipe_fast)"},
+         {"method",
+          "worker wall times of a no-draw, a 1-vertex and an n-vertex scene of the same state: "
+          "JIT = T1 - T0, steady = (Tn - T1)/(n - 1); each includes Mesa's two passes (feedback + render)"},
          {"reference_float_ns_per_vertex", refFloatNs}};
-    for (const auto& kv : big.out.info) if (kv.first == "GL_RENDERER") m["renderer"] = kv.second;
+    for (const auto& kv : big.out.info)
+      if (kv.first == "GL_RENDERER") m["renderer"] = kv.second;
     PipeErr e;
     collect_errors(big.out, oracle, e, true);
     m["color_err"] = stat_json(stat_of(e.color), std::ldexp(1.0, -24));
@@ -449,22 +509,32 @@ json machine_section() {
     auto val = [&] { return line.substr(line.find(':') + 2); };
     if (model.empty() && line.rfind("model name", 0) == 0) model = val();
     if (!mhz && line.rfind("cpu MHz", 0) == 0) mhz = std::stod(val());
-    if (flags.empty() && line.rfind("flags", 0) == 0) { flags = " "; flags += val(); flags += " "; }
+    if (flags.empty() && line.rfind("flags", 0) == 0) {
+      flags = " ";
+      flags += val();
+      flags += " ";
+    }
   }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const bool avx512 = flags.find(" avx512f ") != std::string::npos, fma = flags.find(" fma ") != std::string::npos;
   // SP FLOP/cycle/core: 2 FMA pipes × lanes × 2 (an FMA is 2 FLOP): 64 with 512-bit pipes, 32 with AVX2+FMA.
   const double perCycle = avx512 ? 64 : (fma ? 32 : 16);
-  m = {{"cpu", model}, {"cores", cores}, {"mhz", mhz}, {"avx512f", avx512}, {"fma", fma}, {"sp_flop_per_cycle_core", perCycle},
-       {"peak_sp_gflops", perCycle * mhz * 1e-3 * cores}, {"peak_sp_gflops_avx2", 32 * mhz * 1e-3 * cores},
+  m = {{"cpu", model},
+       {"cores", cores},
+       {"mhz", mhz},
+       {"avx512f", avx512},
+       {"fma", fma},
+       {"sp_flop_per_cycle_core", perCycle},
+       {"peak_sp_gflops", perCycle * mhz * 1e-3 * cores},
+       {"peak_sp_gflops_avx2", 32 * mhz * 1e-3 * cores},
        {"note", "peak assumes 2 FMA pipes of the widest vector ISA at the nominal clock; a VM's clock may differ"}};
   return m;
 }
 
 void print_tables(const json& j) {
   std::printf("\n== lighting kernels: ns per lit vertex (error vs MPFR: max, in 1/255 and float ULPs) ==\n");
-  std::printf("%-20s %2s  %-11s %9s %9s %6s %4s  %10s %10s\n", "scenario", "L", "tier", "special", "generic", "x", "bit=",
-              "max/255", "max ulp");
+  std::printf("%-20s %2s  %-11s %9s %9s %6s %4s  %10s %10s\n", "scenario", "L", "tier", "special", "generic", "x",
+              "bit=", "max/255", "max ulp");
   for (const auto& r : j["lighting"]) {
     for (const char* t : kTierNames) {
       const json& x = r["tiers"][t];
@@ -477,31 +547,36 @@ void print_tables(const json& j) {
     }
   }
   std::printf("\n== whole reference pipeline (lit points + clipped lines), error vs MPFR ==\n");
-  std::printf("%-11s %10s %12s %12s %12s %12s\n", "tier", "ns/vertex", "colour max", "colour p999", "win xy max", "clip xy max");
+  std::printf("%-11s %10s %12s %12s %12s %12s\n", "tier", "ns/vertex", "colour max", "colour p999", "win xy max",
+              "clip xy max");
   for (const char* t : kTierNames) {
     const json& x = j["pipeline"][t];
-    std::printf("%-11s %10.1f %12.3g %12.3g %12.3g %12.3g\n", t, x["ns_per_vertex"].get<double>(), x["color_err"]["max"].get<double>(),
-                x["color_err"]["p999"].get<double>(), x["window_xy_err_px"]["max"].get<double>(),
-                x["clipped_endpoint_err_px"]["max"].get<double>());
+    std::printf("%-11s %10.1f %12.3g %12.3g %12.3g %12.3g\n", t, x["ns_per_vertex"].get<double>(),
+                x["color_err"]["max"].get<double>(), x["color_err"]["p999"].get<double>(),
+                x["window_xy_err_px"]["max"].get<double>(), x["clipped_endpoint_err_px"]["max"].get<double>());
   }
   std::printf("\n== lines: ns per pixel; clipping: segments/s ==\n");
   for (const char* t : {"float", "double"}) {
     const json& x = j["lines"][t];
-    std::printf("%-7s diamond %.2f  bresenham %.2f  midpoint %.2f  dda %.2f ns/px   clip_line %.3g/s  cohen-sutherland %.3g/s\n", t,
-                x["diamond-exit"]["ns_per_pixel"].get<double>(), x["bresenham"]["ns_per_pixel"].get<double>(),
-                x["midpoint"]["ns_per_pixel"].get<double>(), x["dda"]["ns_per_pixel"].get<double>(),
-                x["clip_line_segments_per_s"].get<double>(), x["cohen_sutherland_segments_per_s"].get<double>());
+    std::printf(
+        "%-7s diamond %.2f  bresenham %.2f  midpoint %.2f  dda %.2f ns/px   clip_line %.3g/s  cohen-sutherland "
+        "%.3g/s\n",
+        t, x["diamond-exit"]["ns_per_pixel"].get<double>(), x["bresenham"]["ns_per_pixel"].get<double>(),
+        x["midpoint"]["ns_per_pixel"].get<double>(), x["dda"]["ns_per_pixel"].get<double>(),
+        x["clip_line_segments_per_s"].get<double>(), x["cohen_sutherland_segments_per_s"].get<double>());
   }
   if (j.contains("mesa")) {
     const json& m = j["mesa"];
     std::printf("\n== Mesa ==\n");
-    if (m.contains("error")) std::printf("unavailable: %s\n", m["error"].get<std::string>().c_str());
+    if (m.contains("error"))
+      std::printf("unavailable: %s\n", m["error"].get<std::string>().c_str());
     else
-      std::printf("harness path (immediate mode, feedback + render pass; no ratio uses it): %s, %d vertices: first "
-                  "draw (JIT) %.1f ms, steady %.1f ns/vertex; Mesa colour err max %.3g (%.3g/255)\n",
-                  m.value("renderer", m["backend"].get<std::string>()).c_str(), m["vertices"].get<int>(),
-                  m["first_draw_jit_s"].get<double>() * 1e3, m["steady_ns_per_vertex"].get<double>(),
-                  m["color_err"]["max"].get<double>(), m["color_err"]["max_lsb255"].get<double>());
+      std::printf(
+          "harness path (immediate mode, feedback + render pass; no ratio uses it): %s, %d vertices: first "
+          "draw (JIT) %.1f ms, steady %.1f ns/vertex; Mesa colour err max %.3g (%.3g/255)\n",
+          m.value("renderer", m["backend"].get<std::string>()).c_str(), m["vertices"].get<int>(),
+          m["first_draw_jit_s"].get<double>() * 1e3, m["steady_ns_per_vertex"].get<double>(),
+          m["color_err"]["max"].get<double>(), m["color_err"]["max_lsb255"].get<double>());
   }
   print_simd_tables(j);
   std::printf("\n== targets ==\n");
@@ -509,32 +584,38 @@ void print_tables(const json& j) {
   std::printf("\n== growth at the extremes (abs error vs MPFR) ==\n");
   for (const auto& r : j["growth"]["clipped_endpoint_vs_far_distance"])
     std::printf("clip far=%-10.3g float %.3g  double %.3g   (far-endpoint rule: float %.3g)\n", r["far"].get<double>(),
-                r["err_ndc"]["float"].get<double>(), r["err_ndc"]["double"].get<double>(), r["far_rule_err_ndc"]["float"].get<double>());
+                r["err_ndc"]["float"].get<double>(), r["err_ndc"]["double"].get<double>(),
+                r["far_rule_err_ndc"]["float"].get<double>());
   for (const auto& r : j["growth"]["specular_vs_shininess_and_ndoth"])
-    std::printf("spec s=%-5g n.h=%-12.9g float %.3g  double %.3g\n", r["shininess"].get<double>(), r["n_dot_h"].get<double>(),
-                r["err"]["float"].get<double>(), r["err"]["double"].get<double>());
+    std::printf("spec s=%-5g n.h=%-12.9g float %.3g  double %.3g\n", r["shininess"].get<double>(),
+                r["n_dot_h"].get<double>(), r["err"]["float"].get<double>(), r["err"]["double"].get<double>());
   for (const auto& r : j["growth"]["normalize_vs_length"])
-    std::printf("normalize |n|=%-8.3g scaled float %.3g  naive float %.3g  naive double %.3g\n", r["length"].get<double>(),
-                r["scaled_rel_err"]["float"].get<double>(), r["naive_rel_err"]["float"].get<double>(), r["naive_rel_err"]["double"].get<double>());
+    std::printf("normalize |n|=%-8.3g scaled float %.3g  naive float %.3g  naive double %.3g\n",
+                r["length"].get<double>(), r["scaled_rel_err"]["float"].get<double>(),
+                r["naive_rel_err"]["float"].get<double>(), r["naive_rel_err"]["double"].get<double>());
   for (const auto& r : j["growth"]["dda_drift_vs_length"])
-    std::printf("dda len=%-6g float drift %.3g px, %ld wrong px; double drift %.3g px, %ld wrong\n", r["length_px"].get<double>(),
-                r["drift_px"]["float"].get<double>(), r["wrong_pixels"]["float"].get<long>(), r["drift_px"]["double"].get<double>(),
+    std::printf("dda len=%-6g float drift %.3g px, %ld wrong px; double drift %.3g px, %ld wrong\n",
+                r["length_px"].get<double>(), r["drift_px"]["float"].get<double>(),
+                r["wrong_pixels"]["float"].get<long>(), r["drift_px"]["double"].get<double>(),
                 r["wrong_pixels"]["double"].get<long>());
 }
 
 // Time against error per tier (log-log), the Pareto front drawn through the non-dominated points.
 std::string pareto_svg(const json& j) {
-  struct P { std::string label; double ns, err; };
+  struct P {
+    std::string label;
+    double ns, err;
+  };
   std::vector<P> pts;
   for (const char* t : kTierNames) {
     const json& x = j["pipeline"][t];
     pts.push_back({t, x["ns_per_vertex"].get<double>(), std::max(1e-40, x["color_err"]["max"].get<double>())});
   }
   pts.push_back({"mpfr (oracle, 0)", j["pipeline"]["mpfr"]["ns_per_vertex"].get<double>(), 1e-40});
-  pts.erase(pts.begin() + 4);   // the oracle's error is 0 by definition: plotted at the floor instead
+  pts.erase(pts.begin() + 4);  // the oracle's error is 0 by definition: plotted at the floor instead
   const json& sf = j["pipeline"]["simd-float"];
-  pts.push_back({"simd-float", sf["ns_per_vertex"].get<double>(),
-                 std::max(1e-40, sf["color_err"]["max"].get<double>())});
+  pts.push_back(
+      {"simd-float", sf["ns_per_vertex"].get<double>(), std::max(1e-40, sf["color_err"]["max"].get<double>())});
   // llvmpipe: its fast path's time on the same rig (LP_NUM_THREADS=1), its colour error from the harness run.
   if (j.contains("mesa") && j["mesa"].contains("color_err") && j.contains("llvmpipe_fast"))
     for (const auto& r : j["llvmpipe_fast"]["rigs"])
@@ -543,29 +624,49 @@ std::string pareto_svg(const json& j) {
                        std::max(1e-40, j["mesa"]["color_err"]["max"].get<double>())});
   const double W = 640, H = 420, L = 70, R = 20, T = 30, B = 50;
   double x0 = 1e9, x1 = 0, y0 = 1e9, y1 = 0;
-  for (auto& p : pts) { x0 = std::min(x0, p.ns); x1 = std::max(x1, p.ns); y0 = std::min(y0, p.err); y1 = std::max(y1, p.err); }
-  x0 = std::floor(std::log10(x0)); x1 = std::ceil(std::log10(x1)) + 0.01;
-  y0 = std::floor(std::log10(y0)); y1 = std::ceil(std::log10(y1)) + 0.01;
+  for (auto& p : pts) {
+    x0 = std::min(x0, p.ns);
+    x1 = std::max(x1, p.ns);
+    y0 = std::min(y0, p.err);
+    y1 = std::max(y1, p.err);
+  }
+  x0 = std::floor(std::log10(x0));
+  x1 = std::ceil(std::log10(x1)) + 0.01;
+  y0 = std::floor(std::log10(y0));
+  y1 = std::ceil(std::log10(y1)) + 0.01;
   auto X = [&](double v) { return L + (std::log10(v) - x0) / (x1 - x0) * (W - L - R); };
   auto Y = [&](double v) { return H - B - (std::log10(v) - y0) / (y1 - y0) * (H - T - B); };
   std::string s;
   char b[512];
-  std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" font-family=\"sans-serif\" font-size=\"12\">\n", W, H);
+  std::snprintf(b, sizeof b,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" font-family=\"sans-serif\" "
+                "font-size=\"12\">\n",
+                W, H);
   s += b;
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"18\">ffconform bench: ns per lit vertex vs max colour error against MPFR (log-log)</text>\n", L);
+  std::snprintf(
+      b, sizeof b,
+      "<text x=\"%g\" y=\"18\">ffconform bench: ns per lit vertex vs max colour error against MPFR (log-log)</text>\n",
+      L);
   s += b;
   for (int e = int(x0); e <= int(x1); ++e) {
-    std::snprintf(b, sizeof b, "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%g\" text-anchor=\"middle\">1e%d</text>\n",
+    std::snprintf(b, sizeof b,
+                  "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%g\" "
+                  "text-anchor=\"middle\">1e%d</text>\n",
                   X(std::pow(10, e)), T, X(std::pow(10, e)), H - B, X(std::pow(10, e)), H - B + 16, e);
     s += b;
   }
   for (int e = int(y0); e <= int(y1); e += std::max(1, int((y1 - y0) / 8))) {
-    std::snprintf(b, sizeof b, "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%g\" y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+    std::snprintf(b, sizeof b,
+                  "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%g\" y=\"%.1f\" "
+                  "text-anchor=\"end\">1e%d</text>\n",
                   L, Y(std::pow(10, e)), W - R, Y(std::pow(10, e)), L - 4, Y(std::pow(10, e)) + 4, e);
     s += b;
   }
-  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">ns per lit vertex (whole reference pipeline; llvmpipe fast path, spot x8)</text>\n", (W + L) / 2, H - 12);
+  std::snprintf(b, sizeof b,
+                "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">ns per lit vertex (whole reference pipeline; llvmpipe "
+                "fast path, spot x8)</text>\n",
+                (W + L) / 2, H - 12);
   s += b;
   // Pareto front: sorted by time, keep points whose error is below every faster point's.
   std::vector<P> sorted = pts;
@@ -580,8 +681,9 @@ std::string pareto_svg(const json& j) {
     }
   s += "<polyline fill=\"none\" stroke=\"#c33\" stroke-width=\"1.5\" points=\"" + poly + "\"/>\n";
   for (auto& p : pts) {
-    std::snprintf(b, sizeof b, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/><text x=\"%.1f\" y=\"%.1f\">%s</text>\n", X(p.ns),
-                  Y(p.err), p.label == "llvmpipe" ? "#36c" : "#333", X(p.ns) + 6, Y(p.err) - 6, p.label.c_str());
+    std::snprintf(
+        b, sizeof b, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/><text x=\"%.1f\" y=\"%.1f\">%s</text>\n",
+        X(p.ns), Y(p.err), p.label == "llvmpipe" ? "#36c" : "#333", X(p.ns) + 6, Y(p.err) - 6, p.label.c_str());
     s += b;
   }
   return s + "</svg>\n";
@@ -589,7 +691,7 @@ std::string pareto_svg(const json& j) {
 
 json targets(const json& j) {
   json t;
-  const json& d1 = j["lighting"][0]["tiers"]["float"];   // diffuse-directional, 1 light
+  const json& d1 = j["lighting"][0]["tiers"]["float"];  // diffuse-directional, 1 light
   t["specialised_over_generic_1_light_float"] = d1["speedup"];
   t["specialised_bit_identical_all_rigs"] = [&] {
     for (const auto& r : j["lighting"])
@@ -604,7 +706,8 @@ json targets(const json& j) {
   const double gflops = flop / ns;
   t["spot8_float_kernel_gflops_one_core"] = gflops;
   t["fraction_of_machine_sp_peak"] = gflops / j["machine"]["peak_sp_gflops"].get<double>();
-  t["fraction_of_one_core_sp_peak"] = gflops / (j["machine"]["peak_sp_gflops"].get<double>() / j["machine"]["cores"].get<double>());
+  t["fraction_of_one_core_sp_peak"] =
+      gflops / (j["machine"]["peak_sp_gflops"].get<double>() / j["machine"]["cores"].get<double>());
   return t;
 }
 
@@ -622,10 +725,15 @@ static json flat_rows(const json& j) {
       const json& t = it.value();
       auto get = [&](const json& o, const char* k) { return o.contains(k) ? o[k] : json(); };
       json ce = t.contains("color_err") ? t["color_err"] : json::object();
-      rows.push_back({{"scenario", r["scenario"]}, {"lights", r["lights"]}, {"tier", it.key()},
-                      {"specialised ns/vertex", get(t, "specialised_ns")}, {"generic ns/vertex", get(t, "generic_ns")},
-                      {"speedup", get(t, "speedup")}, {"bit-identical", get(t, "bit_identical")},
-                      {"colour max err (1/255)", get(ce, "max_lsb255")}, {"colour p99.9 (1/255)", get(ce, "p999_lsb255")},
+      rows.push_back({{"scenario", r["scenario"]},
+                      {"lights", r["lights"]},
+                      {"tier", it.key()},
+                      {"specialised ns/vertex", get(t, "specialised_ns")},
+                      {"generic ns/vertex", get(t, "generic_ns")},
+                      {"speedup", get(t, "speedup")},
+                      {"bit-identical", get(t, "bit_identical")},
+                      {"colour max err (1/255)", get(ce, "max_lsb255")},
+                      {"colour p99.9 (1/255)", get(ce, "p999_lsb255")},
                       {"colour max (float ULP)", get(ce, "max_float_ulp")}});
     }
   return rows;
@@ -675,7 +783,7 @@ void run_bench(const BenchOptions& o) {
   j["seconds"] = since(t0);
   std::filesystem::create_directories(o.out);
   j["columns"] = flat_columns();
-  j["rows"] = flat_rows(j);   // the speed/accuracy table the HTML report shows
+  j["rows"] = flat_rows(j);  // the speed/accuracy table the HTML report shows
   write_file_atomic(o.out + "/bench.json", j.dump(2) + "\n");
   write_file_atomic(o.out + "/bench.svg",
                     svg_side_by_side(pareto_svg(j), 640, phong_svg(j["phong"], 600, 420), 600, 420));

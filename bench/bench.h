@@ -18,7 +18,7 @@ std::string_view scenario_name(LightScenario s);
 
 struct LightRig {
   LightScenario scenario = LightScenario::DiffuseDirectional;
-  int lights = 1;   // 1..8
+  int lights = 1;  // 1..8
 };
 
 // One light's parameters as the float values GL would store (binary32, exact in every tier).
@@ -27,15 +27,16 @@ struct RigLight {
   float cutoff = 180, exponent = 0, k0 = 1, k1 = 0, k2 = 0;
 };
 struct RigMaterial {
-  float ambient[4] = {0.2f, 0.2f, 0.2f, 1}, diffuse[4] = {0.8f, 0.7f, 0.6f, 1},
-        specular[4] = {0, 0, 0, 1}, emission[4] = {0, 0, 0, 1};
+  float ambient[4] = {0.2f, 0.2f, 0.2f, 1}, diffuse[4] = {0.8f, 0.7f, 0.6f, 1}, specular[4] = {0, 0, 0, 1},
+        emission[4] = {0, 0, 0, 1};
   float shininess = 0;
 };
 RigLight rig_light(const LightRig& r, int i);
 RigMaterial rig_material(const LightRig& r);
 
 // The rig's lighting state in tier S, as glLight/glMaterial with an identity modelview would set it.
-template <class S> ref::LightingState<S> rig_state(const LightRig& r) {
+template <class S>
+ref::LightingState<S> rig_state(const LightRig& r) {
   auto v4 = [](const float* f) { return ref::Vec4<S>(S(f[0]), S(f[1]), S(f[2]), S(f[3])); };
   ref::LightingState<S> st;
   st.enabled = true;
@@ -68,12 +69,14 @@ template <class S> ref::LightingState<S> rig_state(const LightRig& r) {
 
 // Vertex i of the rig's point cloud (object = eye coordinates: the modelview is the identity):
 // positions in [-1,1]²×[-1,0], unit-ish normals facing +z, from a fixed seed. Floats, exact in every tier.
-struct RigVertex { float pos[3], normal[3]; };
+struct RigVertex {
+  float pos[3], normal[3];
+};
 std::vector<RigVertex> rig_vertices(int n, std::uint32_t seed = 7);
 
 // Kernel inputs in tier S for rig_vertices (normals normalised in S, as NORMALIZE does, §2.11.3).
-template <class S> std::vector<ref::LightingInput<S>> rig_inputs(const std::vector<RigVertex>& vs,
-                                                                   const ref::LightingState<S>& st) {
+template <class S>
+std::vector<ref::LightingInput<S>> rig_inputs(const std::vector<RigVertex>& vs, const ref::LightingState<S>& st) {
   std::vector<ref::LightingInput<S>> in(vs.size());
   for (size_t i = 0; i < vs.size(); ++i) {
     in[i].eyePos = ref::Vec3<S>(S(vs[i].pos[0]), S(vs[i].pos[1]), S(vs[i].pos[2]));
@@ -92,7 +95,7 @@ std::string rig_case_text(const LightRig& r, int n, int px = 64);
 struct BenchOptions {
   std::string out = "out/bench";
   bool quick = false, mesa = true;
-  double minTime() const { return quick ? 0.01 : 0.2; }   // seconds per timing
+  double minTime() const { return quick ? 0.01 : 0.2; }  // seconds per timing
 };
 // Runs every section, writes <out>/bench.json and bench.svg and prints the tables.
 void run_bench(const BenchOptions& o);

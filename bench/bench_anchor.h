@@ -14,9 +14,9 @@ struct AnchorResult {
   bool ok = false;
   std::string error, renderer, lpThreads;
   int vertices = 0;
-  double firstDrawS = 0;    // the first glDrawArrays + glFinish: shader compilation (JIT) and one draw
-  double bestClientS = 0;   // best steady draw from client arrays
-  double bestVboS = 0;      // best steady draw from a buffer object
+  double firstDrawS = 0;   // the first glDrawArrays + glFinish: shader compilation (JIT) and one draw
+  double bestClientS = 0;  // best steady draw from client arrays
+  double bestVboS = 0;     // best steady draw from a buffer object
 };
 
 // n points of `rig` in a px × px OSMesa target; lpThreads: LP_NUM_THREADS's value, or nullptr for

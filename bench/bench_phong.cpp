@@ -55,7 +55,11 @@ RefOptions shading(Tier tier, ref::Shading s) {
 
 // Per covered pixel (alpha written: the clear colour's alpha is 0, the material's 1): the largest
 // RGB difference, in 1/255. NaN counts as the largest possible difference.
-struct DiffStats { double max = 0, p99 = 0, mean = 0; long pixels = 0; int maxX = -1, maxY = -1; };
+struct DiffStats {
+  double max = 0, p99 = 0, mean = 0;
+  long pixels = 0;
+  int maxX = -1, maxY = -1;
+};
 DiffStats diff_stats(const Image& a, const Image& b) {
   std::vector<double> d;
   double best = -1;
@@ -88,10 +92,13 @@ DiffStats diff_stats(const Image& a, const Image& b) {
 // ns per covered pixel of one whole reference draw (vertex stage, clipping, rasterization, coverage
 // classes, the fragments), repeated until minTime of CPU time has passed.
 double ns_per_pixel(const Scene& s, const RefOptions& o, long pixels, double minTime) {
-  run_reference(s, o);   // warm-up
+  run_reference(s, o);  // warm-up
   int reps = 0;
   const double t0 = cpu_seconds();
-  do { run_reference(s, o); ++reps; } while (cpu_seconds() - t0 < minTime);
+  do {
+    run_reference(s, o);
+    ++reps;
+  } while (cpu_seconds() - t0 < minTime);
   return (cpu_seconds() - t0) / reps / double(std::max(1L, pixels)) * 1e9;
 }
 
@@ -100,9 +107,12 @@ double ns_per_pixel(const Scene& s, const RefOptions& o, long pixels, double min
 json phong_section(bool quick, double minTime) {
   const int px = quick ? 96 : 256;
   json sec;
-  sec["scene"] = "lit sphere (cases/seed/shading_sphere_gouraud.case light and material), normals=gradient, stacks = "
-                 "slices/2, " + std::to_string(px) + "x" + std::to_string(px) + " px; differences at double over the "
-                 "sphere's pixels, max over RGB, in 1/255";
+  sec["scene"] =
+      "lit sphere (cases/seed/shading_sphere_gouraud.case light and material), normals=gradient, stacks = "
+      "slices/2, " +
+      std::to_string(px) + "x" + std::to_string(px) +
+      " px; differences at double over the "
+      "sphere's pixels, max over RGB, in 1/255";
   sec["image_px"] = px;
   sec["clock"] = "CPU time of the bench thread (the other sections: wall clock)";
   json rows = json::array();
@@ -117,9 +127,15 @@ json phong_section(bool quick, double minTime) {
       const Outputs g = run_reference(s, shading(Tier::Double, ref::Shading::Gouraud)).out;
       const Outputs p = run_reference(s, shading(Tier::Double, ref::Shading::Phong)).out;
       const DiffStats d = diff_stats(g.image, p.image);
-      json r = {{"shininess", shin}, {"slices", slices}, {"stacks", std::max(2, slices / 2)},
-                {"triangles", 2 * slices * (std::max(2, slices / 2) - 1)}, {"pixels", d.pixels},
-                {"max_diff_lsb255", d.max}, {"max_at_pixel", {d.maxX, d.maxY}}, {"p99_diff_lsb255", d.p99}, {"mean_diff_lsb255", d.mean}};
+      json r = {{"shininess", shin},
+                {"slices", slices},
+                {"stacks", std::max(2, slices / 2)},
+                {"triangles", 2 * slices * (std::max(2, slices / 2) - 1)},
+                {"pixels", d.pixels},
+                {"max_diff_lsb255", d.max},
+                {"max_at_pixel", {d.maxX, d.maxY}},
+                {"p99_diff_lsb255", d.p99},
+                {"mean_diff_lsb255", d.mean}};
       // Cost depends on the mesh, hardly on the exponent: timed once per slice count, at shininess 32.
       if (shin == 32)
         for (Tier t : {Tier::Float, Tier::Double}) {
@@ -178,28 +194,33 @@ std::string phong_svg(const json& sec, double W, double H) {
   auto Y = [&](double v) { return H - B - (std::log10(std::max(v, 1e-3)) - y0) / (y1 - y0) * (H - T - B); };
   std::string s;
   char b[512];
-  std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
+  std::snprintf(b, sizeof b,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%g\" height=\"%g\" "
                 "font-family=\"sans-serif\" font-size=\"12\">\n"
                 "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n<text x=\"%g\" y=\"18\">"
                 "Gouraud (GL) vs Phong (not GL), lit sphere: colour difference (1/255)</text>\n",
                 W, H, L);
   s += b;
   for (int sl : kSlices) {
-    std::snprintf(b, sizeof b, "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%.1f\" "
-                  "y=\"%g\" text-anchor=\"middle\">%d</text>\n", X(sl), T, X(sl), H - B, X(sl), H - B + 16, sl);
+    std::snprintf(b, sizeof b,
+                  "<line x1=\"%.1f\" y1=\"%g\" x2=\"%.1f\" y2=\"%g\" stroke=\"#ddd\"/><text x=\"%.1f\" "
+                  "y=\"%g\" text-anchor=\"middle\">%d</text>\n",
+                  X(sl), T, X(sl), H - B, X(sl), H - B + 16, sl);
     s += b;
   }
   for (int e = int(y0); e <= int(y1); ++e) {
-    std::snprintf(b, sizeof b, "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%g\" "
-                  "y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n", L, Y(std::pow(10, e)), W - R, Y(std::pow(10, e)),
-                  L - 4, Y(std::pow(10, e)) + 4, e);
+    std::snprintf(b, sizeof b,
+                  "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%g\" "
+                  "y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n",
+                  L, Y(std::pow(10, e)), W - R, Y(std::pow(10, e)), L - 4, Y(std::pow(10, e)) + 4, e);
     s += b;
   }
-  std::snprintf(b, sizeof b, "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#c33\" "
+  std::snprintf(b, sizeof b,
+                "<line x1=\"%g\" y1=\"%.1f\" x2=\"%g\" y2=\"%.1f\" stroke=\"#c33\" "
                 "stroke-dasharray=\"4 3\"/>"
                 "<text x=\"%g\" y=\"%.1f\" fill=\"#c33\">1/255</text>\n<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">"
-                "slices (stacks = slices/2), log scale</text>\n", L, Y(1), W - R, Y(1), W - R + 4, Y(1) + 4,
-                (W - R + L) / 2, H - 12);
+                "slices (stacks = slices/2), log scale</text>\n",
+                L, Y(1), W - R, Y(1), W - R + 4, Y(1) + 4, (W - R + L) / 2, H - 12);
   s += b;
   const char* colour[] = {"#1b9e77", "#d95f02", "#7570b3"};
   int li = 0;

@@ -72,7 +72,10 @@ std::string hexf(float f) {
 }
 std::string hexv(const float* f, int n) {
   std::string s;
-  for (int i = 0; i < n; ++i) { s += ' '; s += hexf(f[i]); }
+  for (int i = 0; i < n; ++i) {
+    s += ' ';
+    s += hexf(f[i]);
+  }
   return s;
 }
 }  // namespace

@@ -22,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 using ref::Mpfr;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-constexpr int kPx = 64;   // the target of rig_case_text and the anchor
+constexpr int kPx = 64;  // the target of rig_case_text and the anchor
 
 ref::Transform<float> rig_projection() { return ref::ortho<float>(-1, 1, -1, 1, -10, 10); }
 
@@ -59,7 +59,9 @@ double best_run(const ref::simd::BatchState& st, ref::simd::BatchIO& io, int thr
   return best;
 }
 
-struct Errs { std::vector<double> color, xy; };
+struct Errs {
+  std::vector<double> color, xy;
+};
 
 // The MPFR oracle on the first vertices: colours from the all-terms kernel on eye-space inputs (the
 // modelview is the identity), window x/y from the projection and viewport of §2.11.
@@ -74,7 +76,7 @@ Errs errors_vs_mpfr(const LightRig& rig, const std::vector<RigVertex>& vs, const
     const auto lit = k(st, in[i], {});
     for (int c = 0; c < 3; ++c) {
       Mpfr v = (&lit.primary[0].x)[c];
-      v = v < 0 ? Mpfr(0) : (v > 1 ? Mpfr(1) : v);   // §2.14.6, as the tier clamps
+      v = v < 0 ? Mpfr(0) : (v > 1 ? Mpfr(1) : v);  // §2.14.6, as the tier clamps
       e.color.push_back(std::fabs(double(io.out_plane(kFrontR + c)[i]) - v.convert_to<double>()));
     }
     ref::PipeVertex<Mpfr> p;
@@ -112,8 +114,9 @@ json simd_section(bool quick, double minTime) {
   json j;
   j["isa"] = std::string(ref::simd::isa_name());
   j["lanes"] = ref::simd::lanes();
-  j["method"] = "the whole per-vertex path (transform, normal, lighting, clip codes, division, viewport) over the "
-                "rig's point cloud, one thread, best of repeated runs; no rasterization";
+  j["method"] =
+      "the whole per-vertex path (transform, normal, lighting, clip codes, division, viewport) over the "
+      "rig's point cloud, one thread, best of repeated runs; no rasterization";
   const int n = quick ? 10000 : 100000, nErr = quick ? 256 : 4096;
   const auto vs = rig_vertices(n);
   json rows = json::array();
@@ -138,8 +141,8 @@ json simd_section(bool quick, double minTime) {
       r["window_xy_err_px"] = max_p999(e.xy, std::ldexp(1.0, -24) * kPx);
       r["color_bound"] = b.color;
       r["window_xy_bound_px"] = b.position;
-      r["within_bound"] = r["color_err"]["max"].get<double>() <= b.color &&
-                          r["window_xy_err_px"]["max"].get<double>() <= b.position;
+      r["within_bound"] =
+          r["color_err"]["max"].get<double>() <= b.color && r["window_xy_err_px"]["max"].get<double>() <= b.position;
       rows.push_back(r);
     }
   j["rigs"] = rows;
@@ -167,7 +170,10 @@ json simd_section(bool quick, double minTime) {
     ref::simd::BatchIO io;
     fill_io(bigVs, io);
     const double t1 = best_run(st, io, 1, minTime), t2 = best_run(st, io, 2, minTime);
-    th.push_back({{"rig", rig_label(rig)}, {"vertices", big}, {"one_thread_s", t1}, {"two_threads_s", t2},
+    th.push_back({{"rig", rig_label(rig)},
+                  {"vertices", big},
+                  {"one_thread_s", t1},
+                  {"two_threads_s", t2},
                   {"speedup_1_to_2", t1 / t2}});
   }
   j["threads"] = th;
@@ -181,23 +187,32 @@ json simd_section(bool quick, double minTime) {
 json anchor_section(bool quick) {
   json j;
   const int n = quick ? 10000 : 100000, reps = quick ? 3 : 7;
-  j["method"] = "llvmpipe (OSMesa) in a child process: rig state set once, client vertex+normal arrays then a "
-                "buffer object, glDrawArrays(GL_POINTS) of n points into a 64x64 target + glFinish; first draw "
-                "(JIT included) apart, steady = best of " + std::to_string(reps) + " draws";
+  j["method"] =
+      "llvmpipe (OSMesa) in a child process: rig state set once, client vertex+normal arrays then a "
+      "buffer object, glDrawArrays(GL_POINTS) of n points into a 64x64 target + glFinish; first draw "
+      "(JIT included) apart, steady = best of " +
+      std::to_string(reps) + " draws";
   json rows = json::array();
 #ifdef FFCONFORM_WITH_GL
   for (const LightRig& rig : kAnchorRigs)
     for (const char* lp : {"1", static_cast<const char*>(nullptr)}) {
       const AnchorResult a = run_llvmpipe_anchor(rig, n, kPx, lp, reps);
-      json r = {{"rig", rig_label(rig)}, {"scenario", scenario_name(rig.scenario)}, {"lights", rig.lights},
-                {"LP_NUM_THREADS", a.lpThreads}, {"vertices", n}};
-      if (!a.ok) { r["error"] = a.error; rows.push_back(r); continue; }
+      json r = {{"rig", rig_label(rig)},
+                {"scenario", scenario_name(rig.scenario)},
+                {"lights", rig.lights},
+                {"LP_NUM_THREADS", a.lpThreads},
+                {"vertices", n}};
+      if (!a.ok) {
+        r["error"] = a.error;
+        rows.push_back(r);
+        continue;
+      }
       r["renderer"] = a.renderer;
       r["first_draw_s"] = a.firstDrawS;
-      r["jit_s"] = a.firstDrawS - a.bestClientS;   // the first draw less a steady one
+      r["jit_s"] = a.firstDrawS - a.bestClientS;  // the first draw less a steady one
       r["client_arrays_ns_per_vertex"] = a.bestClientS / n * 1e9;
       r["buffer_object_ns_per_vertex"] = a.bestVboS / n * 1e9;
-      r["ns_per_vertex"] = std::min(a.bestClientS, a.bestVboS) / n * 1e9;   // the faster of the two
+      r["ns_per_vertex"] = std::min(a.bestClientS, a.bestVboS) / n * 1e9;  // the faster of the two
       rows.push_back(r);
     }
 #else
@@ -256,7 +271,7 @@ json simd_targets(const json& j) {
   t["simd_error_within_bound_all_rigs"] = within;
   for (const auto& r : j["simd"]["threads"])
     t["simd_speedup_1_to_2_threads " + r["rig"].get<std::string>()] = r["speedup_1_to_2"];
-  double worst = INFINITY;   // specialised over generic, every rig and hardware tier
+  double worst = INFINITY;  // specialised over generic, every rig and hardware tier
   for (const auto& r : j["lighting"])
     for (const char* tier : {"float", "double", "long-double"})
       worst = std::min(worst, r["tiers"][tier]["speedup"].get<double>());
@@ -269,8 +284,11 @@ void print_simd_tables(const json& j) {
     std::printf("\n== llvmpipe fast path (vertex arrays, glDrawArrays(GL_POINTS), 64x64): ns per vertex ==\n");
     std::printf("%-22s %8s %10s %10s %10s %10s\n", "rig", "LP_NUM_T", "client", "buffer", "first ms", "JIT ms");
     for (const auto& r : j["llvmpipe_fast"]["rigs"]) {
-      if (r.contains("error")) { std::printf("%-22s unavailable: %s\n", r["rig"].get<std::string>().c_str(),
-                                              r["error"].get<std::string>().c_str()); continue; }
+      if (r.contains("error")) {
+        std::printf("%-22s unavailable: %s\n", r["rig"].get<std::string>().c_str(),
+                    r["error"].get<std::string>().c_str());
+        continue;
+      }
       std::printf("%-22s %8s %10.1f %10.1f %10.2f %10.2f\n", r["rig"].get<std::string>().c_str(),
                   r["LP_NUM_THREADS"].get<std::string>().c_str(), r["client_arrays_ns_per_vertex"].get<double>(),
                   r["buffer_object_ns_per_vertex"].get<double>(), r["first_draw_s"].get<double>() * 1e3,
@@ -280,8 +298,8 @@ void print_simd_tables(const json& j) {
   const json& s = j["simd"];
   std::printf("\n== simd-float (%s, %d lanes), one thread: ns per vertex, error vs MPFR (bound) ==\n",
               s["isa"].get<std::string>().c_str(), s["lanes"].get<int>());
-  std::printf("%-20s %2s %9s %8s %12s %12s %12s %12s\n", "scenario", "L", "ns/vert", "GFLOP/s", "colour max",
-              "bound", "win xy max", "bound");
+  std::printf("%-20s %2s %9s %8s %12s %12s %12s %12s\n", "scenario", "L", "ns/vert", "GFLOP/s", "colour max", "bound",
+              "win xy max", "bound");
   for (const auto& r : s["rigs"])
     std::printf("%-20s %2d %9.2f %8.1f %12.3g %12.3g %12.3g %12.3g%s\n", r["scenario"].get<std::string>().c_str(),
                 r["lights"].get<int>(), r["ns_per_vertex"].get<double>(), r["gflops_one_thread"].get<double>(),

@@ -61,7 +61,10 @@ void set_rig_state(const LightRig& rig) {
   try {
     setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
     setenv("GALLIUM_DRIVER", "llvmpipe", 1);
-    if (lpThreads) setenv("LP_NUM_THREADS", lpThreads, 1); else unsetenv("LP_NUM_THREADS");
+    if (lpThreads)
+      setenv("LP_NUM_THREADS", lpThreads, 1);
+    else
+      unsetenv("LP_NUM_THREADS");
     BackendSpec be;
     be.name = "osmesa";
     be.driver = "llvmpipe";
@@ -72,7 +75,7 @@ void set_rig_state(const LightRig& rig) {
     auto bufferData = reinterpret_cast<PFNGLBUFFERDATAPROC>(platform->proc("glBufferData"));
     if (!genBuffers || !bindBuffer || !bufferData) throw std::runtime_error("no buffer objects");
     set_rig_state(rig);
-    const std::vector<RigVertex> vs = rig_vertices(n);   // interleaved position, normal: 24 bytes a vertex
+    const std::vector<RigVertex> vs = rig_vertices(n);  // interleaved position, normal: 24 bytes a vertex
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     auto draw = [&] {
@@ -93,7 +96,7 @@ void set_rig_state(const LightRig& rig) {
     bufferData(GL_ARRAY_BUFFER, GLsizeiptr(vs.size() * sizeof(RigVertex)), vs.data(), GL_STATIC_DRAW);
     glVertexPointer(3, GL_FLOAT, sizeof(RigVertex), reinterpret_cast<const void*>(offsetof(RigVertex, pos)));
     glNormalPointer(GL_FLOAT, sizeof(RigVertex), reinterpret_cast<const void*>(offsetof(RigVertex, normal)));
-    draw();   // the buffer's first use
+    draw();  // the buffer's first use
     double bestVbo = 1e30;
     for (int r = 0; r < reps; ++r) bestVbo = std::min(bestVbo, draw());
     if (glGetError() != GL_NO_ERROR) throw std::runtime_error("GL error during the anchor draws");
@@ -122,11 +125,22 @@ AnchorResult run_llvmpipe_anchor(const LightRig& rig, int n, int px, const char*
   r.vertices = n;
   r.lpThreads = lpThreads ? lpThreads : "default";
   int fds[2];
-  if (pipe(fds) != 0) { r.error = "pipe failed"; return r; }
+  if (pipe(fds) != 0) {
+    r.error = "pipe failed";
+    return r;
+  }
   std::fflush(nullptr);
   const pid_t pid = fork();
-  if (pid < 0) { close(fds[0]); close(fds[1]); r.error = "fork failed"; return r; }
-  if (pid == 0) { close(fds[0]); child(rig, n, px, lpThreads, reps, fds[1]); }
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    r.error = "fork failed";
+    return r;
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    child(rig, n, px, lpThreads, reps, fds[1]);
+  }
   close(fds[1]);
   std::string answer;
   char buf[512];

@@ -12,9 +12,13 @@ namespace {
 
 constexpr int kVertices = 4096;
 
-template <class S> S sink_of(const LitColors<S>& c) { return c.primary[0].x + c.primary[0].y + c.primary[0].w; }
+template <class S>
+S sink_of(const LitColors<S>& c) {
+  return c.primary[0].x + c.primary[0].y + c.primary[0].w;
+}
 
-template <class S, bool Specialised> void BM_LightKernel(benchmark::State& st, LightRig rig) {
+template <class S, bool Specialised>
+void BM_LightKernel(benchmark::State& st, LightRig rig) {
   const LightingState<S> ls = rig_state<S>(rig);
   const auto in = rig_inputs<S>(rig_vertices(kVertices), ls);
   const std::uint32_t key = derive_features(ls).kernel_key();
@@ -26,13 +30,14 @@ template <class S, bool Specialised> void BM_LightKernel(benchmark::State& st, L
     benchmark::DoNotOptimize(acc);
   }
   st.SetItemsProcessed(st.iterations() * kVertices);
-  st.counters["s/vertex"] = benchmark::Counter(double(kVertices), benchmark::Counter::kIsIterationInvariantRate |
-                                                                       benchmark::Counter::kInvert);
+  st.counters["s/vertex"] = benchmark::Counter(
+      double(kVertices), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // The whole vertex stage (transform, normal, lighting, clamp) through the machine, state set by the
 // GL-shaped entry points.
-template <class S, bool Specialised> void BM_ProcessVertex(benchmark::State& st, LightRig rig) {
+template <class S, bool Specialised>
+void BM_ProcessVertex(benchmark::State& st, LightRig rig) {
   Machine<S> m(64, 64, MachineOptions{Variants{}, Specialised});
   m.enable(gl::LIGHTING, true);
   m.enable(gl::NORMALIZE, true);
@@ -56,7 +61,7 @@ template <class S, bool Specialised> void BM_ProcessVertex(benchmark::State& st,
   m.material(gl::FRONT_AND_BACK, gl::DIFFUSE, mat.diffuse);
   m.material(gl::FRONT_AND_BACK, gl::SPECULAR, mat.specular);
   m.material(gl::FRONT_AND_BACK, gl::SHININESS, &mat.shininess);
-  m.begin(gl::POINTS);   // derives the features the kernel is chosen by
+  m.begin(gl::POINTS);  // derives the features the kernel is chosen by
   const auto vs = rig_vertices(kVertices);
   for (auto _ : st) {
     S acc = S(0);
@@ -67,8 +72,8 @@ template <class S, bool Specialised> void BM_ProcessVertex(benchmark::State& st,
     benchmark::DoNotOptimize(acc);
   }
   st.SetItemsProcessed(st.iterations() * kVertices);
-  st.counters["s/vertex"] = benchmark::Counter(double(kVertices), benchmark::Counter::kIsIterationInvariantRate |
-                                                                       benchmark::Counter::kInvert);
+  st.counters["s/vertex"] = benchmark::Counter(
+      double(kVertices), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 const LightRig kDiffuse1{LightScenario::DiffuseDirectional, 1};

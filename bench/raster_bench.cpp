@@ -12,7 +12,8 @@
 namespace ff::ref {
 namespace {
 
-template <class S> std::vector<std::pair<WindowVertex<S>, WindowVertex<S>>> random_lines(int n, double len) {
+template <class S>
+std::vector<std::pair<WindowVertex<S>, WindowVertex<S>>> random_lines(int n, double len) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0, 1024), d(-len, len);
   std::vector<std::pair<WindowVertex<S>, WindowVertex<S>>> v;
@@ -25,7 +26,8 @@ template <class S> std::vector<std::pair<WindowVertex<S>, WindowVertex<S>>> rand
   return v;
 }
 
-template <class S, LineAlgo algo> void BM_Line(benchmark::State& st) {
+template <class S, LineAlgo algo>
+void BM_Line(benchmark::State& st) {
   const auto lines = random_lines<S>(1024, double(st.range(0)));
   size_t i = 0, pixels = 0, count = 0;
   for (auto _ : st) {
@@ -46,7 +48,8 @@ BENCHMARK(BM_Line<float, LineAlgo::DiamondExit>)->Arg(256);
 BENCHMARK(BM_Line<float, LineAlgo::DDA>)->Arg(256);
 BENCHMARK(BM_Line<Mpfr, LineAlgo::DiamondExit>)->Arg(256);
 
-template <class S> std::vector<std::array<S, 4>> random_segments(int n) {
+template <class S>
+std::vector<std::array<S, 4>> random_segments(int n) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-3, 3);
   std::vector<std::array<S, 4>> v;
@@ -54,7 +57,8 @@ template <class S> std::vector<std::array<S, 4>> random_segments(int n) {
   return v;
 }
 
-template <class S> void BM_CohenSutherland(benchmark::State& st) {
+template <class S>
+void BM_CohenSutherland(benchmark::State& st) {
   const auto segs = random_segments<S>(4096);
   size_t i = 0, count = 0;
   for (auto _ : st) {
@@ -70,7 +74,8 @@ template <class S> void BM_CohenSutherland(benchmark::State& st) {
 BENCHMARK(BM_CohenSutherland<float>);
 BENCHMARK(BM_CohenSutherland<double>);
 
-template <class S> void BM_ClipLine(benchmark::State& st) {
+template <class S>
+void BM_ClipLine(benchmark::State& st) {
   const auto segs = random_segments<S>(4096);
   ClipPlanes<S> planes;
   if (st.range(0)) {  // one user plane on: the exact sign_dot4 path

@@ -5,7 +5,8 @@
 #if defined(__clang__) && defined(__SIZEOF_FLOAT128__)
 #include <limits>
 namespace std {
-template <> struct numeric_limits<__float128> {
+template <>
+struct numeric_limits<__float128> {
   static constexpr bool is_specialized = true;
   static constexpr bool is_signed = true, is_integer = false, is_exact = false;
   static constexpr bool has_infinity = true, has_quiet_NaN = true, has_signaling_NaN = true;

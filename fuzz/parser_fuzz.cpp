@@ -11,8 +11,8 @@
 
 namespace {
 
-constexpr long kMaxVertices = 4096;     // larger scenes are only parsed: keeps ~10^3–10^4 execs/s
-constexpr int kMaxSide = 64;            // @size above 64: parse only (the catalogue uses 32 and 64)
+constexpr long kMaxVertices = 4096;  // larger scenes are only parsed: keeps ~10^3–10^4 execs/s
+constexpr int kMaxSide = 64;         // @size above 64: parse only (the catalogue uses 32 and 64)
 
 bool bounded(const ff::Scene& s) {
   if (s.width > kMaxSide || s.height > kMaxSide || s.width < 0 || s.height < 0) return false;
@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     scene = ff::parse_case_text(text, "fuzz/input.case", limits);
   } catch (const ff::UserError&) {
-    return 0;   // a diagnosed mistake in the case text: the parser's defined verdict
+    return 0;  // a diagnosed mistake in the case text: the parser's defined verdict
   }
   if (!bounded(scene)) return 0;
   ff::RefRun r = ff::run_reference(scene, ff::RefOptions{});

@@ -15,9 +15,13 @@ namespace ff::ref {
 // Bytes per component; 0 for a type that is not an array component type.
 inline int component_bytes(gl::Enum type) {
   switch (type) {
-    case gl::BYTE: case gl::UNSIGNED_BYTE: return 1;
-    case gl::SHORT: case gl::UNSIGNED_SHORT: return 2;
-    case gl::INT: case gl::UNSIGNED_INT: case gl::FLOAT: return 4;
+    case gl::BYTE:
+    case gl::UNSIGNED_BYTE: return 1;
+    case gl::SHORT:
+    case gl::UNSIGNED_SHORT: return 2;
+    case gl::INT:
+    case gl::UNSIGNED_INT:
+    case gl::FLOAT: return 4;
     case gl::DOUBLE: return 8;
     default: return 0;
   }
@@ -27,7 +31,10 @@ inline int component_bytes(gl::Enum type) {
 // for integer types (normals, colours); otherwise the integer's value (positions, indices).
 // Computed in double: every input is exact there and the map's one division is rounded once.
 inline double component(gl::Enum type, const std::uint8_t* p, bool normalized) {
-  auto read = [p](auto v) { std::memcpy(&v, p, sizeof v); return v; };
+  auto read = [p](auto v) {
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
   auto map = [normalized](double c, double bits, bool isSigned) {
     if (!normalized) return c;
     const double den = bits >= 32 ? 4294967295.0 : double((std::uint64_t{1} << int(bits)) - 1);

@@ -13,7 +13,8 @@
 
 namespace ff::ref {
 
-template <class S> struct ClipPlanes {  // user clip planes, already in eye space (§2.12: p·M^-1)
+template <class S>
+struct ClipPlanes {  // user clip planes, already in eye space (§2.12: p·M^-1)
   std::array<Vec4<S>, gl::kMaxClipPlanes> eye{};
   std::array<bool, gl::kMaxClipPlanes> enabled{};
 };
@@ -24,7 +25,8 @@ inline constexpr int kAllPlanes = kFrustumPlanes + gl::kMaxClipPlanes;
 
 // Signed distance of v to plane k in the tier (value, rounded): w ± coordinate for the frustum,
 // p·eye for a user plane. Used for t only; the sign comes from plane_side().
-template <class S> S plane_distance(const PipeVertex<S>& v, const ClipPlanes<S>& p, int k) {
+template <class S>
+S plane_distance(const PipeVertex<S>& v, const ClipPlanes<S>& p, int k) {
   const Vec4<S>& c = v.clip;
   switch (k) {
     case 0: return c.w + c.x;
@@ -39,7 +41,8 @@ template <class S> S plane_distance(const PipeVertex<S>& v, const ClipPlanes<S>&
 
 // Exact side of plane k: +1 inside, 0 on the plane (inside: the volume is closed), -1 outside.
 // §2.12: w+x >= 0 is w >= -x, a comparison, exact in every tier.
-template <class S> int plane_side(const PipeVertex<S>& v, const ClipPlanes<S>& p, int k) {
+template <class S>
+int plane_side(const PipeVertex<S>& v, const ClipPlanes<S>& p, int k) {
   const Vec4<S>& c = v.clip;
   switch (k) {
     case 0: return sign_diff(c.w, S(-c.x));
@@ -52,17 +55,20 @@ template <class S> int plane_side(const PipeVertex<S>& v, const ClipPlanes<S>& p
   }
 }
 
-template <class S> bool plane_active(const ClipPlanes<S>& p, int k) {
+template <class S>
+bool plane_active(const ClipPlanes<S>& p, int k) {
   return k < kFrustumPlanes || p.enabled[k - kFrustumPlanes];
 }
 
-template <class S> bool all_finite(const Vec4<S>& v) {
+template <class S>
+bool all_finite(const Vec4<S>& v) {
   using T = Traits<S>;
   return T::isfinite(v.x) && T::isfinite(v.y) && T::isfinite(v.z) && T::isfinite(v.w);
 }
 
 // The clip decision needs finite clip coordinates, and finite eye coordinates when a user plane is on.
-template <class S> bool clip_inputs_finite(const PipeVertex<S>& v, const ClipPlanes<S>& p) {
+template <class S>
+bool clip_inputs_finite(const PipeVertex<S>& v, const ClipPlanes<S>& p) {
   if (!all_finite(v.clip)) return false;
   for (int i = 0; i < gl::kMaxClipPlanes; ++i)
     if (p.enabled[i] && (!all_finite(v.eye) || !all_finite(p.eye[i]))) return false;
@@ -72,7 +78,8 @@ template <class S> bool clip_inputs_finite(const PipeVertex<S>& v, const ClipPla
 // Fraction of the way from the inside point (distance dIn >= 0) to the outside one (dOut < 0) where
 // the plane is crossed: dIn / (dIn - dOut). The signs are exact but the distances are rounded, so a
 // user-plane distance may round to the wrong side: clamp to [0, 1] (NaN from 0/0 -> 0).
-template <class S> S clip_fraction(const S& dIn, const S& dOut) {
+template <class S>
+S clip_fraction(const S& dIn, const S& dOut) {
   S s = dIn / (dIn - dOut);
   if (!(s >= S(0))) return S(0);
   if (s > S(1)) return S(1);
@@ -80,7 +87,8 @@ template <class S> S clip_fraction(const S& dIn, const S& dOut) {
 }
 
 // §2.14.8: every attribute a + s·(b - a), with the same s.
-template <class S> PipeVertex<S> lerp_vertex(const PipeVertex<S>& a, const PipeVertex<S>& b, const S& s) {
+template <class S>
+PipeVertex<S> lerp_vertex(const PipeVertex<S>& a, const PipeVertex<S>& b, const S& s) {
   auto l = [&](const Vec4<S>& x, const Vec4<S>& y) { return x + (y - x) * s; };
   PipeVertex<S> r;
   r.eye = l(a.eye, b.eye);
@@ -95,7 +103,8 @@ template <class S> PipeVertex<S> lerp_vertex(const PipeVertex<S>& a, const PipeV
 }
 
 // Point (§2.12): kept whole or discarded by its centre. NaN/Inf: discarded.
-template <class S> bool clip_point(const PipeVertex<S>& v, const ClipPlanes<S>& p) {
+template <class S>
+bool clip_point(const PipeVertex<S>& v, const ClipPlanes<S>& p) {
   if (!clip_inputs_finite(v, p)) return false;
   for (int k = 0; k < kAllPlanes; ++k)
     if (plane_active(p, k) && plane_side(v, p, k) < 0) return false;

@@ -13,24 +13,26 @@
 namespace ff::ref {
 namespace {
 
-template <class S> PipeVertex<S> pv(double x, double y, double z, double w) {
+template <class S>
+PipeVertex<S> pv(double x, double y, double z, double w) {
   PipeVertex<S> v;
   v.clip = Vec4<S>(S(x), S(y), S(z), S(w));
   v.eye = v.clip;
   return v;
 }
 
-template <class S> bool same_bits(const PipeVertex<S>& a, const PipeVertex<S>& b) {
+template <class S>
+bool same_bits(const PipeVertex<S>& a, const PipeVertex<S>& b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
 TEST(ClipPoint, InsideBoundaryOutside) {
   ClipPlanes<double> p;
   EXPECT_TRUE(clip_point(pv<double>(0.5, -0.5, 0.9, 1), p));
-  EXPECT_TRUE(clip_point(pv<double>(1, -1, 1, 1), p));        // on the planes: closed volume
+  EXPECT_TRUE(clip_point(pv<double>(1, -1, 1, 1), p));  // on the planes: closed volume
   EXPECT_FALSE(clip_point(pv<double>(1.0000001, 0, 0, 1), p));
-  EXPECT_FALSE(clip_point(pv<double>(-0.5, 0, 0, -1), p));    // w < 0: -w <= x <= w is empty
-  EXPECT_TRUE(clip_point(pv<double>(0, 0, 0, 0), p));         // the degenerate origin is inside everything
+  EXPECT_FALSE(clip_point(pv<double>(-0.5, 0, 0, -1), p));  // w < 0: -w <= x <= w is empty
+  EXPECT_TRUE(clip_point(pv<double>(0, 0, 0, 0), p));       // the degenerate origin is inside everything
   EXPECT_FALSE(clip_point(pv<double>(std::nan(""), 0, 0, 1), p));
   EXPECT_FALSE(clip_point(pv<double>(0, 0, 0, INFINITY), p));
   // User plane x_eye >= 0 (§2.12: p·e >= 0 kept).
@@ -102,7 +104,7 @@ TEST(ClipLine, UserPlaneInterpolatesEyeAndClip) {
   p.eye[5] = Vec4<double>(1, 0, 0, 0);  // keep x_eye >= 0
   auto a = pv<double>(-0.5, 0, 0, 1), b = pv<double>(0.5, 0.2, 0, 1);
   a.eye = Vec4<double>(-2, 0, -5, 1);
-  b.eye = Vec4<double>(2, 0, -5, 1);   // x_eye = 0 at t = 1/2 (hand)
+  b.eye = Vec4<double>(2, 0, -5, 1);  // x_eye = 0 at t = 1/2 (hand)
   ASSERT_TRUE(clip_line(a, b, p));
   EXPECT_NEAR(a.eye.x, 0, 1e-15);
   EXPECT_NEAR(a.clip.x, 0, 1e-15);
@@ -121,7 +123,8 @@ TEST(ClipLine, NonFiniteRejected) {
 
 // Far endpoints: inside (0.3, 0.2, 0.1, 1) to B = (k, 0.3k + 0.1, 0.05, 1), clipped at x = w, in
 // window pixels of a 512×512 viewport, against the same inputs clipped in MPFR (the oracle tier).
-template <class S> Vec3<double> clipped_window_end(double k, bool fromFar) {
+template <class S>
+Vec3<double> clipped_window_end(double k, bool fromFar) {
   ClipPlanes<S> p;
   auto a = pv<S>(0.3, 0.2, 0.1, 1), b = pv<S>(k, 0.3 * k + 0.1, 0.05, 1);
   EXPECT_TRUE(clip_line(a, b, p, fromFar));
@@ -130,7 +133,8 @@ template <class S> Vec3<double> clipped_window_end(double k, bool fromFar) {
 }
 
 // The MPFR oracle gets the tier's inputs exactly (each coordinate as pv<S> rounds it into S).
-template <class S> Vec3<double> oracle_end(double k) {
+template <class S>
+Vec3<double> oracle_end(double k) {
   ClipPlanes<Mpfr> p;
   auto a = pv<Mpfr>(0, 0, 0, 1), b = pv<Mpfr>(0, 0, 0, 1);
   a.clip = Vec4<Mpfr>(Mpfr(S(0.3)), Mpfr(S(0.2)), Mpfr(S(0.1)), Mpfr(1));
@@ -183,10 +187,10 @@ TEST(ClipPolygon, TriangleToSquare) {
 
 TEST(ClipPolygon, OutsideAndNonFinite) {
   ClipPlanes<double> p;
-  EXPECT_TRUE(clip_polygon(std::vector<PipeVertex<double>>{pv<double>(2, 0, 0, 1), pv<double>(3, 0, 0, 1),
-                                                           pv<double>(2, 1, 0, 1)},
-                           p)
-                  .empty());
+  EXPECT_TRUE(
+      clip_polygon(
+          std::vector<PipeVertex<double>>{pv<double>(2, 0, 0, 1), pv<double>(3, 0, 0, 1), pv<double>(2, 1, 0, 1)}, p)
+          .empty());
   EXPECT_TRUE(clip_polygon(std::vector<PipeVertex<double>>{pv<double>(0, 0, 0, 1), pv<double>(std::nan(""), 0, 0, 1),
                                                            pv<double>(0, 1, 0, 1)},
                            p)

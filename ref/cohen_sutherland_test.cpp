@@ -81,7 +81,8 @@ TEST(CohenSutherland, NonFiniteRejected) {
 // Torture (the cases that broke other clippers: plotink #40, SDL #10866): bounds of 1e-9 in float and
 // double, far endpoints, corner grazing. Must terminate with a result inside the box, and swapping the
 // endpoints must give the same segment reversed, bit for bit.
-template <class S> void torture(std::uint64_t seed) {
+template <class S>
+void torture(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1), e(-12, 12);
   int accepted = 0;

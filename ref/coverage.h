@@ -21,12 +21,16 @@ namespace ff::ref {
 
 struct CoverageMap {
   int width = 0, height = 0;
-  std::vector<Coverage> cls;           // width*height, row 0 at the bottom, initially MustNot
-  std::vector<std::uint8_t> writers;   // Outputs::writers
+  std::vector<Coverage> cls;          // width*height, row 0 at the bottom, initially MustNot
+  std::vector<std::uint8_t> writers;  // Outputs::writers
   CoverageMap() = default;
   CoverageMap(int w, int h)
-      : width(w), height(h), cls(size_t(w) * h, Coverage::MustNot), writers(size_t(w) * h, 0),
-        last_(size_t(w) * h, -1), lastMerged_(size_t(w) * h, 0) {}
+      : width(w),
+        height(h),
+        cls(size_t(w) * h, Coverage::MustNot),
+        writers(size_t(w) * h, 0),
+        last_(size_t(w) * h, -1),
+        lastMerged_(size_t(w) * h, 0) {}
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
   Coverage at(int x, int y) const { return inside(x, y) ? cls[static_cast<size_t>(y) * width + x] : Coverage::MustNot; }
 
@@ -52,7 +56,7 @@ struct CoverageMap {
   }
 
  private:
-  std::vector<std::int32_t> last_;     // the last primitive that raised each pixel
+  std::vector<std::int32_t> last_;  // the last primitive that raised each pixel
   std::vector<std::uint8_t> lastMerged_;
   std::int32_t prim_ = 0;
   bool rule4_ = false;
@@ -93,8 +97,7 @@ inline void classify_line_unit(GridPoint a, GridPoint b, int bits, bool xm, int 
     if (segment_hits_diamond(a, b, c, H + m)) possible.push_back(p);  // includes the end diamond
   });
   auto column = [&](const Pixel& p, Coverage c, int below, int above) {  // the width-replicated column
-    for (int k = -below; k < width + above; ++k)
-      raise_sparse(out, xm ? p.x : p.x + k, xm ? p.y + k : p.y, c);
+    for (int k = -below; k < width + above; ++k) raise_sparse(out, xm ? p.x : p.x + k, xm ? p.y + k : p.y, c);
   };
   auto neighbourhood = [&](const Pixel& p) {  // rule 1: one unit in x and in y, around each replica
     for (int d = -1; d <= 1; ++d) column(xm ? Pixel{p.x + d, p.y} : Pixel{p.x, p.y + d}, Coverage::May, 1, 1);
@@ -108,7 +111,8 @@ inline void classify_line_unit(GridPoint a, GridPoint b, int bits, bool xm, int 
 }
 
 // Snaps a window vertex to the reference's fine grid (implementation bits + kFineExtraBits).
-template <class S> bool snap_fine(const WindowVertex<S>& v, int subpixelBits, int& fineBits, GridPoint& g) {
+template <class S>
+bool snap_fine(const WindowVertex<S>& v, int subpixelBits, int& fineBits, GridPoint& g) {
   fineBits = std::clamp(subpixelBits, 1, kMaxSubpixelBits) + kFineExtraBits;
   return snap_point(v.win, fineBits, g);
 }
@@ -125,7 +129,8 @@ SparseCoverage classify_line_sparse(const WindowVertex<S>& a, const WindowVertex
   if (!snap_fine(a, subpixelBits, bits, ga) || !snap_fine(b, subpixelBits, bits, gb)) return out;
   if (width < 1) width = 1;
   const std::int64_t U = std::int64_t(1) << bits;
-  const i128 adx = ga.x > gb.x ? i128(ga.x) - gb.x : i128(gb.x) - ga.x, ady = ga.y > gb.y ? i128(ga.y) - gb.y : i128(gb.y) - ga.y;
+  const i128 adx = ga.x > gb.x ? i128(ga.x) - gb.x : i128(gb.x) - ga.x,
+             ady = ga.y > gb.y ? i128(ga.y) - gb.y : i128(gb.y) - ga.y;
   if (std::max(adx, ady) > i128(kMaxLinePixels) * U) return out;
   const bool xm = adx >= ady;
   const bool ambiguousAxis = width > 1 && (adx - ady <= 2 * kLineMarginL1 && ady - adx <= 2 * kLineMarginL1);
@@ -133,7 +138,13 @@ SparseCoverage classify_line_sparse(const WindowVertex<S>& a, const WindowVertex
     SparseCoverage f;
     GridPoint sa = ga, sb = gb;
     const std::int64_t shift = std::int64_t(width - 1) * (U / 2);
-    if (major) { sa.y -= shift; sb.y -= shift; } else { sa.x -= shift; sb.x -= shift; }
+    if (major) {
+      sa.y -= shift;
+      sb.y -= shift;
+    } else {
+      sa.x -= shift;
+      sb.x -= shift;
+    }
     classify_line_unit(sa, sb, bits, major, width, f);
     return f;
   };
@@ -157,7 +168,7 @@ void classify_line(const WindowVertex<S>& a, const WindowVertex<S>& b, int width
 // count within ±width of the diamond-exit count (times width), at most `width` per major-axis column.
 struct LineRuleReport {
   bool ok = true;
-  int reference = 0;     // diamond-exit fragments on the implementation's grid, times width
+  int reference = 0;  // diamond-exit fragments on the implementation's grid, times width
   int produced = 0;
   int maxPerColumn = 0;  // most fragments in one major-axis column (row, y-major)
   std::string why;       // empty when ok
@@ -187,7 +198,8 @@ LineRuleReport check_line_rules(const WindowVertex<S>& a, const WindowVertex<S>&
   if (r.maxPerColumn > width) {
     r.ok = false;
     if (!r.why.empty()) r.why += "; ";
-    r.why += std::to_string(r.maxPerColumn) + " fragments in one major-axis column (at most " + std::to_string(width) + ")";
+    r.why +=
+        std::to_string(r.maxPerColumn) + " fragments in one major-axis column (at most " + std::to_string(width) + ")";
   }
   return r;
 }
@@ -217,9 +229,9 @@ std::vector<NearOutcome> match_near(int width, int height, const std::vector<Cov
   const size_t n = cls.size();
   std::vector<NearOutcome> out(n, NearOutcome::NotNear);
   constexpr size_t kNone = static_cast<size_t>(-1);
-  std::vector<size_t> lefts;                 // pixel index of each NEAR pixel to match
-  std::vector<std::vector<size_t>> cand;     // its written pixels within one unit, itself first
-  for (int pass = 0; pass < 2; ++pass)       // written NEAR pixels first: each takes itself
+  std::vector<size_t> lefts;              // pixel index of each NEAR pixel to match
+  std::vector<std::vector<size_t>> cand;  // its written pixels within one unit, itself first
+  for (int pass = 0; pass < 2; ++pass)    // written NEAR pixels first: each takes itself
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
         const size_t i = static_cast<size_t>(y) * width + x;
@@ -230,11 +242,13 @@ std::vector<NearOutcome> match_near(int width, int height, const std::vector<Cov
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             const int u = x + dx, v = y + dy;
-            if (u < 0 || v < 0 || u >= width || v >= height) border = true;
-            else if ((dx || dy) && written(u, v)) c.push_back(static_cast<size_t>(v) * width + u);
+            if (u < 0 || v < 0 || u >= width || v >= height)
+              border = true;
+            else if ((dx || dy) && written(u, v))
+              c.push_back(static_cast<size_t>(v) * width + u);
           }
         out[i] = pass == 0 ? NearOutcome::Written : NearOutcome::Moved;
-        if (border) continue;   // forgiven: needs no fragment of its own
+        if (border) continue;  // forgiven: needs no fragment of its own
         lefts.push_back(i);
         cand.push_back(std::move(c));
       }
@@ -243,7 +257,9 @@ std::vector<NearOutcome> match_near(int width, int height, const std::vector<Cov
   std::vector<size_t> match(lefts.size(), kNone);
   std::vector<std::uint32_t> seen(lefts.size(), 0);
   std::uint32_t stamp = 0;
-  struct Frame { size_t left, c, h, cur; };
+  struct Frame {
+    size_t left, c, h, cur;
+  };
   for (size_t root = 0; root < lefts.size(); ++root) {
     ++stamp;
     seen[root] = stamp;
@@ -255,7 +271,10 @@ std::vector<NearOutcome> match_near(int width, int height, const std::vector<Cov
       while (!pushed && !done && f.c < cand[f.left].size()) {  // f dangles once a child is pushed
         const size_t j = cand[f.left][f.c];
         std::vector<size_t>& hs = holders[j];
-        if (j == match[f.left]) { ++f.c, f.h = 0; continue; }   // a displaced left must move elsewhere
+        if (j == match[f.left]) {
+          ++f.c, f.h = 0;
+          continue;
+        }  // a displaced left must move elsewhere
         if (f.h == 0 && static_cast<int>(hs.size()) < capacity(j)) {
           f.cur = j;
           done = true;
@@ -278,7 +297,7 @@ std::vector<NearOutcome> match_near(int width, int height, const std::vector<Cov
       out[lefts[root]] = NearOutcome::Missing;
       continue;
     }
-    for (size_t k = st.size(); k-- > 0;) {   // deepest first: each left moves into the slot its child left
+    for (size_t k = st.size(); k-- > 0;) {  // deepest first: each left moves into the slot its child left
       const size_t l = st[k].left, to = st[k].cur;
       if (match[l] != kNone) {
         auto& old = holders[match[l]];
@@ -305,7 +324,8 @@ inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixe
     for (int x = 0; x < m.width; ++x) {
       const size_t i = static_cast<size_t>(y) * m.width + x;
       if (near[i] == NearOutcome::Moved) r.moved.push_back({x, y});
-      if (near[i] == NearOutcome::Missing || (m.cls[i] == Coverage::Must && !written(x, y))) r.missing.push_back({x, y});
+      if (near[i] == NearOutcome::Missing || (m.cls[i] == Coverage::Must && !written(x, y)))
+        r.missing.push_back({x, y});
     }
   return r;
 }
@@ -315,10 +335,12 @@ inline CoverageCheck check_coverage(const CoverageMap& m, const std::vector<Pixe
 // §3.3.1 with the implementation's snap: the centre may move by half a grid unit (2^-(bits+1)) in
 // x and y, and a size ending in exactly .5 may round either way. MUST = pixels every such point
 // covers, MAY = pixels some cover.
-template <class S> void classify_point(const Vec3<S>& win, S size, int subpixelBits, CoverageMap& m) {
+template <class S>
+void classify_point(const Vec3<S>& win, S size, int subpixelBits, CoverageMap& m) {
   const S d = S(std::ldexp(1.0, -(std::clamp(subpixelBits, 1, kMaxSubpixelBits) + 1)));
   std::vector<int> sizes{rounded_point_size(size)};
-  if (Traits<S>::isfinite(size) && size - tier_floor(size) == S(0.5)) sizes.push_back(rounded_point_size(S(size - S(0.5))));
+  if (Traits<S>::isfinite(size) && size - tier_floor(size) == S(0.5))
+    sizes.push_back(rounded_point_size(S(size - S(0.5))));
   // Each variant's square, clamped to the map: MAY on the union, MUST on the intersection (a pixel
   // every variant covers). A variant with no pixel in the map empties the intersection.
   const PixelBox box{0, 0, m.width, m.height};
@@ -344,7 +366,10 @@ template <class S> void classify_point(const Vec3<S>& win, S size, int subpixelB
 
 // The contract's form: GL's minimum SUBPIXEL_BITS (4), the largest snapping error a conformant
 // implementation may have.
-template <class S> void classify_point(const Vec3<S>& win, S size, CoverageMap& m) { classify_point(win, size, 4, m); }
+template <class S>
+void classify_point(const Vec3<S>& win, S size, CoverageMap& m) {
+  classify_point(win, size, 4, m);
+}
 
 // ---- triangles ----
 
@@ -360,8 +385,9 @@ inline int edge_class(GridPoint p, GridPoint q, GridPoint X) {  // +1 robustly i
 // MUST where the pixel centre is robustly inside all three edges, MUST-NOT where robustly outside
 // one, MAY in the snapping band of an edge (whatever the tie rule). A triangle that snaps to zero
 // area on the fine grid gets MAY wherever it is not robustly outside in either orientation.
-template <class S> void classify_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b, const WindowVertex<S>& c,
-                                          int subpixelBits, CoverageMap& m) {
+template <class S>
+void classify_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b, const WindowVertex<S>& c, int subpixelBits,
+                       CoverageMap& m) {
   int bits = 0;
   std::array<GridPoint, 3> g{};
   if (!snap_fine(a, subpixelBits, bits, g[0]) || !snap_fine(b, subpixelBits, bits, g[1]) ||
@@ -370,8 +396,10 @@ template <class S> void classify_triangle(const WindowVertex<S>& a, const Window
   const i128 o = orient2(g[0], g[1], g[2]);
   if (o < 0) std::swap(g[1], g[2]);
   const std::int64_t U = std::int64_t(1) << bits;
-  const i128 x0 = floor_div(std::min({g[0].x, g[1].x, g[2].x}), U) - 1, x1 = floor_div(std::max({g[0].x, g[1].x, g[2].x}), U) + 1;
-  const i128 y0 = floor_div(std::min({g[0].y, g[1].y, g[2].y}), U) - 1, y1 = floor_div(std::max({g[0].y, g[1].y, g[2].y}), U) + 1;
+  const i128 x0 = floor_div(std::min({g[0].x, g[1].x, g[2].x}), U) - 1,
+             x1 = floor_div(std::max({g[0].x, g[1].x, g[2].x}), U) + 1;
+  const i128 y0 = floor_div(std::min({g[0].y, g[1].y, g[2].y}), U) - 1,
+             y1 = floor_div(std::max({g[0].y, g[1].y, g[2].y}), U) + 1;
   // Only the part inside the map matters.
   const i128 cx0 = std::max<i128>(x0, 0), cx1 = std::min<i128>(x1, m.width - 1);
   const i128 cy0 = std::max<i128>(y0, 0), cy1 = std::min<i128>(y1, m.height - 1);
@@ -385,8 +413,10 @@ template <class S> void classify_triangle(const WindowVertex<S>& a, const Window
       };
       int k = classOf(g);
       if (o == 0) k = std::max(classOf(g), classOf({g[0], g[2], g[1]})) >= 0 ? 0 : -1;
-      if (k > 0) m.raise(int(i), int(j), Coverage::Must);
-      else if (k == 0) m.raise(int(i), int(j), Coverage::May);
+      if (k > 0)
+        m.raise(int(i), int(j), Coverage::Must);
+      else if (k == 0)
+        m.raise(int(i), int(j), Coverage::May);
     }
 }
 

@@ -14,7 +14,8 @@
 namespace ff::ref {
 namespace {
 
-template <class S> WindowVertex<S> wv(double x, double y) {
+template <class S>
+WindowVertex<S> wv(double x, double y) {
   WindowVertex<S> v;
   v.win = Vec3<S>(S(x), S(y), S(0));
   return v;
@@ -172,7 +173,8 @@ TEST(LineCoverage, ParallelogramAndDiamondExitPassRandomLines) {
     auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng));
     std::string why;
     for (int bits : {4, 8}) {
-      EXPECT_TRUE(line_passes(a, b, 1, bits, pixels_of(rasterize_line(a, b, 1, bits, LineAlgo::DiamondExit)), &why)) << why;
+      EXPECT_TRUE(line_passes(a, b, 1, bits, pixels_of(rasterize_line(a, b, 1, bits, LineAlgo::DiamondExit)), &why))
+          << why;
       for (int w : {2, 3})
         EXPECT_TRUE(line_passes(a, b, w, bits, pixels_of(rasterize_line(a, b, w, bits, LineAlgo::DiamondExit)), &why))
             << "width " << w << why;
@@ -195,7 +197,9 @@ TEST(LineCoverage, TruncatedBresenhamIsLegalUnderRuleOne) {
   for (int k = 0; k < 200; ++k) {
     auto a = wv<double>(u(rng), u(rng)), b = wv<double>(u(rng), u(rng));
     std::string why;
-    EXPECT_TRUE(line_passes(a, b, 1, 8, pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, SlideLineChange::TruncatedEndpoints)), &why))
+    EXPECT_TRUE(line_passes(
+        a, b, 1, 8,
+        pixels_of(rasterize_line(a, b, 1, 8, LineAlgo::Bresenham, false, SlideLineChange::TruncatedEndpoints)), &why))
         << a.win.x << "," << a.win.y << " " << b.win.x << "," << b.win.y << why;
   }
 }
@@ -252,8 +256,8 @@ TEST(TriangleCoverage, RasterizerPassesAndEdgesAreMay) {
   }
   CoverageMap m(16, 16);
   classify_triangle(wv<double>(0.5, 0.5), wv<double>(10.5, 0.5), wv<double>(0.5, 10.5), 8, m);
-  EXPECT_EQ(m.at(0, 0), Coverage::May);   // the centre is the vertex
-  EXPECT_EQ(m.at(3, 0), Coverage::May);   // on the bottom edge
+  EXPECT_EQ(m.at(0, 0), Coverage::May);  // the centre is the vertex
+  EXPECT_EQ(m.at(3, 0), Coverage::May);  // on the bottom edge
   EXPECT_EQ(m.at(3, 3), Coverage::Must);
   EXPECT_EQ(m.at(9, 9), Coverage::MustNot);
 }

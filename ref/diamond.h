@@ -11,7 +11,9 @@
 
 namespace ff::ref {
 
-struct GridPoint { std::int64_t x, y; };
+struct GridPoint {
+  std::int64_t x, y;
+};
 
 // c0 + c1·ε + c2·ε², ε -> 0+.
 struct Eps2 {
@@ -27,7 +29,10 @@ inline int eps_sign(const Eps2& a) {
 }
 
 // A bound on the segment parameter t: num / den with den > 0.
-struct TBound { Eps2 num; i128 den = 1; };
+struct TBound {
+  Eps2 num;
+  i128 den = 1;
+};
 inline bool t_less(const TBound& a, const TBound& b) {  // a < b  <=>  a.num·b.den < b.num·a.den
   return eps_sign(a.num * b.den + b.num * (-a.den)) < 0;
 }

@@ -22,10 +22,10 @@
 namespace ff::ref {
 
 struct ErrorBounds {
-  double color = 0;       // per channel, absolute, vertex colours
-  double position = 0;    // window x/y, pixels
-  double depth = 0;       // window z
-  double gradient = 0;    // largest colour change per pixel along a drawn primitive (for the pixel layer)
+  double color = 0;     // per channel, absolute, vertex colours
+  double position = 0;  // window x/y, pixels
+  double depth = 0;     // window z
+  double gradient = 0;  // largest colour change per pixel along a drawn primitive (for the pixel layer)
   std::string derivation;
   // Draws with a vertex whose colour is a tie (ref/vertex_bounds.h): their colours are not compared.
   std::vector<int> colorTieDraws;
@@ -34,7 +34,8 @@ struct ErrorBounds {
     position = std::max(position, o.position);
     depth = std::max(depth, o.depth);
     gradient = std::max(gradient, o.gradient);
-    if (derivation.find(o.derivation) == std::string::npos) derivation += (derivation.empty() ? "" : "; ") + o.derivation;
+    if (derivation.find(o.derivation) == std::string::npos)
+      derivation += (derivation.empty() ? "" : "; ") + o.derivation;
     for (int d : o.colorTieDraws)
       if (std::find(colorTieDraws.begin(), colorTieDraws.end(), d) == colorTieDraws.end()) colorTieDraws.push_back(d);
   }
@@ -62,8 +63,9 @@ inline ErrorBounds color_floor_bounds(const Features& f) {
   using namespace errmodel;
   ErrorBounds b;
   b.color = kOpsClip * kEps + kHalfLsb;
-  b.derivation = (f.bits & kLighting) ? "lighting[" + f.describe() + "]: per vertex, Σ_i att_i·spot_i·terms from the "
-                                        "vertex's own d, P̂V·ŝ, n·VP̂, n·ĥ (§2.1.1) + clip lerp 6 ops·1e-5 + ½ LSB"
+  b.derivation = (f.bits & kLighting) ? "lighting[" + f.describe() +
+                                            "]: per vertex, Σ_i att_i·spot_i·terms from the "
+                                            "vertex's own d, P̂V·ŝ, n·VP̂, n·ĥ (§2.1.1) + clip lerp 6 ops·1e-5 + ½ LSB"
                                       : "unlit: clip lerp 6 ops·1e-5 + ½ LSB";
   return b;
 }
@@ -88,7 +90,8 @@ inline ErrorBounds position_bounds(double ndcMagnitude, int viewportW, int viewp
 // of a reference tier against the oracle (opEps = kTierEpsMultiple · that tier's epsilon). Every term
 // of the model is first order, k·ε·M, so removing the constant terms (½ LSB, 2^-subpixel, 2^-24 depth
 // quantum) and scaling by opEps/1e-5 gives it exactly. The gradient is a property of the scene: kept.
-inline constexpr double kTierEpsMultiple = 4.0;   // docs/error-model.md §5: 2 for u = ε/2 per op, ×2 for second order and the magnitude estimates
+inline constexpr double kTierEpsMultiple =
+    4.0;  // docs/error-model.md §5: 2 for u = ε/2 per op, ×2 for second order and the magnitude estimates
 inline ErrorBounds tier_bounds(const ErrorBounds& gl, double opEps, int subpixelBits) {
   using namespace errmodel;
   const double k = opEps / kEps;

@@ -38,8 +38,10 @@ inline mpq_class to_rational(long double x) {
   mpz_class z;
   mpz_import(z.get_mpz_t(), 1, 1, sizeof mant, 0, 0, &mant);
   mpq_class q(z);
-  if (e - 64 >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e - 64));
-  else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(64 - e));
+  if (e - 64 >= 0)
+    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e - 64));
+  else
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(64 - e));
   return neg ? mpq_class(-q) : q;
 }
 #ifndef FF_NO_EXTENDED_TIERS
@@ -56,29 +58,40 @@ inline mpq_class to_rational(Quad x) {
   z <<= 64;
   z += mpz_class(static_cast<unsigned long>(lo));
   mpq_class q(z);
-  if (e - 113 >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e - 113));
-  else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(113 - e));
+  if (e - 113 >= 0)
+    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e - 113));
+  else
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(113 - e));
   return neg ? mpq_class(-q) : q;
 }
 inline mpq_class to_rational(const Mpfr& x) {
   mpz_class z;
   mpfr_exp_t e = mpfr_get_z_2exp(z.get_mpz_t(), x.backend().data());
   mpq_class q(z);
-  if (e >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e));
-  else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(-e));
+  if (e >= 0)
+    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(e));
+  else
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(-e));
   return q;
 }
 #endif  // FF_NO_EXTENDED_TIERS
 
 inline int sign_of(const mpq_class& q) { return sgn(q); }
-template <class S> int sign_of(const S& x) { return x > S(0) ? 1 : (x < S(0) ? -1 : 0); }
+template <class S>
+int sign_of(const S& x) {
+  return x > S(0) ? 1 : (x < S(0) ? -1 : 0);
+}
 
 // sign(a - b), exact in every tier: a comparison never rounds. NaN gives 0 (caller rejects NaN first).
-template <class S> int sign_diff(const S& a, const S& b) { return a > b ? 1 : (a < b ? -1 : 0); }
+template <class S>
+int sign_diff(const S& a, const S& b) {
+  return a > b ? 1 : (a < b ? -1 : 0);
+}
 
 // A floating filter: |value| > bound proves the sign of a sum whose summands' magnitudes add to
 // `mag`, after n roundings (Higham's gamma_n, doubled for safety). Returns 0 when unproven.
-template <class S> int filtered_sign(const S& value, const S& mag, int n) {
+template <class S>
+int filtered_sign(const S& value, const S& mag, int n) {
   using T = Traits<S>;
   S bound = S(2 * n + 2) * T::epsilon() * mag;
   // Near the subnormal range the relative bound fails (underflow is absolute): exact path.
@@ -89,7 +102,8 @@ template <class S> int filtered_sign(const S& value, const S& mag, int n) {
 }
 
 // sign(p·e) for a user clip plane (§2.12: inside iff p·e >= 0), exact. Inputs must be finite.
-template <class S> int sign_dot4(const Vec4<S>& p, const Vec4<S>& e) {
+template <class S>
+int sign_dot4(const Vec4<S>& p, const Vec4<S>& e) {
   using T = Traits<S>;
   S v = p.x * e.x + p.y * e.y + p.z * e.z + p.w * e.w;
   S mag = T::abs(p.x * e.x) + T::abs(p.y * e.y) + T::abs(p.z * e.z) + T::abs(p.w * e.w);
@@ -100,7 +114,8 @@ template <class S> int sign_dot4(const Vec4<S>& p, const Vec4<S>& e) {
 }
 
 // sign(a·b - c·d) (orientation, area sign), exact. Inputs must be finite.
-template <class S> int sign_diff_of_products(const S& a, const S& b, const S& c, const S& d) {
+template <class S>
+int sign_diff_of_products(const S& a, const S& b, const S& c, const S& d) {
   using T = Traits<S>;
   S v = a * b - c * d;
   S mag = T::abs(a * b) + T::abs(c * d);
@@ -123,7 +138,8 @@ inline constexpr std::int64_t kMaxGridCoord = std::int64_t(1) << 40;
 // Snaps x to the grid of 2^bits per unit, rounding half to even (the rasterizer's fixed point,
 // coordinates at k/2^(bits+1) are ties). x·2^bits and x - floor(x)
 // are exact in a binary tier, so the snap is exact. False for NaN/Inf or |x·2^bits| > kMaxGridCoord.
-template <class S> bool snap_to_grid(const S& x, int bits, std::int64_t& out) {
+template <class S>
+bool snap_to_grid(const S& x, int bits, std::int64_t& out) {
   using T = Traits<S>;
   if (!T::isfinite(x)) return false;
   S v = x * S(double(std::int64_t(1) << bits));
@@ -131,14 +147,17 @@ template <class S> bool snap_to_grid(const S& x, int bits, std::int64_t& out) {
   S f = tier_floor(v);
   S r = v - f;
   auto fi = static_cast<std::int64_t>(T::to_double(f));  // integer below 2^41: exact in double
-  if (r > S(0.5)) fi += 1;
-  else if (r == S(0.5) && (fi & 1)) fi += 1;  // tie: to even
+  if (r > S(0.5))
+    fi += 1;
+  else if (r == S(0.5) && (fi & 1))
+    fi += 1;  // tie: to even
   out = fi;
   return true;
 }
 
 // floor(x) as an integer, or false for NaN/Inf/|x| > 2^40.
-template <class S> bool floor_to_int(const S& x, std::int64_t& out) {
+template <class S>
+bool floor_to_int(const S& x, std::int64_t& out) {
   using T = Traits<S>;
   if (!T::isfinite(x) || !(T::abs(x) <= S(double(kMaxGridCoord)))) return false;
   out = static_cast<std::int64_t>(T::to_double(tier_floor(x)));

@@ -9,14 +9,14 @@
 namespace ff::ref {
 
 enum FeatureBit : std::uint32_t {
-  kAnyPositional = 1u << 0,    // some enabled light has w != 0
-  kAnyAttenuated = 1u << 1,    // ... positional with (k0,k1,k2) != (1,0,0)
-  kAnySpot = 1u << 2,          // ... cutoff != 180
-  kAnySpecular = 1u << 3,      // ... s_cm * s_cli non-zero for a lit face
+  kAnyPositional = 1u << 0,  // some enabled light has w != 0
+  kAnyAttenuated = 1u << 1,  // ... positional with (k0,k1,k2) != (1,0,0)
+  kAnySpot = 1u << 2,        // ... cutoff != 180
+  kAnySpecular = 1u << 3,    // ... s_cm * s_cli non-zero for a lit face
   kLocalViewer = 1u << 4,
   kTwoSide = 1u << 5,
   kSeparateSpecular = 1u << 6,
-  kKernelBits = (1u << 7) - 1, // the bits the lighting kernel is specialised on
+  kKernelBits = (1u << 7) - 1,  // the bits the lighting kernel is specialised on
   kLighting = 1u << 8,
   kNormalize = 1u << 9,
   kRescale = 1u << 10,
@@ -29,14 +29,14 @@ struct LightFeatures {
 
 struct Features {
   std::uint32_t bits = 0;
-  std::uint8_t lightMask = 0;                    // enabled lights
+  std::uint8_t lightMask = 0;  // enabled lights
   LightFeatures light[gl::kMaxLights];
   std::uint32_t kernel_key() const { return bits & kKernelBits; }
   int light_count() const { return __builtin_popcount(lightMask); }
   std::string describe() const {
-    static const char* names[] = {"positional", "attenuated", "spot", "specular", "local-viewer",
-                                  "two-side", "separate-specular", "", "lighting", "normalize",
-                                  "rescale", "color-material"};
+    static const char* names[] = {"positional", "attenuated",        "spot", "specular", "local-viewer",
+                                  "two-side",   "separate-specular", "",     "lighting", "normalize",
+                                  "rescale",    "color-material"};
     std::string s;
     for (int b = 0; b < 12; ++b)
       if ((bits >> b) & 1u) s += (s.empty() ? "" : " ") + std::string(names[b]);
@@ -44,13 +44,15 @@ struct Features {
   }
 };
 
-template <class S> bool has_specular(const Vec4<S>& material, const Vec4<S>& light) {
+template <class S>
+bool has_specular(const Vec4<S>& material, const Vec4<S>& light) {
   return material.x * light.x != S(0) || material.y * light.y != S(0) || material.z * light.z != S(0);
 }
 
 // Derives the mask from the lighting state current at a draw (colour material may make the
 // specular material track the colour, so it counts as possibly specular).
-template <class S> Features derive_features(const LightingState<S>& st) {
+template <class S>
+Features derive_features(const LightingState<S>& st) {
   Features f;
   if (!st.enabled) return f;
   f.bits |= kLighting;
@@ -67,8 +69,7 @@ template <class S> Features derive_features(const LightingState<S>& st) {
     f.lightMask |= std::uint8_t(1u << i);
     LightFeatures& lf = f.light[i];
     lf.positional = l.position.w != S(0);
-    lf.attenuated = lf.positional &&
-                    !(l.constantAtt == S(1) && l.linearAtt == S(0) && l.quadraticAtt == S(0));
+    lf.attenuated = lf.positional && !(l.constantAtt == S(1) && l.linearAtt == S(0) && l.quadraticAtt == S(0));
     lf.spot = l.spotCutoff != S(180);
     lf.specular = cmSpecular || has_specular(st.material[0].specular, l.specular) ||
                   (st.model.twoSide && has_specular(st.material[1].specular, l.specular));

@@ -13,13 +13,15 @@
 
 namespace ff::ref {
 
-template <class S> struct LitColors {
-  Vec4<S> primary[2];     // [0] front, [1] back (back only computed with two-sided lighting)
-  Vec4<S> secondary[2];   // the specular sum under SEPARATE_SPECULAR_COLOR, else 0; alpha 0
+template <class S>
+struct LitColors {
+  Vec4<S> primary[2];    // [0] front, [1] back (back only computed with two-sided lighting)
+  Vec4<S> secondary[2];  // the specular sum under SEPARATE_SPECULAR_COLOR, else 0; alpha 0
 };
 
 // Everything the kernel needs about one vertex, already in eye space (§2.11.3).
-template <class S> struct LightingInput {
+template <class S>
+struct LightingInput {
   Vec3<S> eyePos;                       // V: eye coordinates divided by w_e
   Vec3<S> normal;                       // n after inverse-transpose, RESCALE_NORMAL and NORMALIZE
   const MaterialState<S>* material[2];  // front, back (colour material already applied)
@@ -28,13 +30,15 @@ template <class S> struct LightingInput {
 namespace term {
 
 // VP_pli: from the vertex to the light; for a directional light (w = 0) the light's direction itself.
-template <class S> Vec3<S> to_light(const LightState<S>& l, const Vec3<S>& v) {
+template <class S>
+Vec3<S> to_light(const LightState<S>& l, const Vec3<S>& v) {
   if (l.position.w == S(0)) return xyz(l.position);
   return xyz(l.position) / l.position.w - v;
 }
 
 // att_i = 1/(k0 + k1·‖VP‖ + k2·‖VP‖²) for positional lights, 1 for directional ones (§2.14.1).
-template <class S> S attenuation(const LightState<S>& l, const Vec3<S>& vp, bool forceDirectional) {
+template <class S>
+S attenuation(const LightState<S>& l, const Vec3<S>& vp, bool forceDirectional) {
   if (l.position.w == S(0) && !forceDirectional) return S(1);
   S d = length(vp);
   return S(1) / (l.constantAtt + l.linearAtt * d + l.quadraticAtt * d * d);
@@ -43,7 +47,8 @@ template <class S> S attenuation(const LightState<S>& l, const Vec3<S>& vp, bool
 // spot_i (§2.14.1): 1 when c_rli = 180; else (P̂V·ŝ)^s_rli when P̂V·ŝ >= cos(c_rli) — the bound is
 // inclusive, so a vertex exactly on the cone edge is lit (0^0 = 1 at a 90° cone with exponent 0) —
 // and 0 below it. Applies to directional lights too. NaN compares false: unlit.
-template <class S> S spot(const LightState<S>& l, const Vec3<S>& vpUnit, bool strictEdge) {
+template <class S>
+S spot(const LightState<S>& l, const Vec3<S>& vpUnit, bool strictEdge) {
   if (l.spotCutoff == S(180)) return S(1);
   S pvDotS = dot(-vpUnit, normalize(l.spotDirection));
   S cosCutoff = Traits<S>::cos_deg(l.spotCutoff);
@@ -53,26 +58,36 @@ template <class S> S spot(const LightState<S>& l, const Vec3<S>& vpUnit, bool st
 }
 
 // VP̂_e: the unit vector to the eye at the origin for a local viewer, else (0,0,1) (§2.14.1).
-template <class S> Vec3<S> to_eye(const Vec3<S>& v, bool localViewer) {
+template <class S>
+Vec3<S> to_eye(const Vec3<S>& v, bool localViewer) {
   return localViewer ? normalize(-v) : Vec3<S>(S(0), S(0), S(1));
 }
 
 // ĥ_i = normalize(VP̂_pli + VP̂_e). The slide's (l+v)/2 is a named variant (length cos(θ/2)).
-template <class S> Vec3<S> half_vector(const Vec3<S>& vpUnit, const Vec3<S>& eyeUnit, HalfVector rule) {
+template <class S>
+Vec3<S> half_vector(const Vec3<S>& vpUnit, const Vec3<S>& eyeUnit, HalfVector rule) {
   Vec3<S> h = vpUnit + eyeUnit;
   return rule == HalfVector::SlideAverage ? h / S(2) : normalize(h);
 }
 
-template <class S> S clamp_dot(const Vec3<S>& a, const Vec3<S>& b) {   // u⊙v = max(u·v, 0)
+template <class S>
+S clamp_dot(const Vec3<S>& a, const Vec3<S>& b) {  // u⊙v = max(u·v, 0)
   S d = dot(a, b);
   return d > S(0) ? d : S(0);
 }
 
-template <class S> Vec3<S> rgb(const Vec4<S>& c) { return Vec3<S>(c.x, c.y, c.z); }
-template <class S> Vec3<S> mul(const Vec4<S>& a, const Vec4<S>& b) { return rgb(a) * rgb(b); }
+template <class S>
+Vec3<S> rgb(const Vec4<S>& c) {
+  return Vec3<S>(c.x, c.y, c.z);
+}
+template <class S>
+Vec3<S> mul(const Vec4<S>& a, const Vec4<S>& b) {
+  return rgb(a) * rgb(b);
+}
 
 // f_i·(n⊙ĥ)^s_rm with f_i = 1 iff n⊙VP̂ ≠ 0 (§2.14.1): no specular where n·VP̂ <= 0.
-template <class S> S specular_factor(S nDotVp, S nDotH, S shininess, bool withoutFi) {
+template <class S>
+S specular_factor(S nDotVp, S nDotH, S shininess, bool withoutFi) {
   if (!withoutFi && !(nDotVp > S(0))) return S(0);
   return spec_pow(nDotH, shininess);
 }
@@ -91,7 +106,7 @@ void light_face(const LightingState<S>& st, const LightingInput<S>& in, int face
                 Vec4<S>& primary, Vec4<S>& secondary) {
   using namespace term;
   const MaterialState<S>& m = *in.material[face];
-  const Vec3<S> n = face == 0 ? in.normal : -in.normal;   // back faces light with −n (§2.14.1)
+  const Vec3<S> n = face == 0 ? in.normal : -in.normal;  // back faces light with −n (§2.14.1)
   Vec3<S> pri = rgb(m.emission) + mul(m.ambient, st.model.ambient);
   Vec3<S> sec(S(0), S(0), S(0));
   constexpr bool kPos = Generic || (Key & kAnyPositional);
@@ -121,8 +136,8 @@ void light_face(const LightingState<S>& st, const LightingInput<S>& in, int face
     bool specularUsed = false;
     if constexpr (kSpec) {
       if (Generic || has_specular(m.specular, l.specular)) {
-        Vec3<S> h = half_vector(vpUnit, to_eye(in.eyePos, kLocal), opt.mutant == Mutant::SlideHalfVector
-                                                                         ? HalfVector::SlideAverage : opt.half);
+        Vec3<S> h = half_vector(vpUnit, to_eye(in.eyePos, kLocal),
+                                opt.mutant == Mutant::SlideHalfVector ? HalfVector::SlideAverage : opt.half);
         S f = specular_factor(nDotVp, clamp_dot(n, h), m.shininess, opt.mutant == Mutant::SpecularWithoutFi);
         specular = mul(m.specular, l.specular) * f;
         specularUsed = true;
@@ -135,7 +150,7 @@ void light_face(const LightingState<S>& st, const LightingInput<S>& in, int face
       pri = pri + (specularUsed ? ambient + diffuse + specular : ambient + diffuse) * scale;
     }
   }
-  primary = Vec4<S>(pri.x, pri.y, pri.z, m.diffuse.w);   // alpha = alpha of d_cm (§2.14.1)
+  primary = Vec4<S>(pri.x, pri.y, pri.z, m.diffuse.w);  // alpha = alpha of d_cm (§2.14.1)
   secondary = Vec4<S>(sec.x, sec.y, sec.z, S(0));
 }
 
@@ -152,12 +167,13 @@ LitColors<S> light_vertex_kernel(const LightingState<S>& st, const LightingInput
   return out;
 }
 
-template <class S> using LightKernel = LitColors<S> (*)(const LightingState<S>&, const LightingInput<S>&,
-                                                        const LightingOptions&);
+template <class S>
+using LightKernel = LitColors<S> (*)(const LightingState<S>&, const LightingInput<S>&, const LightingOptions&);
 
 // The generic all-terms path: only the semantic switches (local viewer, two-side, separate specular)
 // are taken from the key; every term is computed for every enabled light.
-template <class S> LightKernel<S> generic_kernel(std::uint32_t key) {
+template <class S>
+LightKernel<S> generic_kernel(std::uint32_t key) {
   constexpr std::uint32_t base = kAnyPositional | kAnyAttenuated | kAnySpot | kAnySpecular;
   static constexpr LightKernel<S> table[8] = {
       &light_vertex_kernel<S, base, true>,
@@ -184,7 +200,8 @@ constexpr std::array<LightKernel<S>, sizeof...(K)> make_kernel_table(std::index_
 // cutoff, s_cm·s_cli) only cost where every light uses every term, as on the spot rigs, where they
 // made it slower than the generic kernel. Such a key takes the generic kernel (the same terms,
 // bit-identical), so the specialised choice is never the slower one.
-template <class S> LightKernel<S> specialised_kernel(std::uint32_t key) {
+template <class S>
+LightKernel<S> specialised_kernel(std::uint32_t key) {
   static constexpr auto table = detail::make_kernel_table<S>(std::make_index_sequence<kKernelBits + 1>{});
   constexpr std::uint32_t allTerms = kAnyPositional | kAnyAttenuated | kAnySpot | kAnySpecular;
   if ((key & allTerms) == allTerms) return generic_kernel<S>(key);

@@ -13,7 +13,8 @@
 namespace ff::ref {
 namespace {
 
-template <class S> struct Scene1 {
+template <class S>
+struct Scene1 {
   LightingState<S> st;
   LightingInput<S> in;
   Scene1() {
@@ -32,11 +33,17 @@ template <class S> struct Scene1 {
   }
 };
 
-constexpr double kA = double(0.2f) * double(0.2f);   // a_cm·a_cs with GL's initial 0.2 (as float): 0.04 + O(1e-8)
+constexpr double kA = double(0.2f) * double(0.2f);  // a_cm·a_cs with GL's initial 0.2 (as float): 0.04 + O(1e-8)
 
 double d(float v) { return v; }
-template <class S> double x(const Vec4<S>& c) { return Traits<S>::to_double(c.x); }
-template <class S> double z(const Vec4<S>& c) { return Traits<S>::to_double(c.z); }
+template <class S>
+double x(const Vec4<S>& c) {
+  return Traits<S>::to_double(c.x);
+}
+template <class S>
+double z(const Vec4<S>& c) {
+  return Traits<S>::to_double(c.z);
+}
 
 TEST(Lighting, InitialStateGivesAmbientPlusDiffuse) {
   // LIGHT0 defaults: directional (0,0,1,0), diffuse/specular white; material ambient 0.2, diffuse 0.8.
@@ -60,7 +67,8 @@ TEST(Lighting, NDotLExactlyZeroGivesNoSpecularEvenAtShininessZero) {
   EXPECT_NEAR(x(s.run({HalfVector::Spec, Mutant::SpecularWithoutFi}).primary[0]), kA + 1.0, 1e-12);
 }
 
-template <class S> void spot_edge_case(Scene1<S>& s) {
+template <class S>
+void spot_edge_case(Scene1<S>& s) {
   // Positional light at the eye, spot along +x with a 90° cutoff, exponent 0; vertex at (0,1,0) lies
   // exactly on the cone edge: P̂V·ŝ = 0 >= cos 90° = 0, so spot = 0^0 = 1 (§2.14.1, §2.1.1).
   LightState<S>& l = s.st.lights[0];
@@ -77,11 +85,11 @@ template <class S> void spot_edge_case(Scene1<S>& s) {
 TEST(Lighting, VertexExactlyOnSpotConeEdgeIsLit) {
   Scene1<float> f;
   spot_edge_case(f);
-  EXPECT_EQ(x(f.run().primary[0]), 1.0);   // exact in float: cos_deg(90) = 0 and the dot is exactly 0
+  EXPECT_EQ(x(f.run().primary[0]), 1.0);  // exact in float: cos_deg(90) = 0 and the dot is exactly 0
   Scene1<double> s;
   spot_edge_case(s);
   EXPECT_EQ(x(s.run().primary[0]), 1.0);
-  EXPECT_EQ(x(s.run({HalfVector::Spec, Mutant::SpotStrictEdge}).primary[0]), 0.0);   // '>' would leave it dark
+  EXPECT_EQ(x(s.run({HalfVector::Spec, Mutant::SpotStrictEdge}).primary[0]), 0.0);  // '>' would leave it dark
 }
 
 TEST(Lighting, SpotExponentAndCutoff) {
@@ -106,7 +114,7 @@ TEST(Lighting, SpotAppliesToDirectionalLights) {
   s.st.lights[0].spotCutoff = 60;
   s.st.lights[0].spotExponent = 2;
   EXPECT_NEAR(x(s.run().primary[0]), kA + 0.5 * d(0.8f), 1e-12);
-  s.st.lights[0].spotCutoff = 30;   // outside the cone: only the global ambient remains
+  s.st.lights[0].spotCutoff = 30;  // outside the cone: only the global ambient remains
   EXPECT_NEAR(x(s.run().primary[0]), kA, 1e-12);
 }
 
@@ -192,7 +200,7 @@ TEST(Lighting, EmissionAndEachChannel) {
   EXPECT_NEAR(x(c), 0.25 + kA + 0.125, 1e-12);
   EXPECT_NEAR(Traits<double>::to_double(c.y), kA + 0.125, 1e-12);
   EXPECT_NEAR(z(c), kA + 0.125, 1e-12);
-  EXPECT_EQ(Traits<double>::to_double(c.w), 0.75);   // alpha from d_cm
+  EXPECT_EQ(Traits<double>::to_double(c.w), 0.75);  // alpha from d_cm
 }
 
 TEST(Lighting, EightLightsAllContribute) {
@@ -224,22 +232,26 @@ TEST(VertexStage, RescaleVersusNormalizeUnderUniformAndNonUniformScale) {
   auto nz = eye_normal(m, non, false, true);
   EXPECT_NEAR(nz.y, 0.89442719099991588, 1e-12);
   EXPECT_NEAR(nz.z, 0.44721359549995794, 1e-12);
-  auto mut = eye_normal(m, non, false, true, Mutant::NoNormalize);   // the mutant keeps n'
+  auto mut = eye_normal(m, non, false, true, Mutant::NoNormalize);  // the mutant keeps n'
   EXPECT_NEAR(mut.z, 0.35355339059327376, 1e-12);
 }
 
 // Random states: the specialised kernel for each draw's key and the generic all-terms path agree
 // bit for bit (the pruned terms are exactly ×1 and +0). Checked per tier.
-template <class S> S rnd(std::mt19937& g, double lo, double hi) {
+template <class S>
+S rnd(std::mt19937& g, double lo, double hi) {
   return S(static_cast<float>(std::uniform_real_distribution<double>(lo, hi)(g)));
 }
-template <class S> bool same_bits(const Vec4<S>& a, const Vec4<S>& b) {
-  const S* pa = &a.x; const S* pb = &b.x;
+template <class S>
+bool same_bits(const Vec4<S>& a, const Vec4<S>& b) {
+  const S* pa = &a.x;
+  const S* pb = &b.x;
   for (int i = 0; i < 4; ++i)
     if (!(pa[i] == pb[i]) && !(pa[i] != pa[i] && pb[i] != pb[i])) return false;
   return true;
 }
-template <class S> void specialised_matches_generic(int trials) {
+template <class S>
+void specialised_matches_generic(int trials) {
   std::mt19937 g(1234);
   std::uniform_int_distribution<int> coin(0, 1), die(0, 3);
   int distinctKeys = 0;
@@ -255,10 +267,17 @@ template <class S> void specialised_matches_generic(int trials) {
       l.position = Vec4<S>(rnd<S>(g, -3, 3), rnd<S>(g, -3, 3), rnd<S>(g, -3, 3), coin(g) ? S(1) : S(0));
       l.ambient = Vec4<S>(rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), S(1));
       l.diffuse = Vec4<S>(rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), S(1));
-      l.specular = coin(g) ? Vec4<S>(S(0), S(0), S(0), S(1)) : Vec4<S>(rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), S(1));
-      if (coin(g)) { l.linearAtt = rnd<S>(g, 0, 1); l.quadraticAtt = rnd<S>(g, 0, 1); }
-      if (coin(g)) { l.spotCutoff = rnd<S>(g, 1, 90); l.spotExponent = rnd<S>(g, 0, 128);
-                     l.spotDirection = Vec3<S>(rnd<S>(g, -1, 1), rnd<S>(g, -1, 1), rnd<S>(g, -1, 1)); }
+      l.specular =
+          coin(g) ? Vec4<S>(S(0), S(0), S(0), S(1)) : Vec4<S>(rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), rnd<S>(g, 0, 1), S(1));
+      if (coin(g)) {
+        l.linearAtt = rnd<S>(g, 0, 1);
+        l.quadraticAtt = rnd<S>(g, 0, 1);
+      }
+      if (coin(g)) {
+        l.spotCutoff = rnd<S>(g, 1, 90);
+        l.spotExponent = rnd<S>(g, 0, 128);
+        l.spotDirection = Vec3<S>(rnd<S>(g, -1, 1), rnd<S>(g, -1, 1), rnd<S>(g, -1, 1));
+      }
     }
     for (int f = 0; f < 2; ++f) {
       s.st.material[f].shininess = rnd<S>(g, 0, 128);
@@ -267,14 +286,17 @@ template <class S> void specialised_matches_generic(int trials) {
     s.in.eyePos = Vec3<S>(rnd<S>(g, -2, 2), rnd<S>(g, -2, 2), rnd<S>(g, -5, -1));
     s.in.normal = normalize(Vec3<S>(rnd<S>(g, -1, 1), rnd<S>(g, -1, 1), rnd<S>(g, -1, 1)));
     std::uint32_t key = derive_features(s.st).kernel_key();
-    if (!seen[key]) { seen[key] = true; ++distinctKeys; }
+    if (!seen[key]) {
+      seen[key] = true;
+      ++distinctKeys;
+    }
     LitColors<S> a = s.run(), b = s.run_specialised();
     for (int face = 0; face < 2; ++face) {
       ASSERT_TRUE(same_bits(a.primary[face], b.primary[face])) << "trial " << t << " key " << key;
       ASSERT_TRUE(same_bits(a.secondary[face], b.secondary[face])) << "trial " << t << " key " << key;
     }
   }
-  EXPECT_GT(distinctKeys, 40);   // the random states really exercise many specialisations
+  EXPECT_GT(distinctKeys, 40);  // the random states really exercise many specialisations
 }
 TEST(LightingKernels, SpecialisedBitIdenticalToGenericFloat) { specialised_matches_generic<float>(20000); }
 TEST(LightingKernels, SpecialisedBitIdenticalToGenericDouble) { specialised_matches_generic<double>(20000); }

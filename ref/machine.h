@@ -31,12 +31,13 @@ namespace ff::ref {
 
 struct MachineOptions {
   Variants variants;
-  bool specialised = true;   // specialised lighting kernel (false: the generic all-terms path)
-  simd::RunFn batch = nullptr;   // float only: the SIMD batch tier does the per-vertex path (ref/simd_machine.h)
+  bool specialised = true;      // specialised lighting kernel (false: the generic all-terms path)
+  simd::RunFn batch = nullptr;  // float only: the SIMD batch tier does the per-vertex path (ref/simd_machine.h)
   int batchThreads = 1;
 };
 
-template <class S> class Machine {
+template <class S>
+class Machine {
  public:
   Machine(int width, int height, MachineOptions opt = {})
       : opt_(opt), modelview_(gl::kModelviewStackDepth), projection_(gl::kProjectionStackDepth) {
@@ -44,14 +45,20 @@ template <class S> class Machine {
     out_.image.height = height;
     out_.image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
     coverage_ = CoverageMap(width, height);
-    viewport_ = {0, 0, width, height};   // GL's initial viewport is the window (§2.11.1)
+    viewport_ = {0, 0, width, height};  // GL's initial viewport is the window (§2.11.1)
     scissorBox_ = {0, 0, width, height};
   }
 
   // ---- state ----
   void enable(gl::Enum cap, bool on) {
-    if (cap >= gl::LIGHT0 && cap < gl::LIGHT0 + gl::kMaxLights) { lighting_.lights[cap - gl::LIGHT0].enabled = on; return; }
-    if (cap >= gl::CLIP_PLANE0 && cap < gl::CLIP_PLANE0 + gl::kMaxClipPlanes) { clipPlanes_.enabled[cap - gl::CLIP_PLANE0] = on; return; }
+    if (cap >= gl::LIGHT0 && cap < gl::LIGHT0 + gl::kMaxLights) {
+      lighting_.lights[cap - gl::LIGHT0].enabled = on;
+      return;
+    }
+    if (cap >= gl::CLIP_PLANE0 && cap < gl::CLIP_PLANE0 + gl::kMaxClipPlanes) {
+      clipPlanes_.enabled[cap - gl::CLIP_PLANE0] = on;
+      return;
+    }
     switch (cap) {
       case gl::LIGHTING: lighting_.enabled = on; break;
       case gl::NORMALIZE: lighting_.normalize = on; break;
@@ -64,7 +71,7 @@ template <class S> class Machine {
       case gl::SCISSOR_TEST: scissorEnabled_ = on; break;
       case gl::COLOR_SUM: colorSum_ = on; break;
       case gl::BLEND: blendEnabled_ = on; break;
-      default: break;   // DITHER, smoothing, etc.: not modelled, pinned off by the harness
+      default: break;  // DITHER, smoothing, etc.: not modelled, pinned off by the harness
     }
   }
 
@@ -126,17 +133,40 @@ template <class S> class Machine {
   void shade_model(gl::Enum mode) { flat_ = mode == gl::FLAT; }
   // §3.3 / §3.4.2: a size or width <= 0 is INVALID_VALUE and leaves the state as it was (NaN is
   // not <= 0: it is stored, and rasterizes as size 1).
-  void point_size(float s) { if (s <= 0.0f) record_error(gl::INVALID_VALUE); else pointSize_ = S(s); }
-  void line_width(float w) { if (w <= 0.0f) record_error(gl::INVALID_VALUE); else lineWidth_ = S(w); }
+  void point_size(float s) {
+    if (s <= 0.0f)
+      record_error(gl::INVALID_VALUE);
+    else
+      pointSize_ = S(s);
+  }
+  void line_width(float w) {
+    if (w <= 0.0f)
+      record_error(gl::INVALID_VALUE);
+    else
+      lineWidth_ = S(w);
+  }
   // §2.11.1 / §4.1.2: a negative width or height is INVALID_VALUE; the call is then ignored.
-  void viewport(int x, int y, int w, int h) { if (w < 0 || h < 0) record_error(gl::INVALID_VALUE); else viewport_ = {x, y, w, h}; }
-  void scissor(int x, int y, int w, int h) { if (w < 0 || h < 0) record_error(gl::INVALID_VALUE); else scissorBox_ = {x, y, w, h}; }
+  void viewport(int x, int y, int w, int h) {
+    if (w < 0 || h < 0)
+      record_error(gl::INVALID_VALUE);
+    else
+      viewport_ = {x, y, w, h};
+  }
+  void scissor(int x, int y, int w, int h) {
+    if (w < 0 || h < 0)
+      record_error(gl::INVALID_VALUE);
+    else
+      scissorBox_ = {x, y, w, h};
+  }
   void depth_range(float n, float f) { depthRange_ = {S(n), S(f)}; }
   void clear_color(const float* c) { std::copy(c, c + 4, clearColor_); }
   // glBlendFunc (§4.1.8): the source and destination factors; an unmodelled factor is
   // INVALID_ENUM and leaves the state as it was (the parser admits only the modelled four).
   void blend_func(gl::Enum sfactor, gl::Enum dfactor) {
-    if (!is_modelled_factor(sfactor) || !is_modelled_factor(dfactor)) { record_error(gl::INVALID_ENUM); return; }
+    if (!is_modelled_factor(sfactor) || !is_modelled_factor(dfactor)) {
+      record_error(gl::INVALID_ENUM);
+      return;
+    }
     blendSrc_ = sfactor;
     blendDst_ = dfactor;
   }
@@ -153,8 +183,7 @@ template <class S> class Machine {
     Vec4<S> p = vec4_from<S>(eq);
     const Mat4<S>& inv = modelview_.top().inv;
     // (p1' p2' p3' p4') = (p1 p2 p3 p4) M⁻¹ : component j is p · (column j of M⁻¹).
-    clipPlanes_.eye[which - gl::CLIP_PLANE0] =
-        Vec4<S>(dot(p, inv[0]), dot(p, inv[1]), dot(p, inv[2]), dot(p, inv[3]));
+    clipPlanes_.eye[which - gl::CLIP_PLANE0] = Vec4<S>(dot(p, inv[0]), dot(p, inv[1]), dot(p, inv[2]), dot(p, inv[3]));
   }
 
   // ---- matrices (§2.11.2) ----
@@ -197,7 +226,11 @@ template <class S> class Machine {
 
   void vertex(float x, float y, float z, float w) {
     const Vec4<S> obj = Vec4<S>(S(x), S(y), S(z), S(w));
-    if (batch_.active(opt_.batch)) { batch_.add(obj, current_); verts_.emplace_back(); return; }
+    if (batch_.active(opt_.batch)) {
+      batch_.add(obj, current_);
+      verts_.emplace_back();
+      return;
+    }
     verts_.push_back(process_vertex(obj));
   }
 
@@ -251,12 +284,12 @@ template <class S> class Machine {
     if (lighting_.enabled) {
       LightingInput<S> in;
       in.eyePos = eye_point(pv.eye);
-      in.normal = eye_normal(current_.normal, normal_matrix_inverse(mv), lighting_.rescaleNormal,
-                             lighting_.normalize, opt_.variants.mutant);
+      in.normal = eye_normal(current_.normal, normal_matrix_inverse(mv), lighting_.rescaleNormal, lighting_.normalize,
+                             opt_.variants.mutant);
       in.material[0] = &lighting_.material[0];
       in.material[1] = &lighting_.material[1];
       pv.normal = in.normal;
-      if (phong_shaded()) return pv;   // lit per fragment instead (phong_fragment); its vertex colours stay unlit
+      if (phong_shaded()) return pv;  // lit per fragment instead (phong_fragment); its vertex colours stay unlit
       track_eye_conditioning(in.eyePos);
       LitColors<S> lit = kernel()(lighting_, in, LightingOptions{opt_.variants.half, opt_.variants.mutant});
       track_color_bound(in, eyeMag, lit);
@@ -277,7 +310,9 @@ template <class S> class Machine {
   static bool face_selected(gl::Enum face, int f) {
     return face == gl::FRONT_AND_BACK || (face == gl::FRONT && f == 0) || (face == gl::BACK && f == 1);
   }
-  void record_error(gl::Enum e) { if (e != gl::NO_ERROR) out_.glErrors.push_back(e); }
+  void record_error(gl::Enum e) {
+    if (e != gl::NO_ERROR) out_.glErrors.push_back(e);
+  }
 
   // The lighting kernel for the draw's features: the 128 specialisations are instantiated for the
   // hardware tiers; __float128 and MPFR (the oracle) always take the generic all-terms path, and so do
@@ -346,7 +381,8 @@ template <class S> class Machine {
     double w = Traits<S>::to_double(c.w);
     if (!(w > 0)) return;
     double m = std::max({std::fabs(Traits<S>::to_double(c.x)), std::fabs(Traits<S>::to_double(c.y)),
-                         std::fabs(Traits<S>::to_double(c.z))}) / w;
+                         std::fabs(Traits<S>::to_double(c.z))}) /
+               w;
     if (std::isfinite(m)) magnitudes_.clip = std::max(magnitudes_.clip, m);
   }
 
@@ -367,7 +403,7 @@ template <class S> class Machine {
     }
   }
 
-  using AbsMatrix = std::array<double, 16>;   // |m_ij|, column-major as glm
+  using AbsMatrix = std::array<double, 16>;  // |m_ij|, column-major as glm
   static AbsMatrix abs_matrix(const Mat4<S>& m) {
     AbsMatrix a{};
     for (int c = 0; c < 4; ++c)
@@ -393,9 +429,9 @@ template <class S> class Machine {
     const bool inside = c[3] > 0 && std::fabs(c[0]) <= c[3] && std::fabs(c[1]) <= c[3] && std::fabs(c[2]) <= c[3];
     const int bits = opt_.variants.subpixelBits;
     if (inside) {
-      const WindowBound wb = vertex_window_bound(c, mc, viewport_.x, viewport_.y, viewport_.w, viewport_.h,
-                                                 Traits<S>::to_double(depthRange_.n),
-                                                 Traits<S>::to_double(depthRange_.f), bits);
+      const WindowBound wb =
+          vertex_window_bound(c, mc, viewport_.x, viewport_.y, viewport_.w, viewport_.h,
+                              Traits<S>::to_double(depthRange_.n), Traits<S>::to_double(depthRange_.f), bits);
       bounds_.position = std::max(bounds_.position, wb.position);
       bounds_.depth = std::max(bounds_.depth, wb.depth);
     }
@@ -428,7 +464,8 @@ template <class S> class Machine {
   void track_gradient(const WindowVertex<S>& a, const WindowVertex<S>& b) {
     double dx = Traits<S>::to_double(a.win.x - b.win.x), dy = Traits<S>::to_double(a.win.y - b.win.y);
     double len = std::max(std::fabs(dx), std::fabs(dy));
-    const S* ca = &a.color.x; const S* cb = &b.color.x;
+    const S* ca = &a.color.x;
+    const S* cb = &b.color.x;
     double dc = 0;
     for (int k = 0; k < 4; ++k) dc = std::max(dc, std::fabs(Traits<S>::to_double(ca[k] - cb[k])));
     if (len < 1) len = 1;
@@ -457,7 +494,7 @@ template <class S> class Machine {
       case gl::ZERO: return S(0);
       case gl::SRC_ALPHA: return srcAlpha;
       case gl::ONE_MINUS_SRC_ALPHA: return S(1) - srcAlpha;
-      default: return S(1);   // ONE
+      default: return S(1);  // ONE
     }
   }
 
@@ -485,7 +522,9 @@ template <class S> class Machine {
 
   OutVertex to_out(const WindowVertex<S>& w) const {
     OutVertex o;
-    o.x = Traits<S>::to_double(w.win.x); o.y = Traits<S>::to_double(w.win.y); o.z = Traits<S>::to_double(w.win.z);
+    o.x = Traits<S>::to_double(w.win.x);
+    o.y = Traits<S>::to_double(w.win.y);
+    o.z = Traits<S>::to_double(w.win.z);
     o.w = Traits<S>::to_double(w.w);
     const S* c[2] = {&w.color.x, &w.secondary.x};
     for (int k = 0; k < 4; ++k) {
@@ -497,8 +536,10 @@ template <class S> class Machine {
 
   // §2.14.7 flat shading: every vertex takes the provoking vertex's colours.
   static void apply_flat(PipeVertex<S>& v, const PipeVertex<S>& provoking) {
-    v.front = provoking.front; v.back = provoking.back;
-    v.frontSec = provoking.frontSec; v.backSec = provoking.backSec;
+    v.front = provoking.front;
+    v.back = provoking.back;
+    v.frontSec = provoking.frontSec;
+    v.backSec = provoking.backSec;
   }
 
   // §2.6.1 primitive assembly; the provoking vertex per Table 2.2 (last for points/lines/strips/fans,
@@ -507,29 +548,46 @@ template <class S> class Machine {
     const auto& v = verts_;
     const size_t n = v.size();
     auto line = [&](size_t a, size_t b) { draw_line(v[a], v[b]); };
-    auto tri = [&](size_t a, size_t b, size_t c, size_t prov) { draw_polygon({v[a], v[b], v[c]}, prov == a ? 0 : prov == b ? 1 : 2); };
+    auto tri = [&](size_t a, size_t b, size_t c, size_t prov) {
+      draw_polygon({v[a], v[b], v[c]}, prov == a ? 0 : prov == b ? 1 : 2);
+    };
     switch (mode_) {
-      case gl::POINTS: for (size_t i = 0; i < n; ++i) draw_point(v[i], i); break;
-      case gl::LINES: for (size_t i = 0; i + 1 < n; i += 2) line(i, i + 1); break;
-      case gl::LINE_STRIP: for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1); break;
+      case gl::POINTS:
+        for (size_t i = 0; i < n; ++i) draw_point(v[i], i);
+        break;
+      case gl::LINES:
+        for (size_t i = 0; i + 1 < n; i += 2) line(i, i + 1);
+        break;
+      case gl::LINE_STRIP:
+        for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1);
+        break;
       case gl::LINE_LOOP:
         for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1);
         if (n >= 2) line(n - 1, 0);
         break;
-      case gl::TRIANGLES: for (size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2, i + 2); break;
+      case gl::TRIANGLES:
+        for (size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2, i + 2);
+        break;
       case gl::TRIANGLE_STRIP:
         for (size_t i = 0; i + 2 < n; ++i) {
-          if (i % 2 == 0) tri(i, i + 1, i + 2, i + 2); else tri(i + 1, i, i + 2, i + 2);
+          if (i % 2 == 0)
+            tri(i, i + 1, i + 2, i + 2);
+          else
+            tri(i + 1, i, i + 2, i + 2);
         }
         break;
-      case gl::TRIANGLE_FAN: for (size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1, i + 1); break;
+      case gl::TRIANGLE_FAN:
+        for (size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1, i + 1);
+        break;
       case gl::QUADS:
         for (size_t i = 0; i + 3 < n; i += 4) draw_polygon({v[i], v[i + 1], v[i + 2], v[i + 3]}, 3);
         break;
       case gl::QUAD_STRIP:
         for (size_t i = 0; i + 3 < n; i += 2) draw_polygon({v[i], v[i + 1], v[i + 3], v[i + 2]}, 2);
         break;
-      case gl::POLYGON: if (n >= 3) draw_polygon(std::vector<PipeVertex<S>>(v.begin(), v.end()), 0); break;
+      case gl::POLYGON:
+        if (n >= 3) draw_polygon(std::vector<PipeVertex<S>>(v.begin(), v.end()), 0);
+        break;
       default: break;
     }
   }
@@ -546,15 +604,15 @@ template <class S> class Machine {
     WindowVertex<S> w = pre ? *pre : window(p, false);
     out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
-    const PixelBox fb{0, 0, out_.image.width, out_.image.height};   // loops clamped to the framebuffer
+    const PixelBox fb{0, 0, out_.image.width, out_.image.height};  // loops clamped to the framebuffer
     for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
     coverage_.begin_primitive();
     classify_point(w.win, pointSize_, coverage_);
   }
 
   int line_width_int() const {
-    S w = lineWidth_ + S(0.5);   // §3.4.2: width rounded to the nearest integer, at least 1
-    double d = Traits<S>::to_double(w);   // NaN: 1. Above kMaxLineWidth: clamped, as GL clamps to its range
+    S w = lineWidth_ + S(0.5);           // §3.4.2: width rounded to the nearest integer, at least 1
+    double d = Traits<S>::to_double(w);  // NaN: 1. Above kMaxLineWidth: clamped, as GL clamps to its range
     int iw = static_cast<int>(d >= 1.0 ? (d > kMaxLineWidth ? kMaxLineWidth : d) : 1.0);
     return std::max(1, iw);
   }
@@ -571,8 +629,8 @@ template <class S> class Machine {
     const SlideLineChange change = m == Mutant::BresenhamTruncated ? SlideLineChange::TruncatedEndpoints
                                    : m == Mutant::BresenhamXOnly   ? SlideLineChange::XStepsOnly
                                                                    : SlideLineChange::None;
-    auto frags = rasterize_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, algo,
-                                m == Mutant::LastPixelDrawn, change);
+    auto frags =
+        rasterize_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, algo, m == Mutant::LastPixelDrawn, change);
     for (const auto& f : frags) {
       // §3.4.1: attributes interpolated with t (already perspective-corrected by the rasterizer).
       Vec4<S> pri = wa.color * (S(1) - f.t) + wb.color * f.t;
@@ -607,12 +665,13 @@ template <class S> class Machine {
   }
   static bool same_colour(const Vec4<S>& p, const Vec4<S>& q) {
     for (int i = 0; i < 4; ++i)
-      if (!(p[i] == q[i])) return false;   // NaN never matches
+      if (!(p[i] == q[i])) return false;  // NaN never matches
     return true;
   }
 
   void draw_polygon(std::vector<PipeVertex<S>> poly, size_t provoking) {
-    if (flat_) for (auto& p : poly) apply_flat(p, poly[provoking]);
+    if (flat_)
+      for (auto& p : poly) apply_flat(p, poly[provoking]);
     std::vector<PipeVertex<S>> clipped = clip_polygon(poly, clipPlanes_);
     if (clipped.size() < 3) return;
     // §2.14.1 facing from the window-space signed area of the clipped polygon.
@@ -620,20 +679,23 @@ template <class S> class Machine {
     for (const auto& p : clipped) win.push_back(window(p, false));
     S area = signed_area(win);
     bool front = frontFaceCCW_ ? area > S(0) : area < S(0);
-    if (cullEnabled_ && (cullMode_ == gl::FRONT_AND_BACK || (cullMode_ == gl::FRONT && front) ||
-                         (cullMode_ == gl::BACK && !front)))
+    if (cullEnabled_ &&
+        (cullMode_ == gl::FRONT_AND_BACK || (cullMode_ == gl::FRONT && front) || (cullMode_ == gl::BACK && !front)))
       return;
-    bool useBack = !front && lighting_.model.twoSide && lighting_.enabled &&
-                   opt_.variants.mutant != Mutant::FrontColorForBack;
-    if (useBack) for (size_t i = 0; i < clipped.size(); ++i) win[i] = window(clipped[i], true);
+    bool useBack =
+        !front && lighting_.model.twoSide && lighting_.enabled && opt_.variants.mutant != Mutant::FrontColorForBack;
+    if (useBack)
+      for (size_t i = 0; i < clipped.size(); ++i) win[i] = window(clipped[i], true);
     for (size_t i = 0; i < win.size(); ++i) track_gradient(win[i], win[(i + 1) % win.size()]);
     OutPrimitive prim{PrimKind::Polygon, {}, drawIndex_};
     for (const auto& w : win) prim.v.push_back(to_out(w));
     out_.primitives.push_back(std::move(prim));
-    coverage_.begin_primitive();   // one polygon writes each pixel at most once, however it is split
+    coverage_.begin_primitive();  // one polygon writes each pixel at most once, however it is split
     const bool phong = phong_shaded();
-    for (size_t i = 1; i + 1 < win.size(); ++i) {   // convex after clipping: a fan
-      const WindowVertex<S>& a = win[0]; const WindowVertex<S>& b = win[i]; const WindowVertex<S>& c = win[i + 1];
+    for (size_t i = 1; i + 1 < win.size(); ++i) {  // convex after clipping: a fan
+      const WindowVertex<S>& a = win[0];
+      const WindowVertex<S>& b = win[i];
+      const WindowVertex<S>& c = win[i + 1];
       for (const auto& f : rasterize_triangle(a, b, c)) {
         if (phong) {
           write_fragment(f.x, f.y, phong_fragment(clipped[0], clipped[i], clipped[i + 1], f, useBack));
@@ -659,7 +721,7 @@ template <class S> class Machine {
   DepthRangeS<S> depthRange_;
   bool scissorEnabled_ = false, cullEnabled_ = false, frontFaceCCW_ = true, flat_ = false, colorSum_ = false;
   bool blendEnabled_ = false;
-  gl::Enum blendSrc_ = gl::ONE, blendDst_ = gl::ZERO;   // GL's initial BLEND_SRC / BLEND_DST (Table 6.21)
+  gl::Enum blendSrc_ = gl::ONE, blendDst_ = gl::ZERO;  // GL's initial BLEND_SRC / BLEND_DST (Table 6.21)
   gl::Enum cullMode_ = gl::BACK;
   S pointSize_ = S(1), lineWidth_ = S(1);
   float clearColor_[4] = {0, 0, 0, 0};
@@ -675,11 +737,11 @@ template <class S> class Machine {
     S endX{}, endY{};
     bool xMajor = false;
     int sign = 0;
-    Vec4<S> color{}, secondary{};   // its one colour (valid only when uniform)
+    Vec4<S> color{}, secondary{};  // its one colour (valid only when uniform)
   } lastSegment_;
   ErrorBounds bounds_;
   Magnitudes magnitudes_;
-  AbsMatrix absModelview_{}, absProjection_{};   // at the current draw's Begin (constant inside it)
+  AbsMatrix absModelview_{}, absProjection_{};  // at the current draw's Begin (constant inside it)
   bool anyClipPlane_ = false;
 };
 

@@ -59,8 +59,10 @@ TEST(Machine, ColoursClampedToZeroOneBeforeInterpolation) {
   auto v = m.process_vertex(Vec4<double>(0, 0, 0, 1));
   EXPECT_EQ(v.front.x, 1.0);
   EXPECT_EQ(v.front.y, 0.0);
-  Machine<double> mut(8, 8, MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec,
-                                                    Mutant::NoClampBeforeInterp, 8}, true});
+  Machine<double> mut(
+      8, 8,
+      MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, Mutant::NoClampBeforeInterp, 8},
+                     true});
   mut.enable(gl::LIGHTING, true);
   mut.enable(gl::LIGHT0, true);
   mut.material(gl::FRONT, gl::EMISSION, em);
@@ -107,7 +109,8 @@ TEST(Machine, TwoSidedBackFacingTriangleTakesBackColour) {
   // A clockwise triangle (back-facing under CCW) with two-sided lighting, light from +z, n = +z:
   // the back colour uses −n: only ambient 0.04 (hand calc); the mutant FrontColorForBack gives 0.84.
   for (Mutant mu : {Mutant::None, Mutant::FrontColorForBack}) {
-    Machine<double> m(16, 16, MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, mu, 8}, true});
+    Machine<double> m(16, 16,
+                      MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, mu, 8}, true});
     m.matrix_mode(gl::PROJECTION);
     m.ortho(kOrtho);
     m.matrix_mode(gl::MODELVIEW);
@@ -135,7 +138,7 @@ Outputs two_points_blended(gl::Enum sfactor, gl::Enum dfactor) {
   m.matrix_mode(gl::MODELVIEW);
   m.color(0.25f, 0.5f, 0.75f, 1);
   m.begin(gl::POINTS);
-  m.vertex(0.1f, 0.1f, 0, 1);   // pixel (35, 35), see PointLandsOnFloorOfWindowCoordinates
+  m.vertex(0.1f, 0.1f, 0, 1);  // pixel (35, 35), see PointLandsOnFloorOfWindowCoordinates
   m.end();
   m.enable(gl::BLEND, true);
   m.blend_func(sfactor, dfactor);
@@ -187,7 +190,8 @@ TEST(Machine, StripSharedEndpointWrittenOnceUnlessLastPixelMutant) {
   // §3.4.1: segment 1 ends in that diamond (not produced), segment 2 starts in it and exits (produced):
   // one fragment, 0.25 (hand calc). Mutant LastPixelDrawn produces it for both: 0.5.
   for (Mutant mu : {Mutant::None, Mutant::LastPixelDrawn}) {
-    Machine<double> m(16, 16, MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, mu, 8}, true});
+    Machine<double> m(16, 16,
+                      MachineOptions{Variants{LineAlgo::DiamondExit, PointRule::GL, HalfVector::Spec, mu, 8}, true});
     const float box[6] = {0, 16, 0, 16, -1, 1};
     m.matrix_mode(gl::PROJECTION);
     m.ortho(box);
@@ -228,7 +232,7 @@ TEST(Machine, WriterMapCountsARuleFourPairOnce) {
       m.begin(gl::LINE_STRIP);
       m.vertex(2.3f, 4.6f, 0, 1);
       m.vertex(8.6f, 6.3f, 0, 1);
-      if (redEnd) m.color(1.0f, 0.0f, 0.0f, 1.0f);   // the second segment runs from white to red
+      if (redEnd) m.color(1.0f, 0.0f, 0.0f, 1.0f);  // the second segment runs from white to red
       m.vertex(x2, y2, 0, 1);
       m.end();
     });

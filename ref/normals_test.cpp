@@ -98,9 +98,10 @@ TEST(AverageVertexNormals, CubeFacesAreOutward) {
 TEST(AverageVertexNormals, CountsEachTriangleOnce) {
   const std::vector<V> p = {V(0, 0, 0), V(0, 1, 0), V(0, 1, 1), V(0, 0, 1), V(1, 0, 0)};
   const std::vector<Triangle> t = {
-      {0, 2, 1}, {0, 3, 2},  // x=0 plane, seen from -x CCW: normal (-1,0,0) twice
-      {0, 4, 3},             // y=0 plane: (1,0,0)x(0,0,1) = (0,-1,0)
-      {0, 1, 4},             // z=0 plane: (0,1,0)x(1,0,0) = (0,0,-1)
+      {0, 2, 1},
+      {0, 3, 2},  // x=0 plane, seen from -x CCW: normal (-1,0,0) twice
+      {0, 4, 3},  // y=0 plane: (1,0,0)x(0,0,1) = (0,-1,0)
+      {0, 1, 4},  // z=0 plane: (0,1,0)x(1,0,0) = (0,0,-1)
   };
   const auto n = average_vertex_normals<double>(p, t);
   const double k = 1 / std::sqrt(6.0);
@@ -159,7 +160,8 @@ TEST(TorusGradient, NormalPointsAwayFromTheTubeCentre) {
 }
 
 // The same hand results in every tier (GLM containers of each scalar, maths through Traits).
-template <class S> class NormalsTier : public ::testing::Test {};
+template <class S>
+class NormalsTier : public ::testing::Test {};
 using Tiers = ::testing::Types<float, double, long double, Quad, Mpfr>;
 TYPED_TEST_SUITE(NormalsTier, Tiers);
 

@@ -17,14 +17,14 @@ enum class PrimKind : std::uint8_t { Point, Line, LineReset, Polygon };
 
 struct OutPrimitive {
   PrimKind kind = PrimKind::Point;
-  std::vector<OutVertex> v;   // 1 for points, 2 for lines, n for polygons
-  int drawIndex = 0;          // which Begin/End produced it
+  std::vector<OutVertex> v;  // 1 for points, 2 for lines, n for polygons
+  int drawIndex = 0;         // which Begin/End produced it
 };
 
 // RGBA float image, row 0 at the bottom (GL window convention).
 struct Image {
   int width = 0, height = 0;
-  std::vector<float> rgba;    // width*height*4
+  std::vector<float> rgba;  // width*height*4
   float* at(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
   const float* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
@@ -38,12 +38,12 @@ enum class Coverage : std::uint8_t { MustNot = 0, May = 1, Near = 2, Must = 3 };
 struct Outputs {
   std::vector<OutPrimitive> primitives;  // feedback order
   Image image;
-  std::vector<Coverage> coverage;        // width*height, reference only (empty from GL)
+  std::vector<Coverage> coverage;  // width*height, reference only (empty from GL)
   // width*height, reference only: the most fragments a legal rasterizer may write at each pixel,
   // i.e. the primitives whose classes are not MUST-NOT there, a §3.4.1 rule-4 pair counted once
   // (saturating at 255). Where it is 1 the pixel's colour is determined by one primitive.
   std::vector<std::uint8_t> writers;
-  std::vector<std::uint32_t> glErrors;   // GL errors in call order (glGetError after each call)
+  std::vector<std::uint32_t> glErrors;                    // GL errors in call order (glGetError after each call)
   std::vector<std::pair<std::string, std::string>> info;  // GL_RENDERER, GL_VERSION, ...
 };
 

@@ -14,10 +14,11 @@
 namespace ff::ref {
 
 // One fragment's lighting inputs, before the material is attached.
-template <class S> struct PhongInputs {
-  Vec3<S> eyePos;   // V at the fragment
-  Vec3<S> normal;   // unit, or zero where the interpolated normal vanishes
-  Vec4<S> color;    // the interpolated current colour (COLOR_MATERIAL's source, §2.14.3)
+template <class S>
+struct PhongInputs {
+  Vec3<S> eyePos;  // V at the fragment
+  Vec3<S> normal;  // unit, or zero where the interpolated normal vanishes
+  Vec4<S> color;   // the interpolated current colour (COLOR_MATERIAL's source, §2.14.3)
 };
 
 // b0, b1, b2 are the fragment's perspective-correct barycentric weights of a, b, c (§3.5.1 eq. 3.9,

@@ -12,7 +12,9 @@
 namespace ff::ref {
 namespace {
 
-struct Corner { float pos[3], normal[3], color[4]; };
+struct Corner {
+  float pos[3], normal[3], color[4];
+};
 
 // Draws one lit triangle on a 64×64 window and returns the image. `frustum` gives it a perspective
 // projection (the corners then have different clip w, so the weights are perspective-corrected).
@@ -23,12 +25,15 @@ Image draw(Shading shading, const Corner (&c)[3], float shininess, bool frustum,
   Machine<S> m(64, 64, o);
   m.matrix_mode(gl::PROJECTION);
   const float ortho[6] = {-1, 1, -1, 1, -1, 1}, persp[6] = {-0.5f, 0.5f, -0.5f, 0.5f, 1, 10};
-  if (frustum) m.frustum(persp); else m.ortho(ortho);
+  if (frustum)
+    m.frustum(persp);
+  else
+    m.ortho(ortho);
   m.matrix_mode(gl::MODELVIEW);
   m.enable(gl::LIGHTING, true);
   m.enable(gl::LIGHT0, true);
   const float dir[4] = {0, 0, 1, 0}, zero[4] = {0, 0, 0, 1}, half[4] = {0.5f, 0.5f, 0.5f, 1};
-  m.light(gl::LIGHT0, gl::POSITION, dir);       // directional, along +z (towards the viewer)
+  m.light(gl::LIGHT0, gl::POSITION, dir);  // directional, along +z (towards the viewer)
   m.light_model(gl::LIGHT_MODEL_AMBIENT, zero);
   m.material(gl::FRONT_AND_BACK, gl::AMBIENT, zero);
   m.material(gl::FRONT_AND_BACK, gl::DIFFUSE, half);
@@ -49,7 +54,10 @@ Image draw(Shading shading, const Corner (&c)[3], float shininess, bool frustum,
 }
 
 // Largest |a - b| over the RGB of every pixel, and the count of pixels either image wrote.
-struct Diff { double max = 0; int covered = 0; };
+struct Diff {
+  double max = 0;
+  int covered = 0;
+};
 Diff compare(const Image& a, const Image& b) {
   Diff d;
   for (int y = 0; y < a.height; ++y)
@@ -81,7 +89,7 @@ TEST(Phong, EqualNormalsGiveGouraudsColour) {
                          {{0.1f, 0.8f, -3}, {0, 0.6f, 0.8f}, {1, 1, 1, 1}}};
   const Image g = draw<double>(Shading::Gouraud, tri, 2, true), p = draw<double>(Shading::Phong, tri, 2, true);
   const Diff d = compare(g, p);
-  EXPECT_GT(d.covered, 100);   // the triangle is drawn (the test is not of an empty window)
+  EXPECT_GT(d.covered, 100);  // the triangle is drawn (the test is not of an empty window)
   EXPECT_LE(d.max, 1e-7);
   EXPECT_NEAR(max_red(p), 0.72, 1e-6);
   EXPECT_NEAR(max_red(g), 0.72, 1e-6);
@@ -120,7 +128,7 @@ TEST(Phong, ColorMaterialIsInterpolatedAsTheLitColourIs) {
 // (0.015625, 0.015625), so a fragment samples it; rounding the weights moves n·ĥ from 1 by ~1e-16.
 TEST(Phong, HighlightBetweenTheCornersAppearsOnlyWithPhong) {
   const float c30 = 0.8660254f, o = 0.015625f;
-  const float r = 0.9f;   // the corners' distance from the centroid
+  const float r = 0.9f;  // the corners' distance from the centroid
   auto corner = [&](double deg) {
     const double a = deg * 3.14159265358979323846 / 180;
     return Corner{{float(o + r * std::cos(a)), float(o + r * std::sin(a)), 0},
@@ -128,12 +136,12 @@ TEST(Phong, HighlightBetweenTheCornersAppearsOnlyWithPhong) {
                   {1, 1, 1, 1}};
   };
   const Corner tri[3] = {corner(90), corner(210), corner(330)};
-  const double vertexRed = 0.5 * 0.8660254 + 0.5 * std::pow(0.75, 16);   // 0.4380240, by hand above
+  const double vertexRed = 0.5 * 0.8660254 + 0.5 * std::pow(0.75, 16);  // 0.4380240, by hand above
   const Image g = draw<double>(Shading::Gouraud, tri, 32, false), p = draw<double>(Shading::Phong, tri, 32, false);
-  EXPECT_NEAR(max_red(g), vertexRed, 1e-6);       // Gouraud never exceeds its corners
+  EXPECT_NEAR(max_red(g), vertexRed, 1e-6);  // Gouraud never exceeds its corners
   EXPECT_LE(max_red(g), vertexRed + 1e-6);
-  EXPECT_NEAR(max_red(p), 1.0, 1e-6);             // Phong reaches the full highlight at the centroid
-  EXPECT_NEAR(p.at(32, 32)[0], 1.0, 1e-6);        // and it is there, at pixel (32, 32)
+  EXPECT_NEAR(max_red(p), 1.0, 1e-6);       // Phong reaches the full highlight at the centroid
+  EXPECT_NEAR(p.at(32, 32)[0], 1.0, 1e-6);  // and it is there, at pixel (32, 32)
   EXPECT_GT(max_red(p), vertexRed + 0.5);
   // The float tier sees the same: its highlight within float rounding of 1.
   EXPECT_NEAR(max_red(draw<float>(Shading::Phong, tri, 32, false)), 1.0, 1e-5);

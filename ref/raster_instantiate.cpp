@@ -12,14 +12,14 @@ namespace ff::ref {
 
 #define FF_RASTER_INSTANTIATE(S)                                                                                    \
   template bool clip_point<S>(const PipeVertex<S>&, const ClipPlanes<S>&);                                          \
-  template bool clip_line<S>(PipeVertex<S>&, PipeVertex<S>&, const ClipPlanes<S>&, bool);                            \
-  template std::vector<PipeVertex<S>> clip_polygon<S>(const std::vector<PipeVertex<S>>&, const ClipPlanes<S>&);      \
+  template bool clip_line<S>(PipeVertex<S>&, PipeVertex<S>&, const ClipPlanes<S>&, bool);                           \
+  template std::vector<PipeVertex<S>> clip_polygon<S>(const std::vector<PipeVertex<S>>&, const ClipPlanes<S>&);     \
   template unsigned region_code<S>(S, S, S, S, S, S);                                                               \
   template bool cohen_sutherland<S>(Segment2<S>, S, S, S, S, Segment2<S>&);                                         \
   template bool point_in_rect<S>(S, S, S, S, S, S);                                                                 \
-  template WindowVertex<S> to_window<S>(const PipeVertex<S>&, const ViewportBox&, const DepthRangeS<S>&, bool);      \
+  template WindowVertex<S> to_window<S>(const PipeVertex<S>&, const ViewportBox&, const DepthRangeS<S>&, bool);     \
   template std::vector<Pixel> rasterize_point<S>(const Vec3<S>&, S, PointRule);                                     \
-  template std::vector<LineFragment<S>> rasterize_line<S>(const WindowVertex<S>&, const WindowVertex<S>&, int, int,  \
+  template std::vector<LineFragment<S>> rasterize_line<S>(const WindowVertex<S>&, const WindowVertex<S>&, int, int, \
                                                           LineAlgo, bool, SlideLineChange);                         \
   template S signed_area<S>(const std::vector<WindowVertex<S>>&);                                                   \
   template std::vector<PolyFragment<S>> rasterize_triangle<S>(const WindowVertex<S>&, const WindowVertex<S>&,       \

@@ -12,14 +12,16 @@
 namespace ff::ref {
 namespace {
 
-template <class S> WindowVertex<S> wv(double x, double y, double w = 1) {
+template <class S>
+WindowVertex<S> wv(double x, double y, double w = 1) {
   WindowVertex<S> v;
   v.win = Vec3<S>(S(x), S(y), S(0));
   v.w = S(w);
   return v;
 }
 
-template <class S> std::vector<Pixel> pixels(const std::vector<LineFragment<S>>& f) {
+template <class S>
+std::vector<Pixel> pixels(const std::vector<LineFragment<S>>& f) {
   std::vector<Pixel> p;
   for (const auto& x : f) p.push_back({x.x, x.y});
   return p;
@@ -55,7 +57,10 @@ struct Brute {
     // x(t) = 0 at t = -ax/dx; y(t) = 0 at t = -ay/dy (only inside [0, 1]).
     auto at = [&](i128 num, i128 den) {
       if (den == 0) return false;
-      if (den < 0) { num = -num; den = -den; }
+      if (den < 0) {
+        num = -num;
+        den = -den;
+      }
       if (num < 0 || num > den) return false;
       return g(ax, ay, dx, dy, num, den) < 0;
     };
@@ -86,8 +91,8 @@ TEST(DiamondExit, LatticeAgainstBruteForce) {
   for (int k = 0; k < 200000; ++k) lines.push_back({u(rng), u(rng), u(rng), u(rng)});
   size_t mismatches = 0, fragments = 0;
   for (const auto& l : lines) {
-    auto ref = sorted(pixels(rasterize_line(wv<double>(l[0] / 16.0, l[1] / 16.0), wv<double>(l[2] / 16.0, l[3] / 16.0), 1,
-                                            4, LineAlgo::DiamondExit)));
+    auto ref = sorted(pixels(rasterize_line(wv<double>(l[0] / 16.0, l[1] / 16.0), wv<double>(l[2] / 16.0, l[3] / 16.0),
+                                            1, 4, LineAlgo::DiamondExit)));
     auto brute = sorted(brute_line(l[0], l[1], l[2], l[3]));
     fragments += brute.size();
     if (ref != brute && ++mismatches <= 5)
@@ -222,7 +227,8 @@ TEST(SlideLines, BresenhamSlideTrace) {
 // truncates to 0 (hand): the whole line moves.
 TEST(SlideLines, TruncatedBresenhamMutantMoves) {
   auto good = pixels(rasterize_line(wv<double>(1.2, 1.2), wv<double>(6.2, 1.2), 1, 8, LineAlgo::Bresenham));
-  auto bad = pixels(rasterize_line(wv<double>(1.2, 1.2), wv<double>(6.2, 1.2), 1, 8, LineAlgo::Bresenham, false, SlideLineChange::TruncatedEndpoints));
+  auto bad = pixels(rasterize_line(wv<double>(1.2, 1.2), wv<double>(6.2, 1.2), 1, 8, LineAlgo::Bresenham, false,
+                                   SlideLineChange::TruncatedEndpoints));
   EXPECT_EQ(good, (std::vector<Pixel>{{1, 1}, {2, 1}, {3, 1}, {4, 1}, {5, 1}}));
   EXPECT_EQ(bad, (std::vector<Pixel>{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}));
 }
@@ -230,7 +236,8 @@ TEST(SlideLines, TruncatedBresenhamMutantMoves) {
 // DDA drift: the accumulated minor coordinate against its exact value ya + (xc - xa)·m evaluated in
 // MPFR from the same inputs. Bound for double (analysis: n steps × half an ulp of |y| ≤ 2^12, i.e.
 // 8192 × 2^-41 ≈ 4e-9 px); float must be visibly worse and grow with length.
-template <class S> double dda_drift(double len, double slope) {
+template <class S>
+double dda_drift(double len, double slope) {
   auto a = wv<S>(0.5, 0.5), b = wv<S>(0.5 + len, 0.5 + len * slope);
   auto tr = dda_trace(a, b, false);
   const Mpfr ax(a.win.x), ay(a.win.y), bx(b.win.x), by(b.win.y);

@@ -23,7 +23,8 @@ inline constexpr int kMaxPointSize = 2048;
 // negative sizes (a GL error earlier) also give 1.
 
 // floor(c + 1/2), exactly: c + 0.5 would round in the tier (0.49999997f + 0.5f is 1.0f).
-template <class S> bool floor_plus_half(const S& c, std::int64_t& out) {
+template <class S>
+bool floor_plus_half(const S& c, std::int64_t& out) {
   std::int64_t f = 0;
   if (!floor_to_int(c, f)) return false;
   out = (c - tier_floor(c)) >= S(0.5) ? f + 1 : f;  // c - floor(c) is exact; a tie (.5) rounds up
@@ -32,7 +33,8 @@ template <class S> bool floor_plus_half(const S& c, std::int64_t& out) {
 
 // §3.3.1: the size is rounded to the nearest integer (a .5 rounds up), and 0 becomes 1; NaN or
 // negative sizes (a GL error earlier) also give 1.
-template <class S> int rounded_point_size(const S& size) {
+template <class S>
+int rounded_point_size(const S& size) {
   std::int64_t r = 0;
   if (!floor_plus_half(size, r) || r < 1) return 1;
   return r > kMaxPointSize ? kMaxPointSize : static_cast<int>(r);
@@ -43,12 +45,13 @@ template <class S> int rounded_point_size(const S& size) {
 // floor(c + 1/2) - s/2 …. A coordinate exactly on a pixel edge belongs to the pixel above/right
 // (floor). Round (slide: ROUND(x) = (int)(x + 0.5), pixel centres taken at integers): the centre
 // pixel is (int)(c + 0.5), truncation toward zero as in C, and the square is placed as for odd sizes.
-template <class S> bool point_low_index(const S& c, int s, PointRule rule, std::int64_t& lo) {
+template <class S>
+bool point_low_index(const S& c, int s, PointRule rule, std::int64_t& lo) {
   std::int64_t f = 0;
   if (rule == PointRule::Round) {
     if (!floor_plus_half(c, f)) return false;
     S fl = tier_floor(c);
-    bool integral = (c - fl) == S(0.5);  // c + 0.5 is an integer: truncation and floor agree
+    bool integral = (c - fl) == S(0.5);    // c + 0.5 is an integer: truncation and floor agree
     if (c < S(-0.5) && !integral) f += 1;  // (int) truncates toward zero for negative c + 0.5
     lo = f - (s - 1) / 2;
     return true;
@@ -71,7 +74,8 @@ struct PixelBox {
 
 // The point's s×s square [lx, lx+s) × [ly, ly+s) intersected with `box`; false when NaN/Inf or
 // |coordinate| > 2^40 (no fragments) or the intersection is empty.
-template <class S> bool point_square(const Vec3<S>& win, int s, PointRule rule, const PixelBox& box, PixelBox& sq) {
+template <class S>
+bool point_square(const Vec3<S>& win, int s, PointRule rule, const PixelBox& box, PixelBox& sq) {
   std::int64_t lx = 0, ly = 0;
   if (!point_low_index(win.x, s, rule, lx) || !point_low_index(win.y, s, rule, ly)) return false;
   sq = {std::max(lx, box.x0), std::max(ly, box.y0), std::min(lx + s, box.x1), std::min(ly + s, box.y1)};
@@ -81,7 +85,8 @@ template <class S> bool point_square(const Vec3<S>& win, int s, PointRule rule, 
 // The s×s square of fragments of a point at window position `win` (z is carried by the caller),
 // only those inside `box` (so a 2048-pixel point costs at most the framebuffer's area).
 // NaN/Inf or |coordinate| > 2^40: no fragments. Order: rows bottom to top, left to right.
-template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule, const PixelBox& box) {
+template <class S>
+std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule, const PixelBox& box) {
   PixelBox sq;
   if (!point_square(win, rounded_point_size(size), rule, box, sq)) return {};
   std::vector<Pixel> out;
@@ -91,7 +96,8 @@ template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size
   return out;
 }
 
-template <class S> std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule) {
+template <class S>
+std::vector<Pixel> rasterize_point(const Vec3<S>& win, S size, PointRule rule) {
   return rasterize_point(win, size, rule, PixelBox{});
 }
 

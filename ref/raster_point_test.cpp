@@ -18,7 +18,8 @@ std::vector<Pixel> square(int x0, int y0, int s) {
   return p;
 }
 
-template <class S> std::vector<Pixel> pt(double x, double y, double size, PointRule r = PointRule::GL) {
+template <class S>
+std::vector<Pixel> pt(double x, double y, double size, PointRule r = PointRule::GL) {
   return rasterize_point(Vec3<S>(S(x), S(y), S(0)), S(size), r);
 }
 

@@ -15,10 +15,15 @@
 
 namespace ff::ref {
 
-template <class S> struct PolyFragment { int x, y; S b0, b1, b2; };  // perspective-correct barycentrics of a, b, c
+template <class S>
+struct PolyFragment {
+  int x, y;
+  S b0, b1, b2;
+};  // perspective-correct barycentrics of a, b, c
 
 // Signed window-space area (§2.14.1 eq. 2.6): a = 1/2 Σ x_i·y_{i+1} - x_{i+1}·y_i; positive = CCW.
-template <class S> S signed_area(const std::vector<WindowVertex<S>>& poly) {
+template <class S>
+S signed_area(const std::vector<WindowVertex<S>>& poly) {
   S sum(0);
   const size_t n = poly.size();
   for (size_t i = 0; i < n; ++i) {
@@ -58,8 +63,9 @@ inline void narrow_span(GridPoint p, GridPoint q, i128 Y, std::int64_t U, i128& 
 
 // Screen-space barycentric weights of (px, py) in the tier, then §3.5.1 perspective correction
 // (eq. 3.9): b_i = (λ_i / w_i) / Σ λ_j / w_j. Non-positive w: the linear weights.
-template <class S> std::array<S, 3> triangle_weights(const WindowVertex<S>& a, const WindowVertex<S>& b,
-                                                     const WindowVertex<S>& c, const S& px, const S& py) {
+template <class S>
+std::array<S, 3> triangle_weights(const WindowVertex<S>& a, const WindowVertex<S>& b, const WindowVertex<S>& c,
+                                  const S& px, const S& py) {
   auto cr = [](const Vec3<S>& p, const Vec3<S>& q, const S& x, const S& y) {
     return (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x);
   };
@@ -74,8 +80,8 @@ template <class S> std::array<S, 3> triangle_weights(const WindowVertex<S>& a, c
 // rows bottom to top, each row left to right. Either orientation; zero area, NaN/Inf, or a bounding
 // box beyond kMaxTrianglePixels: nothing.
 template <class S>
-std::vector<PolyFragment<S>> rasterize_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b, const WindowVertex<S>& c,
-                                                int subpixelBits) {
+std::vector<PolyFragment<S>> rasterize_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b,
+                                                const WindowVertex<S>& c, int subpixelBits) {
   std::vector<PolyFragment<S>> out;
   const int bits = std::clamp(subpixelBits, 1, kMaxSubpixelBits);
   const std::int64_t U = std::int64_t(1) << bits;
@@ -105,7 +111,8 @@ std::vector<PolyFragment<S>> rasterize_triangle(const WindowVertex<S>& a, const 
 
 // The contract's form: GL's usual 8 subpixel bits (ref/variant.h Variants::subpixelBits).
 template <class S>
-std::vector<PolyFragment<S>> rasterize_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b, const WindowVertex<S>& c) {
+std::vector<PolyFragment<S>> rasterize_triangle(const WindowVertex<S>& a, const WindowVertex<S>& b,
+                                                const WindowVertex<S>& c) {
   return rasterize_triangle(a, b, c, 8);
 }
 

@@ -11,7 +11,8 @@
 namespace ff::ref {
 namespace {
 
-template <class S> WindowVertex<S> wv(double x, double y, double w = 1) {
+template <class S>
+WindowVertex<S> wv(double x, double y, double w = 1) {
   WindowVertex<S> v;
   v.win = Vec3<S>(S(x), S(y), S(0));
   v.w = S(w);
@@ -24,7 +25,8 @@ TEST(Polygon, SignedArea) {
   EXPECT_DOUBLE_EQ(signed_area(sq), 1.0);
   std::reverse(sq.begin(), sq.end());
   EXPECT_DOUBLE_EQ(signed_area(sq), -1.0);
-  EXPECT_DOUBLE_EQ(signed_area(std::vector<WindowVertex<double>>{wv<double>(1, 1), wv<double>(5, 1), wv<double>(1, 4)}), 6.0);
+  EXPECT_DOUBLE_EQ(signed_area(std::vector<WindowVertex<double>>{wv<double>(1, 1), wv<double>(5, 1), wv<double>(1, 4)}),
+                   6.0);
 }
 
 // Brute force in quarter-pixel integer units: the sign of the exact edge function at each centre.
@@ -92,7 +94,8 @@ TEST(Polygon, FanAroundCentreVertexOnce) {
   const double ring[8][2] = {{7, 4.5}, {7, 7}, {4.5, 7}, {2, 7}, {2, 4.5}, {2, 2}, {4.5, 2}, {7, 2}};
   std::map<std::pair<int, int>, int> count;
   for (int k = 0; k < 8; ++k) {
-    auto f = rasterize_triangle(wv<double>(c, c), wv<double>(ring[k][0], ring[k][1]), wv<double>(ring[(k + 1) % 8][0], ring[(k + 1) % 8][1]));
+    auto f = rasterize_triangle(wv<double>(c, c), wv<double>(ring[k][0], ring[k][1]),
+                                wv<double>(ring[(k + 1) % 8][0], ring[(k + 1) % 8][1]));
     for (const auto& x : f) ++count[{x.x, x.y}];
   }
   EXPECT_EQ(count[std::make_pair(4, 4)], 1);

@@ -23,9 +23,11 @@ using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_bac
 using Quad = __float128;
 #endif
 
-template <class S> struct Traits;
+template <class S>
+struct Traits;
 
-template <class S> struct IeeeTraits {
+template <class S>
+struct IeeeTraits {
   static S sqrt(S x) { return std::sqrt(x); }
   static S pow(S x, S y) { return std::pow(x, y); }
   static S fma(S a, S b, S c) { return std::fma(a, b, c); }
@@ -45,14 +47,22 @@ template <class S> struct IeeeTraits {
   }
 };
 
-template <> struct Traits<float> : IeeeTraits<float> { static constexpr std::string_view name = "float"; };
-template <> struct Traits<double> : IeeeTraits<double> { static constexpr std::string_view name = "double"; };
-template <> struct Traits<long double> : IeeeTraits<long double> {
+template <>
+struct Traits<float> : IeeeTraits<float> {
+  static constexpr std::string_view name = "float";
+};
+template <>
+struct Traits<double> : IeeeTraits<double> {
+  static constexpr std::string_view name = "double";
+};
+template <>
+struct Traits<long double> : IeeeTraits<long double> {
   static constexpr std::string_view name = "long-double";
 };
 
 #ifndef FF_NO_EXTENDED_TIERS
-template <> struct Traits<Quad> {
+template <>
+struct Traits<Quad> {
   static constexpr std::string_view name = "float128";
   static Quad sqrt(Quad x) { return sqrtq(x); }
   static Quad pow(Quad x, Quad y) { return powq(x, y); }
@@ -60,10 +70,13 @@ template <> struct Traits<Quad> {
   static Quad abs(Quad x) { return fabsq(x); }
   static bool isnan(Quad x) { return isnanq(x); }
   static bool isfinite(Quad x) { return finiteq(x); }
-  static Quad epsilon() { return ldexpq(Quad(1), -112); }   // FLT128_EPSILON without the Q suffix
+  static Quad epsilon() { return ldexpq(Quad(1), -112); }  // FLT128_EPSILON without the Q suffix
   static Quad from(double d) { return static_cast<Quad>(d); }
   static double to_double(Quad x) { return static_cast<double>(x); }
-  static Quad pi() { static const Quad p = acosq(Quad(-1)); return p; }
+  static Quad pi() {
+    static const Quad p = acosq(Quad(-1));
+    return p;
+  }
   static Quad cos_deg(Quad deg) {
     if (deg == 90) return 0;
     if (deg == 0) return 1;
@@ -72,7 +85,8 @@ template <> struct Traits<Quad> {
   }
 };
 
-template <> struct Traits<Mpfr> {
+template <>
+struct Traits<Mpfr> {
   static constexpr std::string_view name = "mpfr";
   static Mpfr sqrt(const Mpfr& x) { return boost::multiprecision::sqrt(x); }
   static Mpfr pow(const Mpfr& x, const Mpfr& y) { return boost::multiprecision::pow(x, y); }
@@ -94,7 +108,8 @@ template <> struct Traits<Mpfr> {
 #endif  // FF_NO_EXTENDED_TIERS
 
 // pow with the spec's 0^0 = 1 (§2.1.1), whatever the tier's library does.
-template <class S> S spec_pow(const S& x, const S& y) {
+template <class S>
+S spec_pow(const S& x, const S& y) {
   if (y == S(0)) return S(1);
   if (x == S(0)) return S(0);
   return Traits<S>::pow(x, y);

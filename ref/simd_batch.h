@@ -16,44 +16,84 @@
 
 namespace ff::ref::simd {
 
-inline constexpr int kMaxLanes = 16;   // AVX-512; arrays are padded to a multiple of it
+inline constexpr int kMaxLanes = 16;  // AVX-512; arrays are padded to a multiple of it
 
 // One enabled light, with everything that does not depend on the vertex folded in (§2.14.1).
 struct BatchLight {
-  float pos[3] = {0, 0, 1};     // positional: P_pli/w (eye space); directional: the direction P_pli.xyz
+  float pos[3] = {0, 0, 1};  // positional: P_pli/w (eye space); directional: the direction P_pli.xyz
   bool positional = false, attenuated = false, spot = false;
-  bool specular[2] = {false, false};   // s_cm·s_cli ≠ 0 for the face (else the term is pruned: it is 0)
+  bool specular[2] = {false, false};  // s_cm·s_cli ≠ 0 for the face (else the term is pruned: it is 0)
   float k0 = 1, k1 = 0, k2 = 0;       // attenuation constants (used when attenuated)
   float spotDir[3] = {0, 0, -1};      // ŝ_dli, already normalised
   float cosCutoff = -1, spotExp = 0;  // cos(c_rli); s_rli
-  float amb[2][3] = {}, dif[2][3] = {}, spe[2][3] = {};   // a_cm·a_cli, d_cm·d_cli, s_cm·s_cli per face
+  float amb[2][3] = {}, dif[2][3] = {}, spe[2][3] = {};  // a_cm·a_cli, d_cm·d_cli, s_cm·s_cli per face
 };
 
 // The draw's state as the batch needs it. Matrices are column-major (m[4·c + r]), as Mat4 stores them.
 struct BatchState {
-  std::uint32_t key = 0;        // Features::kernel_key(): selects the kernel (ref/features.h)
+  std::uint32_t key = 0;  // Features::kernel_key(): selects the kernel (ref/features.h)
   bool lighting = false, normalize = false;
   float modelview[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   float projection[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  float normalCols[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};   // columns of M⁻¹ (upper 3×3): n'_j = n · column j
-  float rescale = 1;            // RESCALE_NORMAL's f, 1 when off
+  float normalCols[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // columns of M⁻¹ (upper 3×3): n'_j = n · column j
+  float rescale = 1;                                  // RESCALE_NORMAL's f, 1 when off
   int lightCount = 0;
   BatchLight light[8];
-  float base[2][3] = {};        // e_cm + a_cm·a_cs per face
-  float alpha[2] = {1, 1};      // alpha of d_cm per face
+  float base[2][3] = {};    // e_cm + a_cm·a_cs per face
+  float alpha[2] = {1, 1};  // alpha of d_cm per face
   float shininess[2] = {0, 0};
-  float winScale[3] = {0.5f, 0.5f, 0.5f}, winOffset[3] = {0.5f, 0.5f, 0.5f};   // px/2, py/2, (f−n)/2; ox, oy, (n+f)/2
+  float winScale[3] = {0.5f, 0.5f, 0.5f}, winOffset[3] = {0.5f, 0.5f, 0.5f};  // px/2, py/2, (f−n)/2; ox, oy, (n+f)/2
 };
 
 // Inputs and outputs of one batch as component planes of one array: plane c holds component c of
 // every vertex (stride = n rounded up to kMaxLanes). Out-of-range tail lanes compute garbage, unread.
 // The back planes are written only with two-sided lighting (back_is_front): else the back colours
 // are the front ones.
-enum In : int { kObjX, kObjY, kObjZ, kObjW, kNrmX, kNrmY, kNrmZ, kColR, kColG, kColB, kColA, kSecR, kSecG, kSecB,
-                kInCount };
-enum Out : int { kEyeX, kEyeY, kEyeZ, kEyeW, kClipX, kClipY, kClipZ, kClipW, kWinX, kWinY, kWinZ,
-                 kFrontR, kFrontG, kFrontB, kFrontA, kBackR, kBackG, kBackB, kBackA,
-                 kFrontSecR, kFrontSecG, kFrontSecB, kBackSecR, kBackSecG, kBackSecB, kOutCount };
+enum In : int {
+  kObjX,
+  kObjY,
+  kObjZ,
+  kObjW,
+  kNrmX,
+  kNrmY,
+  kNrmZ,
+  kColR,
+  kColG,
+  kColB,
+  kColA,
+  kSecR,
+  kSecG,
+  kSecB,
+  kInCount
+};
+enum Out : int {
+  kEyeX,
+  kEyeY,
+  kEyeZ,
+  kEyeW,
+  kClipX,
+  kClipY,
+  kClipZ,
+  kClipW,
+  kWinX,
+  kWinY,
+  kWinZ,
+  kFrontR,
+  kFrontG,
+  kFrontB,
+  kFrontA,
+  kBackR,
+  kBackG,
+  kBackB,
+  kBackA,
+  kFrontSecR,
+  kFrontSecG,
+  kFrontSecB,
+  kBackSecR,
+  kBackSecG,
+  kBackSecB,
+  kOutCount
+};
 
 // Clip code bits: frustum planes −w ≤ x, x ≤ w, −w ≤ y, y ≤ w, −w ≤ z, z ≤ w (§2.12; the volume is
 // closed, and the comparisons are exact), and a bit for a non-finite clip coordinate (NaN fails every

@@ -51,7 +51,7 @@ BatchState one_light_state(float nx = 0, float ny = 0, float nz = 1) {
   LightingState<float> ls;
   ls.enabled = true;
   ls.lights[0].enabled = true;
-  ls.lights[0].position = Vec4<float>(nx, ny, nz, 0);   // directional, from +z
+  ls.lights[0].position = Vec4<float>(nx, ny, nz, 0);  // directional, from +z
   return make_state(ls, derive_features(ls), Transform<float>{}, Mat4<float>(1.0f), ViewportBox{0, 0, 64, 64},
                     DepthRangeS<float>{});
 }
@@ -64,9 +64,9 @@ void put(BatchIO& io, size_t i, float x, float y, float z, float nx = 0, float n
 TEST_P(EachIsa, HandCalculatedColourWindowAndClipCode) {
   BatchIO io;
   io.resize(3);
-  put(io, 0, 0.5f, -0.5f, 0);          // inside
-  put(io, 1, 2.0f, 0, 0);              // x > w: outside the right plane
-  put(io, 2, 0, 0, 0, 0, 0, -1);       // normal away from the light
+  put(io, 0, 0.5f, -0.5f, 0);     // inside
+  put(io, 1, 2.0f, 0, 0);         // x > w: outside the right plane
+  put(io, 2, 0, 0, 0, 0, 0, -1);  // normal away from the light
   run(one_light_state(), io, 1);
   // Hand calculation (§2.14.1, LIGHT0 defaults: diffuse 1, ambient 0): a_cm·a_cs + n⊙VP̂·d_cm·d_cli
   // = 0.2f·0.2f + 1·0.8f; away from the light, only 0.2f·0.2f. Alpha = d_cm alpha = 1.
@@ -80,7 +80,7 @@ TEST_P(EachIsa, HandCalculatedColourWindowAndClipCode) {
   EXPECT_EQ(io.out_plane(kWinX)[0], 48.0f);
   EXPECT_EQ(io.out_plane(kWinY)[0], 16.0f);
   EXPECT_EQ(io.code[0], 0);
-  EXPECT_EQ(io.code[1], 2);   // only x ≤ w fails
+  EXPECT_EQ(io.code[1], 2);  // only x ≤ w fails
 }
 
 // Against the double tier's all-terms kernel on a spot-lit, attenuated, specular, two-sided state:
@@ -104,7 +104,10 @@ TEST_P(EachIsa, AgreesWithTheDoubleTierKernel) {
       l.quadraticAtt = S(0.02f);
       l.diffuse = l.specular = Vec4<S>(S(0.3f), S(0.3f), S(0.3f), S(1));
     }
-    for (auto& m : s.material) { m.specular = Vec4<S>(S(0.9f), S(0.9f), S(0.9f), S(1)); m.shininess = S(40); }
+    for (auto& m : s.material) {
+      m.specular = Vec4<S>(S(0.9f), S(0.9f), S(0.9f), S(1));
+      m.shininess = S(40);
+    }
   };
   set(ls);
   set(ld);
@@ -169,7 +172,8 @@ TEST_P(EachIsa, UndefinedNaNColourClampsToZero) {
   io.resize(1);
   put(io, 0, 0, 0, 0);
   run(make_state(ls, derive_features(ls), Transform<float>{}, Mat4<float>(1.0f), ViewportBox{0, 0, 64, 64},
-                 DepthRangeS<float>{}), io, 1);
+                 DepthRangeS<float>{}),
+      io, 1);
   EXPECT_EQ(io.out_plane(kFrontR)[0], 0.0f);
 }
 

@@ -23,7 +23,7 @@ const Isa kIsas[] = {
      [] { return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"); }},
     {"avx2", 8, &avx2::select, &avx2::pow_array,
      [] { return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"); }},
-    {"sse2", 4, &sse2::select, &sse2::pow_array, [] { return true; }},   // the x86-64 baseline
+    {"sse2", 4, &sse2::select, &sse2::pow_array, [] { return true; }},  // the x86-64 baseline
 };
 
 const Isa* best() {
@@ -43,7 +43,10 @@ std::string_view isa_name() { return current()->name; }
 int lanes() { return current()->lanes; }
 
 bool force_isa(std::string_view name) {
-  if (name.empty()) { current() = best(); return true; }
+  if (name.empty()) {
+    current() = best();
+    return true;
+  }
   for (const Isa& i : kIsas)
     if (i.name == name) {
       if (!i.supported()) return false;
@@ -64,13 +67,16 @@ std::vector<float> pow(const std::vector<float>& x, float y) {
 
 void run(const BatchState& st, BatchIO& io, int threads) {
   const KernelFn k = current()->select(st);
-  const std::size_t n = io.stride;   // whole lane groups; the padding lanes are computed and unread
+  const std::size_t n = io.stride;  // whole lane groups; the padding lanes are computed and unread
   if (n == 0) return;
   auto part = [&](std::size_t b, std::size_t e) {
     k(st, io.in.data(), io.out.data(), io.code.data(), io.stride, b, e);
   };
   const std::size_t t = io.n < kThreadMinVertices ? 1 : std::size_t(std::max(1, threads));
-  if (t == 1) { part(0, n); return; }
+  if (t == 1) {
+    part(0, n);
+    return;
+  }
   // Equal shares of whole kMaxLanes groups; the calling thread takes the last one.
   const std::size_t groups = n / kMaxLanes, per = (groups + t - 1) / t;
   std::vector<std::thread> pool;

@@ -16,18 +16,24 @@ namespace ff::ref::simd::FF_SIMD_NS {
 constexpr int W = FF_SIMD_W;
 
 inline vf bc(float s) { return vf{} + s; }
-inline vf ld(const float* p) { vf v; std::memcpy(&v, p, sizeof v); return v; }
+inline vf ld(const float* p) {
+  vf v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
 inline void st(float* p, vf v) { std::memcpy(p, &v, sizeof v); }
 inline vf sel(vi m, vf a, vf b) { return m ? a : b; }
 inline vf vabs(vf x) { return x < 0 ? -x : x; }
 inline vf vmax(vf a, vf b) { return a > b ? a : b; }
-inline vf pos_part(vf x) { return x > 0 ? x : vf{}; }               // u⊙v = max(u·v, 0); NaN → 0
+inline vf pos_part(vf x) { return x > 0 ? x : vf{}; }  // u⊙v = max(u·v, 0); NaN → 0
 // §2.14.6 clamp to [0,1]. A NaN colour (the spec leaves it undefined: 0·∞ under all-zero attenuation)
 // becomes 0 here, where the scalar tiers keep it: this tier plays an implementation, whose colours are
 // converted to fixed point (§2.14.9) and so must be some defined value.
 inline vf clamp01(vf v) { return v >= 0 ? (v > 1 ? bc(1) : v) : vf{}; }
 
-struct V3 { vf x, y, z; };
+struct V3 {
+  vf x, y, z;
+};
 inline vf dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline V3 scale(const V3& a, vf s) { return {a.x * s, a.y * s, a.z * s}; }
 
@@ -87,9 +93,12 @@ inline void block(const BatchState& s, const float* const* in, float* const* out
   vf eye[4], clip[4];
   transform(s.modelview, obj, eye);
   transform(s.projection, eye, clip);
-  for (int k = 0; k < 4; ++k) { st(out[kEyeX + k] + i, eye[k]); st(out[kClipX + k] + i, clip[k]); }
+  for (int k = 0; k < 4; ++k) {
+    st(out[kEyeX + k] + i, eye[k]);
+    st(out[kClipX + k] + i, clip[k]);
+  }
   clip_and_window(s, clip, out, code, i);
-  if constexpr (!Lit) {   // §2.14.6: the current colour, clamped; the secondary colour's alpha is 0
+  if constexpr (!Lit) {  // §2.14.6: the current colour, clamped; the secondary colour's alpha is 0
     for (int k = 0; k < 4; ++k) st(out[kFrontR + k] + i, clamp01(ld(in[kColR + k] + i)));
     for (int k = 0; k < 3; ++k) st(out[kFrontSecR + k] + i, clamp01(ld(in[kSecR + k] + i)));
     return;
@@ -102,7 +111,7 @@ inline void block(const BatchState& s, const float* const* in, float* const* out
     if (s.rescale != 1.0f) n = scale(n, bc(s.rescale));
     if (s.normalize) n = normalize(n);
     const V3 v{eye[0] / eye[3], eye[1] / eye[3], eye[2] / eye[3]};
-    V3 toEye{vf{}, vf{}, bc(1)};   // VP̂_e: (0,0,1) without a local viewer
+    V3 toEye{vf{}, vf{}, bc(1)};  // VP̂_e: (0,0,1) without a local viewer
     if constexpr (kLocal) toEye = normalize(V3{-v.x, -v.y, -v.z});
     V3 pri[2], sec[2];
     for (int f = 0; f < kFaces; ++f) {
@@ -112,13 +121,13 @@ inline void block(const BatchState& s, const float* const* in, float* const* out
     for (int li = 0; li < s.lightCount; ++li) {
       const BatchLight& l = s.light[li];
       V3 vp{bc(l.pos[0]), bc(l.pos[1]), bc(l.pos[2])};
-      if (kPos && l.positional) vp = V3{vp.x - v.x, vp.y - v.y, vp.z - v.z};   // VP_pli = P_pli − V
+      if (kPos && l.positional) vp = V3{vp.x - v.x, vp.y - v.y, vp.z - v.z};  // VP_pli = P_pli − V
       vf dist;
       const V3 u = normalize(vp, &dist);
       vf factor = bc(1);
-      if (kAtt && l.attenuated)   // att_i = 1/(k0 + k1·d + k2·d²)
+      if (kAtt && l.attenuated)  // att_i = 1/(k0 + k1·d + k2·d²)
         factor = bc(1) / (bc(l.k0) + bc(l.k1) * dist + bc(l.k2) * (dist * dist));
-      if (kSpot && l.spot) {   // spot_i: (P̂V·ŝ)^s when P̂V·ŝ ≥ cos c (inclusive), else 0
+      if (kSpot && l.spot) {  // spot_i: (P̂V·ŝ)^s when P̂V·ŝ ≥ cos c (inclusive), else 0
         const vf pvs = -dot(u, V3{bc(l.spotDir[0]), bc(l.spotDir[1]), bc(l.spotDir[2])});
         const vi inside = pvs >= bc(l.cosCutoff);
         const vf sp = l.spotExp == 0.0f ? bc(1) : pow_pos(pos_part(pvs), l.spotExp);
@@ -126,15 +135,15 @@ inline void block(const BatchState& s, const float* const* in, float* const* out
       }
       V3 h{};
       if (kSpec && (l.specular[0] || (kTwo && l.specular[1])))
-        h = normalize(V3{u.x + toEye.x, u.y + toEye.y, u.z + toEye.z});   // ĥ = normalize(VP̂ + VP̂_e)
+        h = normalize(V3{u.x + toEye.x, u.y + toEye.y, u.z + toEye.z});  // ĥ = normalize(VP̂ + VP̂_e)
       for (int f = 0; f < kFaces; ++f) {
-        const vf ndv = f == 0 ? dot(n, u) : -dot(n, u);   // back faces light with −n
+        const vf ndv = f == 0 ? dot(n, u) : -dot(n, u);  // back faces light with −n
         const vf d = pos_part(ndv);
         V3 term{bc(l.amb[f][0]) + bc(l.dif[f][0]) * d, bc(l.amb[f][1]) + bc(l.dif[f][1]) * d,
                 bc(l.amb[f][2]) + bc(l.dif[f][2]) * d};
         V3 spec{};
         const bool useSpec = kSpec && l.specular[f];
-        if (useSpec) {   // f_i = 1 iff n·VP̂ > 0; (n⊙ĥ)^s_rm, with x^0 = 1
+        if (useSpec) {  // f_i = 1 iff n·VP̂ > 0; (n⊙ĥ)^s_rm, with x^0 = 1
           const vf ndh = pos_part(f == 0 ? dot(n, h) : -dot(n, h));
           const vf p = s.shininess[f] == 0.0f ? bc(1) : pow_pos(ndh, s.shininess[f]);
           const vf fi = sel(ndv > 0, p, vf{});
@@ -149,7 +158,7 @@ inline void block(const BatchState& s, const float* const* in, float* const* out
         }
       }
     }
-    for (int f = 0; f < kFaces; ++f) {   // §2.14.6 clamp; one face: the back planes are not written (= front)
+    for (int f = 0; f < kFaces; ++f) {  // §2.14.6 clamp; one face: the back planes are not written (= front)
       const int p = f == 0 ? kFrontR : kBackR, q = f == 0 ? kFrontSecR : kBackSecR;
       st(out[p] + i, clamp01(pri[f].x));
       st(out[p + 1] + i, clamp01(pri[f].y));
@@ -174,7 +183,8 @@ void kernel(const BatchState& s, const float* inBase, float* outBase, std::uint1
   for (std::size_t i = b; i < e; i += W) block<Key, Lit>(s, in, out, code, i);
 }
 
-template <std::size_t... K> constexpr std::array<KernelFn, sizeof...(K)> make_table(std::index_sequence<K...>) {
+template <std::size_t... K>
+constexpr std::array<KernelFn, sizeof...(K)> make_table(std::index_sequence<K...>) {
   return {&kernel<static_cast<std::uint32_t>(K), true>...};
 }
 

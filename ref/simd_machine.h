@@ -28,17 +28,24 @@ inline BatchState make_state(const LightingState<float>& ls, const Features& f, 
   s.lighting = ls.enabled;
   s.normalize = ls.normalize;
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) { s.modelview[4 * c + r] = mv.m[c][r]; s.projection[4 * c + r] = proj[c][r]; }
+    for (int r = 0; r < 4; ++r) {
+      s.modelview[4 * c + r] = mv.m[c][r];
+      s.projection[4 * c + r] = proj[c][r];
+    }
   const Mat3<float> ni = normal_matrix_inverse(mv);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) s.normalCols[3 * c + r] = ni[c][r];
-  if (ls.rescaleNormal) {   // §2.11.3: f = 1/√(m31² + m32² + m33²) of M⁻¹
+  if (ls.rescaleNormal) {  // §2.11.3: f = 1/√(m31² + m32² + m33²) of M⁻¹
     const float r2 = ni[0][2] * ni[0][2] + ni[1][2] * ni[1][2] + ni[2][2] * ni[2][2];
     s.rescale = 1.0f / std::sqrt(r2);
   }
   const float px = float(vp.w), py = float(vp.h);
-  s.winScale[0] = px / 2; s.winScale[1] = py / 2; s.winScale[2] = (dr.f - dr.n) / 2;
-  s.winOffset[0] = float(vp.x) + px / 2; s.winOffset[1] = float(vp.y) + py / 2; s.winOffset[2] = (dr.n + dr.f) / 2;
+  s.winScale[0] = px / 2;
+  s.winScale[1] = py / 2;
+  s.winScale[2] = (dr.f - dr.n) / 2;
+  s.winOffset[0] = float(vp.x) + px / 2;
+  s.winOffset[1] = float(vp.y) + py / 2;
+  s.winOffset[2] = (dr.n + dr.f) / 2;
   for (int face = 0; face < 2; ++face) {
     const MaterialState<float>& m = ls.material[face];
     for (int k = 0; k < 3; ++k) s.base[face][k] = m.emission[k] + m.ambient[k] * ls.model.ambient[k];
@@ -52,7 +59,9 @@ inline BatchState make_state(const LightingState<float>& ls, const Features& f, 
     b.positional = l.position.w != 0.0f;
     for (int k = 0; k < 3; ++k) b.pos[k] = b.positional ? l.position[k] / l.position.w : l.position[k];
     b.attenuated = f.light[i].attenuated;
-    b.k0 = l.constantAtt; b.k1 = l.linearAtt; b.k2 = l.quadraticAtt;
+    b.k0 = l.constantAtt;
+    b.k1 = l.linearAtt;
+    b.k2 = l.quadraticAtt;
     b.spot = l.spotCutoff != 180.0f;
     const Vec3<float> sd = normalize(l.spotDirection);
     for (int k = 0; k < 3; ++k) b.spotDir[k] = sd[k];
@@ -72,22 +81,25 @@ inline BatchState make_state(const LightingState<float>& ls, const Features& f, 
 }
 
 // The machine's side: a no-op for every tier but float with a batch function set.
-template <class S> class Batcher {
+template <class S>
+class Batcher {
  public:
   bool active(RunFn) const { return false; }
-  template <class... A> void add(const A&...) {}
+  template <class... A>
+  void add(const A&...) {}
   const WindowVertex<S>* window_for(std::size_t, bool) const { return nullptr; }
   void reset() {}
 };
 
-template <> class Batcher<float> {
+template <>
+class Batcher<float> {
  public:
   bool active(RunFn fn) const { return fn != nullptr; }
 
   void add(const Vec4<float>& obj, const CurrentValues<float>& cur) {
-    const float v[kInCount] = {obj.x, obj.y, obj.z, obj.w, cur.normal.x, cur.normal.y, cur.normal.z,
-                               cur.color.x, cur.color.y, cur.color.z, cur.color.w,
-                               cur.secondary.x, cur.secondary.y, cur.secondary.z};
+    const float v[kInCount] = {obj.x,        obj.y,           obj.z,           obj.w,          cur.normal.x,
+                               cur.normal.y, cur.normal.z,    cur.color.x,     cur.color.y,    cur.color.z,
+                               cur.color.w,  cur.secondary.x, cur.secondary.y, cur.secondary.z};
     pending_.insert(pending_.end(), v, v + kInCount);
   }
   bool has_pending() const { return !pending_.empty(); }
@@ -128,7 +140,11 @@ template <> class Batcher<float> {
     if (userPlanes || i >= code_.size() || code_[i] != 0) return nullptr;
     return &win_[i];
   }
-  void reset() { win_.clear(); code_.clear(); pending_.clear(); }
+  void reset() {
+    win_.clear();
+    code_.clear();
+    pending_.clear();
+  }
 
  private:
   std::vector<float> pending_;

@@ -20,33 +20,40 @@
 namespace ff::ref {
 
 struct VertexColorBound {
-  double color = 0;          // per channel, absolute: the lighting terms only (no clip lerp, no ½ LSB)
-  const char* tie = nullptr; // non-null: the colour is not determined to §2.1.1's precision (why)
+  double color = 0;           // per channel, absolute: the lighting terms only (no clip lerp, no ½ LSB)
+  const char* tie = nullptr;  // non-null: the colour is not determined to §2.1.1's precision (why)
 };
 
 namespace vbound {
-using errmodel::kEps;   // §2.1.1
+using errmodel::kEps;  // §2.1.1
 // One matrix product with a vector: the row's 4 mul + 3 add (7), on a matrix whose entries carry
 // errors of their own: their construction (≤ 10 ops: rotate's axis normalisation, cos, sin, 1 − c and
 // the products) and one stack multiply (7). 7 + 17 = 24 per product.
 inline constexpr int kOpsMatrixProduct = 24;
-inline constexpr int kOpsNormal = 12 + 17;    // inverse-transpose (5), rescale (3), normalise (4), matrix entries
-inline constexpr int kOpsNormalise = 4;       // dot, sqrt, divide per component
+inline constexpr int kOpsNormal = 12 + 17;  // inverse-transpose (5), rescale (3), normalise (4), matrix entries
+inline constexpr int kOpsNormalise = 4;     // dot, sqrt, divide per component
 inline constexpr int kOpsDot = 5;
-inline constexpr int kOpsAtt = 8;             // the polynomial k0 + k1·d + k2·d² and its reciprocal
-inline constexpr int kOpsProduct = 2;         // material × light, × factor
+inline constexpr int kOpsAtt = 8;      // the polynomial k0 + k1·d + k2·d² and its reciprocal
+inline constexpr int kOpsProduct = 2;  // material × light, × factor
 
 // A term that may jump (a decision within its input's error of the threshold) by at most this much
 // is added to the bound instead of making the vertex a tie: below the ½ LSB conversion term, so the
 // bound grows by less than one 8-bit step.
 inline constexpr double kMaxJump = 0.5 / 255.0;
 
-template <class S> double dbl(const S& v) { return Traits<S>::to_double(v); }
-template <class S> double len3(const Vec3<S>& v) {
+template <class S>
+double dbl(const S& v) {
+  return Traits<S>::to_double(v);
+}
+template <class S>
+double len3(const Vec3<S>& v) {
   const double x = dbl(v.x), y = dbl(v.y), z = dbl(v.z);
   return std::sqrt(x * x + y * y + z * z);
 }
-template <class S> double chan(const Vec4<S>& c, int k) { return std::fabs(dbl(k == 0 ? c.x : k == 1 ? c.y : c.z)); }
+template <class S>
+double chan(const Vec4<S>& c, int k) {
+  return std::fabs(dbl(k == 0 ? c.x : k == 1 ? c.y : c.z));
+}
 
 // x^e (0^0 = 1, §2.1.1) for x in [0, 1] known to ±dx: the largest change over [x − dx, x + dx] ∩ [0, 1]
 // by the mean value theorem. e ≥ 1: the derivative e·ξ^(e−1) grows with ξ, take ξ = min(1, x + dx).
@@ -64,7 +71,8 @@ inline double pow0(double x, double e) { return e == 0 ? 1.0 : (x <= 0 ? 0.0 : s
 // What one vertex knows about itself, for the bound: V (eye position after the divide by w_e) and the
 // magnitude its modelview products add up to (max over x, y, z of Σ_j |M_ij|·|obj_j|, over |w_e|),
 // the normal after the §2.11.3 stage and the object normal's length (for NORMALIZE's range).
-template <class S> struct VertexBoundInput {
+template <class S>
+struct VertexBoundInput {
   Vec3<S> eyePos;
   double eyeMag = 0;
   Vec3<S> normal;
@@ -74,8 +82,8 @@ template <class S> struct VertexBoundInput {
 // One light's error at the vertex for one face (n already negated for the back face), colour channel k.
 template <class S>
 VertexColorBound light_bound(const LightingState<S>& st, const LightState<S>& l, const LightFeatures& lf,
-                             const MaterialState<S>& m, double cm, const VertexBoundInput<S>& in,
-                             const Vec3<S>& n, int k) {
+                             const MaterialState<S>& m, double cm, const VertexBoundInput<S>& in, const Vec3<S>& n,
+                             int k) {
   using namespace vbound;
   VertexColorBound out;
   const double amb = std::max(chan(m.ambient, k), cm) * chan(l.ambient, k);
@@ -88,18 +96,24 @@ VertexColorBound light_bound(const LightingState<S>& st, const LightState<S>& l,
   // subtract adds one; over ‖VP‖ that is a direction error, unbounded as the vertex reaches the light.
   const Vec3<S> vp = positional ? Vec3<S>(xyz(l.position) / l.position.w - in.eyePos) : xyz(l.position);
   const double d = len3(vp);
-  if (!(d > 0) || !std::isfinite(d)) { out.tie = "VP is zero or not finite: VP̂ undefined"; return out; }
+  if (!(d > 0) || !std::isfinite(d)) {
+    out.tie = "VP is zero or not finite: VP̂ undefined";
+    return out;
+  }
   const double pMag = positional ? len3(Vec3<S>(xyz(l.position) / l.position.w)) : d;
-  const double relD = positional ? (kOpsMatrixProduct + 1) * kEps * (pMag + in.eyeMag) / d + kOpsDot * kEps
-                                 : kOpsMatrixProduct * kEps;
-  const double dl = relD + kOpsNormalise * kEps;   // |error| of the unit vector VP̂
+  const double relD =
+      positional ? (kOpsMatrixProduct + 1) * kEps * (pMag + in.eyeMag) / d + kOpsDot * kEps : kOpsMatrixProduct * kEps;
+  const double dl = relD + kOpsNormalise * kEps;  // |error| of the unit vector VP̂
   // att_i = 1/P(d), P = k0 + k1·d + k2·d² (k ≥ 0, §2.14.2): relative error ops·ε plus d's relative
   // error times P's condition number d·P'(d)/P(d) = (k1·d + 2·k2·d²)/P ≤ 2. P = 0 is 1/0: a tie.
   double att = 1, relAtt = 0;
   if (lf.attenuated) {
     const double k0 = dbl(l.constantAtt), k1 = dbl(l.linearAtt), k2 = dbl(l.quadraticAtt);
     const double p = k0 + k1 * d + k2 * d * d;
-    if (!(p > 0) || !std::isfinite(p)) { out.tie = "attenuation k0 + k1·d + k2·d² = 0: att_i = 1/0"; return out; }
+    if (!(p > 0) || !std::isfinite(p)) {
+      out.tie = "attenuation k0 + k1·d + k2·d² = 0: att_i = 1/0";
+      return out;
+    }
     att = 1 / p;
     relAtt = kOpsAtt * kEps + (k1 * d + 2 * k2 * d * d) / p * relD;
   }
@@ -115,11 +129,14 @@ VertexColorBound light_bound(const LightingState<S>& st, const LightState<S>& l,
     const double dt = dl + (kOpsMatrixProduct + kOpsNormalise + kOpsDot) * kEps;
     const double edge = pow0(std::max(c, 0.0), x);
     if (!(tS == cS) && std::fabs(t - c) <= dt) {
-      const double jump = att * edge * (amb + dif + spe);   // the light's whole term may come or go
-      if (jump > kMaxJump) { out.tie = "spot: P̂V·ŝ within its error of cos(cutoff)"; return out; }
+      const double jump = att * edge * (amb + dif + spe);  // the light's whole term may come or go
+      if (jump > kMaxJump) {
+        out.tie = "spot: P̂V·ŝ within its error of cos(cutoff)";
+        return out;
+      }
       jumps += jump;
     }
-    if (!(tS >= cS)) {   // outside the cone (or NaN): contributes 0, or the jump when within the error
+    if (!(tS >= cS)) {  // outside the cone (or NaN): contributes 0, or the jump when within the error
       out.color = jumps;
       return out;
     }
@@ -133,19 +150,25 @@ VertexColorBound light_bound(const LightingState<S>& st, const LightState<S>& l,
   const double nLen = len3(n);
   const S xS = dot(n, normalize(vp));
   const double x = dbl(xS), xc = std::max(x, 0.0);
-  const double dx = nLen * (kOpsNormal * kEps + dl + kOpsDot * kEps);   // n⊙VP̂ is 1-Lipschitz in n·VP̂
-  const double dxc = x + dx > 0 ? dx : 0.0;   // n·VP̂ below −dx: n⊙VP̂ is exactly 0 in every such GL
+  const double dx = nLen * (kOpsNormal * kEps + dl + kOpsDot * kEps);  // n⊙VP̂ is 1-Lipschitz in n·VP̂
+  const double dxc = x + dx > 0 ? dx : 0.0;  // n·VP̂ below −dx: n⊙VP̂ is exactly 0 in every such GL
   double sp = 0, dSp = 0;
   if (spe > 0) {
     // ĥ = normalize(VP̂ + VP̂_e): the sum's error over its length, unbounded as VP̂ → −VP̂_e.
     const bool local = st.model.localViewer;
     const double vLen = len3(in.eyePos);
-    if (local && !(vLen > 0)) { out.tie = "local viewer at the vertex: VP̂_e undefined"; return out; }
+    if (local && !(vLen > 0)) {
+      out.tie = "local viewer at the vertex: VP̂_e undefined";
+      return out;
+    }
     const Vec3<S> e = local ? normalize(-in.eyePos) : Vec3<S>(S(0), S(0), S(1));
     const Vec3<S> hsum = normalize(vp) + e;
     const double hLen = len3(hsum);
     const double de = local ? (kOpsMatrixProduct + 1) * kEps * in.eyeMag / vLen + kOpsNormalise * kEps : 0.0;
-    if (!(hLen > 0)) { out.tie = "VP̂ = −VP̂_e: ĥ undefined"; return out; }
+    if (!(hLen > 0)) {
+      out.tie = "VP̂ = −VP̂_e: ĥ undefined";
+      return out;
+    }
     const double dh = (dl + de + kEps * 2) / hLen + kOpsNormalise * kEps;
     const double y = std::max(dbl(dot(n, normalize(hsum))), 0.0);
     const double dy = nLen * (kOpsNormal * kEps + dh + kOpsDot * kEps);
@@ -154,7 +177,10 @@ VertexColorBound light_bound(const LightingState<S>& st, const LightState<S>& l,
     // f_i = 1 iff n·VP̂ > 0: within its error of 0 (not exactly 0) GL may add the highlight or not.
     if (!(xS == S(0)) && std::fabs(x) <= dx) {
       const double jump = att * spot * spe * std::min(1.0, value + pow_change(y, dy, shin));
-      if (!(jump <= kMaxJump)) { out.tie = "f_i: n·VP̂ within its error of 0 under a highlight"; return out; }
+      if (!(jump <= kMaxJump)) {
+        out.tie = "f_i: n·VP̂ within its error of 0 under a highlight";
+        return out;
+      }
       jumps += jump;
     }
     if (xS > S(0)) {
@@ -168,9 +194,9 @@ VertexColorBound light_bound(const LightingState<S>& st, const LightState<S>& l,
   }
   const double g = att * spot;
   const double sum = amb + dif * xc + spe * sp;
-  out.color = g * (amb * kOpsProduct * kEps + dif * (dxc + xc * kOpsProduct * kEps) +
-                   spe * (dSp + sp * kOpsProduct * kEps)) +
-              sum * (att * dSpot + g * relAtt + kOpsProduct * kEps * g) + jumps;
+  out.color =
+      g * (amb * kOpsProduct * kEps + dif * (dxc + xc * kOpsProduct * kEps) + spe * (dSp + sp * kOpsProduct * kEps)) +
+      sum * (att * dSpot + g * relAtt + kOpsProduct * kEps * g) + jumps;
   return out;
 }
 
@@ -196,7 +222,7 @@ VertexColorBound vertex_color_bound(const LightingState<S>& st, const Features& 
   const double cm = (f.bits & kColorMaterial) ? 1.0 : 0.0;
   for (int face = 0; face < ((f.bits & kTwoSide) ? 2 : 1); ++face) {
     const MaterialState<S>& m = st.material[face];
-    const Vec3<S> n = face == 0 ? in.normal : -in.normal;   // back faces light with −n (§2.14.1)
+    const Vec3<S> n = face == 0 ? in.normal : -in.normal;  // back faces light with −n (§2.14.1)
     for (int k = 0; k < 3; ++k) {
       double e = (chan(m.emission, k) + chan(m.ambient, k) * chan(st.model.ambient, k) + cm) * kOpsProduct * kEps;
       for (int i = 0; i < gl::kMaxLights; ++i) {
@@ -219,9 +245,11 @@ VertexColorBound vertex_color_bound(const LightingState<S>& st, const Features& 
 // divide gives (δc_i + |ndc_i|·δw)/|w| + ε·|ndc_i|; the viewport's multiply-add 2·ε over its operands.
 // The derivative 1/w of the divide is unbounded only at w = 0, which the view volume excludes; a
 // vertex close to it gets the large bound its own w gives. Plus the subpixel snap and depth quantum.
-struct WindowBound { double position = 0, depth = 0; };
-inline WindowBound vertex_window_bound(const double clip[4], const double mag[4], double vpX, double vpY,
-                                       double vpW, double vpH, double depthN, double depthF, int subpixelBits) {
+struct WindowBound {
+  double position = 0, depth = 0;
+};
+inline WindowBound vertex_window_bound(const double clip[4], const double mag[4], double vpX, double vpY, double vpW,
+                                       double vpH, double depthN, double depthF, int subpixelBits) {
   using namespace vbound;
   const double w = std::fabs(clip[3]), dw = 2 * kOpsMatrixProduct * kEps * mag[3];
   double ndcErr[3], ndc[3];

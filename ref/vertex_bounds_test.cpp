@@ -19,7 +19,8 @@ const float kWhite[4] = {1, 1, 1, 1};
 
 // A machine with identity matrices, LIGHT0 diffuse white at `pos`, material diffuse white, every other
 // colour black, so the only term is att·spot·(n⊙VP̂).
-template <class S> void diffuse_only(Machine<S>& m, const float pos[4]) {
+template <class S>
+void diffuse_only(Machine<S>& m, const float pos[4]) {
   m.enable(gl::LIGHTING, true);
   m.enable(gl::LIGHT0, true);
   m.light_model(gl::LIGHT_MODEL_AMBIENT, kBlack);
@@ -51,7 +52,7 @@ TEST(VertexBounds, AttenuationWithZeroConstantTermIsBoundedByTheVertexsOwnDistan
   EXPECT_LT(m.bounds().color, 0.01);
   const Outputs out = m.finish();
   ASSERT_EQ(out.primitives.size(), 1u);
-  EXPECT_NEAR(out.primitives[0].v[0].color[0], 0.25, 1e-15);   // 1/(0 + 1·4)
+  EXPECT_NEAR(out.primitives[0].v[0].color[0], 0.25, 1e-15);  // 1/(0 + 1·4)
 }
 
 TEST(VertexBounds, AllAttenuationConstantsZeroIsATie) {
@@ -75,7 +76,10 @@ TEST(VertexBounds, SpotConeEdgeIsExactOnItAndATieNearIt) {
   // exactly, no tie. Direction (1,0,1e-6)/|.| puts it 1e-6 outside, within dt of the edge: a tie
   // (exponent 0: the factor jumps 1 -> 0). Direction (1,0,-0.5): P̂V·ŝ = 0.447, well inside: lit, no tie.
   const float pos[4] = {0, 0, 1, 0}, cut[1] = {90};
-  struct Row { float dir[3]; bool tie; };
+  struct Row {
+    float dir[3];
+    bool tie;
+  };
   for (const Row& r : {Row{{1, 0, 0}, false}, Row{{1, 0, 1e-6f}, true}, Row{{1, 0, -0.5f}, false}}) {
     Machine<double> m(8, 8);
     diffuse_only(m, pos);
@@ -97,7 +101,7 @@ TEST(VertexBounds, PowChangeFollowsTheDerivativeAndIsUnboundedBelowExponentOne) 
   EXPECT_TRUE(std::isinf(vbound::pow_change(1e-5, 1e-4, 0.5)));
   // x^0.5 at x = 0.25 ± 0.01: 0.5·0.24^-0.5·0.01 = 0.0102062.
   EXPECT_NEAR(vbound::pow_change(0.25, 0.01, 0.5), 0.5 / std::sqrt(0.24) * 0.01, 1e-15);
-  EXPECT_EQ(vbound::pow_change(0.3, 0.01, 0), 0.0);   // x^0 = 1 (0^0 = 1, §2.1.1): constant
+  EXPECT_EQ(vbound::pow_change(0.3, 0.01, 0), 0.0);  // x^0 = 1 (0^0 = 1, §2.1.1): constant
 }
 
 TEST(VertexBounds, WindowBoundOfAnOrthographicVertex) {
@@ -133,7 +137,8 @@ TEST(VertexBounds, SpecularGateNearZeroIsATie) {
 // positional or directional, attenuation in [0, 2] with k0 = 0 a quarter of the time, spot cutoffs
 // in [5, 90] or 180, exponents and shininess in [0, 128], colours in [0, 1], an orthographic or
 // perspective view, a vertex inside the view volume. Played on machine `m`; returns nothing.
-template <class S> void random_state(Machine<S>& m, std::mt19937_64& rng, int size) {
+template <class S>
+void random_state(Machine<S>& m, std::mt19937_64& rng, int size) {
   std::uniform_real_distribution<float> u01(0, 1), u11(-1, 1), u128(0, 128), uk(0, 2), ucut(5, 90);
   auto colour = [&] {
     const float r = u01(rng), g = u01(rng), b = u01(rng);
@@ -143,7 +148,10 @@ template <class S> void random_state(Machine<S>& m, std::mt19937_64& rng, int si
   m.matrix_mode(gl::PROJECTION);
   const bool persp = rng() & 1;
   const float ortho[6] = {-1, 1, -1, 1, -10, 10}, frus[6] = {-0.5f, 0.5f, -0.5f, 0.5f, 1, 10};
-  if (persp) m.frustum(frus); else m.ortho(ortho);
+  if (persp)
+    m.frustum(frus);
+  else
+    m.ortho(ortho);
   m.matrix_mode(gl::MODELVIEW);
   if (persp) m.translate(0, 0, -3);
   m.rotate(360 * u01(rng), u11(rng), u11(rng), u11(rng) + 1.5f);
@@ -159,7 +167,8 @@ template <class S> void random_state(Machine<S>& m, std::mt19937_64& rng, int si
     m.enable(L, true);
     for (gl::Enum p : {gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR}) {
       auto c = colour();
-      if (p == gl::AMBIENT) for (int k = 0; k < 3; ++k) c[k] *= 0.3f;
+      if (p == gl::AMBIENT)
+        for (int k = 0; k < 3; ++k) c[k] *= 0.3f;
       m.light(L, p, c.data());
     }
     const float pos[4] = {3 * u11(rng), 3 * u11(rng), 3 * u11(rng), float(rng() & 1)};
@@ -178,7 +187,8 @@ template <class S> void random_state(Machine<S>& m, std::mt19937_64& rng, int si
   }
   for (gl::Enum p : {gl::AMBIENT, gl::DIFFUSE, gl::SPECULAR, gl::EMISSION}) {
     auto c = colour();
-    if (p == gl::EMISSION) for (int k = 0; k < 3; ++k) c[k] *= 0.2f;
+    if (p == gl::EMISSION)
+      for (int k = 0; k < 3; ++k) c[k] *= 0.2f;
     m.material(gl::FRONT_AND_BACK, p, c.data());
   }
   const float shin[1] = {u128(rng)};
@@ -205,13 +215,19 @@ TEST(VertexBounds, TenThousandRandomStatesAreSoundAndSmall) {
     random_state(mf, seedA, size);
     random_state(ml, seedB, size);
     const ErrorBounds gl = ml.bounds();
-    if (!gl.colorTieDraws.empty()) { ++ties; continue; }
+    if (!gl.colorTieDraws.empty()) {
+      ++ties;
+      continue;
+    }
     maxColor = std::max(maxColor, gl.color);
     maxPos = std::max(maxPos, gl.position);
     maxDepth = std::max(maxDepth, gl.depth);
     const ErrorBounds fb = tier_bounds(gl, kTierEpsMultiple * 0x1p-23, 8);
     const Outputs of = mf.finish(), ol = ml.finish();
-    if (ol.primitives.empty()) { ++clipped; continue; }
+    if (ol.primitives.empty()) {
+      ++clipped;
+      continue;
+    }
     ASSERT_EQ(of.primitives.size(), 1u) << "state " << t;
     const OutVertex &a = of.primitives[0].v[0], &b = ol.primitives[0].v[0];
     for (int c = 0; c < 3; ++c)
@@ -220,10 +236,11 @@ TEST(VertexBounds, TenThousandRandomStatesAreSoundAndSmall) {
     ASSERT_LE(std::fabs(a.y - b.y), fb.position) << "state " << t;
     ASSERT_LE(std::fabs(a.z - b.z), fb.depth) << "state " << t;
   }
-  std::printf("[ random states ] %d states (seed 2026): %d ties, %d clipped; largest colour bound %.6g (%.3g/255), "
-              "largest position bound %.6g px, largest depth bound %.6g\n",
-              kStates, ties, clipped, maxColor, maxColor * 255, maxPos, maxDepth);
-  EXPECT_LT(ties, kStates / 10);   // ties are the exception: edges and gates within ~1e-4
+  std::printf(
+      "[ random states ] %d states (seed 2026): %d ties, %d clipped; largest colour bound %.6g (%.3g/255), "
+      "largest position bound %.6g px, largest depth bound %.6g\n",
+      kStates, ties, clipped, maxColor, maxColor * 255, maxPos, maxDepth);
+  EXPECT_LT(ties, kStates / 10);  // ties are the exception: edges and gates within ~1e-4
 }
 
 }  // namespace

@@ -5,8 +5,13 @@
 
 namespace ff::ref {
 
-struct ViewportBox { int x = 0, y = 0, w = 0, h = 0; };
-template <class S> struct DepthRangeS { S n = S(0), f = S(1); };
+struct ViewportBox {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+template <class S>
+struct DepthRangeS {
+  S n = S(0), f = S(1);
+};
 
 // §2.11.1: (xd, yd, zd) = (xc, yc, zc) / wc; xw = (px/2)·xd + ox with ox = x + px/2 (y alike);
 // zw = ((f - n)/2)·zd + (n + f)/2. Colour: back when useBack (polygons, §2.14.1), else front.

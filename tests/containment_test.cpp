@@ -43,7 +43,7 @@ fs::path scratch(const std::string& name) {
 
 struct Ran {
   int rc = -1;
-  std::string err;   // stderr and stdout
+  std::string err;  // stderr and stdout
 };
 
 Ran ffconform(const std::string& args) {
@@ -106,9 +106,9 @@ TEST(Containment, HugeInputsEndWithinTheTimeoutAndTheRunGoesOn) {
 TEST(Containment, TheMemoryLimitGivesResourceLimitForThatCaseOnly) {
   const fs::path d = scratch("memory");
   std::ofstream(d / "wide.case") << wide_lines();
-  const Ran r = ffconform("run --quiet --backend ref:double --max-memory 300M --timeout 60 --out " +
-                          (d / "out").string() + " " + (d / "wide.case").string() + " " + kSrc +
-                          "/cases/seed/bresenham_line.case");
+  const Ran r =
+      ffconform("run --quiet --backend ref:double --max-memory 300M --timeout 60 --out " + (d / "out").string() + " " +
+                (d / "wide.case").string() + " " + kSrc + "/cases/seed/bresenham_line.case");
   EXPECT_EQ(r.rc, 1) << r.err;
   const RunResults res = read_results_json((d / "out" / "results.json").string());
   ASSERT_EQ(res.cases.size(), 2u);
@@ -186,7 +186,7 @@ TEST(Containment, TheOutputFolderIsCheckedFirstAndCleaned) {
   const Ran ro = ffconform("run --backend ref:double --out /sys/kernel " + kSrc + "/cases/seed");
   EXPECT_EQ(ro.rc, 2) << ro.err;
   EXPECT_NE(ro.err.find("output folder /sys/kernel: not writable"), std::string::npos) << ro.err;
-  EXPECT_EQ(ro.err.find("results in"), std::string::npos) << ro.err;   // no case ran
+  EXPECT_EQ(ro.err.find("results in"), std::string::npos) << ro.err;  // no case ran
   (void)t0;
   const fs::path d = scratch("stale");
   fs::create_directories(d / "out");
@@ -221,7 +221,7 @@ int reap_orphans(double waitSeconds) {
   for (;;) {
     int status = 0;
     const pid_t p = waitpid(-1, &status, WNOHANG);
-    if (p < 0 && errno == ECHILD) return 0;   // nothing left
+    if (p < 0 && errno == ECHILD) return 0;  // nothing left
     if (p == 0 && std::chrono::steady_clock::now() > until) break;
     if (p == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -280,7 +280,7 @@ void expect_no_helper_survives(int jobs) {
   pid_t run = -1;
   ASSERT_EQ(read(pids[0], &run, sizeof run), static_cast<ssize_t>(sizeof run));
   close(pids[0]);
-  std::thread drain([master] {   // read the terminal so the ticker never blocks on it
+  std::thread drain([master] {  // read the terminal so the ticker never blocks on it
     char buf[4096];
     while (read(master, buf, sizeof buf) > 0) {}
   });

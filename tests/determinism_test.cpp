@@ -31,8 +31,10 @@ void strip_volatile(json& j, const std::string& outDir) {
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end();) {
       const std::string& k = it.key();
-      if (k == "seconds" || k.rfind("elapsed", 0) == 0 || k == "environment" || k == "command") it = j.erase(it);
-      else strip_volatile(*it++, outDir);
+      if (k == "seconds" || k.rfind("elapsed", 0) == 0 || k == "environment" || k == "command")
+        it = j.erase(it);
+      else
+        strip_volatile(*it++, outDir);
     }
   } else if (j.is_array()) {
     for (json& e : j) strip_volatile(e, outDir);
@@ -74,7 +76,7 @@ TEST(Determinism, SameResultsJsonWithOneAndTwoJobs) {
   const std::string a = run_stripped(cases, "ref:float", 1, base / "j1");
   const std::string b = run_stripped(cases, "ref:float", 2, base / "j2");
   EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, b);   // byte-identical apart from timing and host fields
+  EXPECT_EQ(a, b);  // byte-identical apart from timing and host fields
   fs::remove_all(base);
 }
 

@@ -13,7 +13,9 @@
 namespace ff {
 namespace {
 
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) { return Call{o, std::move(e), std::move(v), 0, 0}; }
+Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
+  return Call{o, std::move(e), std::move(v), 0, 0};
+}
 
 // Ortho 0..64 on a 64x64 viewport maps object x,y straight to window x,y (§2.11.1 with §2.12:
 // x_w = (x_ndc + 1) * 32, x_ndc = x / 32 - 1, exact in binary32); z = 0 maps to z_w = 0.5.
@@ -23,27 +25,41 @@ Scene tiny_scene() {
   s.name = "gl_context_test/tiny";
   s.width = s.height = 64;
   s.calls = {
-      op(Op::MatrixMode, {gl::PROJECTION}), op(Op::LoadIdentity), op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
-      op(Op::MatrixMode, {gl::MODELVIEW}), op(Op::LoadIdentity),
-      op(Op::Begin, {gl::POINTS}), op(Op::Color, {}, {1, 0, 0, 1}), op(Op::Vertex, {}, {10.25f, 20.75f}), op(Op::End),
-      op(Op::Begin, {gl::LINES}), op(Op::Color, {}, {0, 1, 0}), op(Op::Vertex, {}, {4.25f, 40.3f}),
-      op(Op::Vertex, {}, {30.25f, 40.3f}), op(Op::End),
-      op(Op::Begin, {gl::TRIANGLES}), op(Op::Color, {}, {0, 0, 1}), op(Op::Vertex, {}, {40, 4}),
-      op(Op::Vertex, {}, {60, 4}), op(Op::Vertex, {}, {50, 24}), op(Op::End),
+      op(Op::MatrixMode, {gl::PROJECTION}),
+      op(Op::LoadIdentity),
+      op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
+      op(Op::MatrixMode, {gl::MODELVIEW}),
+      op(Op::LoadIdentity),
+      op(Op::Begin, {gl::POINTS}),
+      op(Op::Color, {}, {1, 0, 0, 1}),
+      op(Op::Vertex, {}, {10.25f, 20.75f}),
+      op(Op::End),
+      op(Op::Begin, {gl::LINES}),
+      op(Op::Color, {}, {0, 1, 0}),
+      op(Op::Vertex, {}, {4.25f, 40.3f}),
+      op(Op::Vertex, {}, {30.25f, 40.3f}),
+      op(Op::End),
+      op(Op::Begin, {gl::TRIANGLES}),
+      op(Op::Color, {}, {0, 0, 1}),
+      op(Op::Vertex, {}, {40, 4}),
+      op(Op::Vertex, {}, {60, 4}),
+      op(Op::Vertex, {}, {50, 24}),
+      op(Op::End),
   };
   return s;
 }
 
 std::string info_of(const Outputs& o, const std::string& key) {
-  for (const auto& [k, v] : o.info) if (k == key) return v;
+  for (const auto& [k, v] : o.info)
+    if (k == key) return v;
   return "<missing>";
 }
 
 void print_info(const std::string& label, const WorkerResult& r) {
-  std::cout << "[" << label << "] " << to_string(r.status) << " in " << r.seconds * 1e3 << " ms; GL_RENDERER="
-            << info_of(r.out, "GL_RENDERER") << "; GL_VERSION=" << info_of(r.out, "GL_VERSION")
-            << "; GL_SUBPIXEL_BITS=" << info_of(r.out, "GL_SUBPIXEL_BITS") << "; RGBA bits="
-            << info_of(r.out, "GL_RED_BITS") << "/" << info_of(r.out, "GL_GREEN_BITS") << "/"
+  std::cout << "[" << label << "] " << to_string(r.status) << " in " << r.seconds * 1e3
+            << " ms; GL_RENDERER=" << info_of(r.out, "GL_RENDERER") << "; GL_VERSION=" << info_of(r.out, "GL_VERSION")
+            << "; GL_SUBPIXEL_BITS=" << info_of(r.out, "GL_SUBPIXEL_BITS")
+            << "; RGBA bits=" << info_of(r.out, "GL_RED_BITS") << "/" << info_of(r.out, "GL_GREEN_BITS") << "/"
             << info_of(r.out, "GL_BLUE_BITS") << "/" << info_of(r.out, "GL_ALPHA_BITS") << "\n";
   if (r.status != WorkerStatus::Ok) std::cout << "  message: " << r.message << "\n  stderr: " << r.stderrTail << "\n";
 }
@@ -91,13 +107,13 @@ void check_tiny(const WorkerResult& r) {
 
   ASSERT_EQ(o.image.width, 64);
   ASSERT_EQ(o.image.height, 64);
-  expect_pixel(o.image, 10, 20, {1, 0, 0, 1});  // §3.3: a size-1 point lights (floor x, floor y)
+  expect_pixel(o.image, 10, 20, {1, 0, 0, 1});       // §3.3: a size-1 point lights (floor x, floor y)
   expect_pixel(o.image, 10, 63 - 20, {0, 0, 0, 0});  // the mirrored row is background: row 0 is the bottom
-  expect_pixel(o.image, 17, 40, {0, 1, 0, 1});  // interior of the x-major line, row floor(40.3)
+  expect_pixel(o.image, 17, 40, {0, 1, 0, 1});       // interior of the x-major line, row floor(40.3)
   expect_pixel(o.image, 17, 63 - 40, {0, 0, 0, 0});
   expect_pixel(o.image, 50, 10, {0, 0, 1, 1});  // inside the triangle (centre 50.5,10.5)
   expect_pixel(o.image, 50, 63 - 10, {0, 0, 0, 0});
-  expect_pixel(o.image, 0, 63, {0, 0, 0, 0});   // cleared to (0,0,0,0)
+  expect_pixel(o.image, 0, 63, {0, 0, 0, 0});  // cleared to (0,0,0,0)
   EXPECT_NE(info_of(o, "GL_RENDERER"), "<missing>");
 }
 
@@ -106,7 +122,10 @@ int differing_pixels(const Image& a, const Image& b) {
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       for (int c = 0; c < 4; ++c)
-        if (a.at(x, y)[c] != b.at(x, y)[c]) { ++n; break; }
+        if (a.at(x, y)[c] != b.at(x, y)[c]) {
+          ++n;
+          break;
+        }
   return n;
 }
 
@@ -153,7 +172,8 @@ TEST(GLContext, EglSoftpipeGivesDefinedStatus) {
     EXPECT_EQ(info_of(r.out, "env.GALLIUM_DRIVER"), "softpipe");
   } else {
     EXPECT_TRUE(r.status == WorkerStatus::Crash || r.status == WorkerStatus::Unsupported ||
-                r.status == WorkerStatus::Timeout) << to_string(r.status) << ": " << r.message;
+                r.status == WorkerStatus::Timeout)
+        << to_string(r.status) << ": " << r.message;
     EXPECT_FALSE(r.message.empty());
   }
   check_tiny(run_in_worker(tiny_scene(), parse_backend("osmesa"), 30));  // the parent goes on
@@ -188,13 +208,15 @@ TEST(GLContext, EglSoftpipeLitSceneCrashesOrRunsAndDrawUseLlvm0Runs) {
 TEST(GLContext, OSMesaSoftpipeGivesDefinedStatus) {
   const WorkerResult r = run_in_worker(tiny_scene(), parse_backend("osmesa:softpipe"), 30);
   print_info("osmesa-softpipe", r);
-  if (r.status == WorkerStatus::Ok) check_tiny(r);
-  else EXPECT_FALSE(r.message.empty());
+  if (r.status == WorkerStatus::Ok)
+    check_tiny(r);
+  else
+    EXPECT_FALSE(r.message.empty());
 }
 
 TEST(GLContext, RecordsGlErrorsInCallOrder) {
   Scene s = tiny_scene();
-  s.calls.push_back(op(Op::PopMatrix));                      // §2.11.2: empty stack -> STACK_UNDERFLOW
+  s.calls.push_back(op(Op::PopMatrix));                                    // §2.11.2: empty stack -> STACK_UNDERFLOW
   s.calls.push_back(op(Op::Material, {gl::FRONT, gl::SHININESS}, {200}));  // > 128 -> INVALID_VALUE
   const WorkerResult r = run_in_worker(s, parse_backend("osmesa"), 30);
   ASSERT_EQ(r.status, WorkerStatus::Ok) << r.message;
@@ -233,7 +255,8 @@ TEST(GLContext, FeedbackOverflowGrowsTheBuffer) {
   Scene s = tiny_scene();
   s.calls.resize(5);
   s.calls.push_back(op(Op::Begin, {gl::POINTS}));
-  for (int i = 0; i < 70000; ++i) s.calls.push_back(op(Op::Vertex, {}, {0.5f + float(i % 64), 0.5f + float(i / 64 % 64)}));
+  for (int i = 0; i < 70000; ++i)
+    s.calls.push_back(op(Op::Vertex, {}, {0.5f + float(i % 64), 0.5f + float(i / 64 % 64)}));
   s.calls.push_back(op(Op::End));
   const WorkerResult r = run_in_worker(s, parse_backend("osmesa"), 60);
   ASSERT_EQ(r.status, WorkerStatus::Ok) << r.message;
@@ -243,10 +266,18 @@ TEST(GLContext, FeedbackOverflowGrowsTheBuffer) {
 TEST(ParseFeedback, TokensByHand) {
   // PASS_THROUGH 4, POINT v, POLYGON 3 v v v, LINE_RESET v v, with v = (1,2,3,4, .1,.2,.3,.4, s,t,r,q).
   std::vector<float> b = {float(gl::PASS_THROUGH_TOKEN), 4, float(gl::POINT_TOKEN)};
-  auto vert = [&] { for (float f : {1.f, 2.f, 3.f, 4.f, .1f, .2f, .3f, .4f, 9.f, 9.f, 9.f, 9.f}) b.push_back(f); };
+  auto vert = [&] {
+    for (float f : {1.f, 2.f, 3.f, 4.f, .1f, .2f, .3f, .4f, 9.f, 9.f, 9.f, 9.f}) b.push_back(f);
+  };
   vert();
-  b.push_back(float(gl::POLYGON_TOKEN)); b.push_back(3); vert(); vert(); vert();
-  b.push_back(float(gl::LINE_RESET_TOKEN)); vert(); vert();
+  b.push_back(float(gl::POLYGON_TOKEN));
+  b.push_back(3);
+  vert();
+  vert();
+  vert();
+  b.push_back(float(gl::LINE_RESET_TOKEN));
+  vert();
+  vert();
   const auto p = parse_feedback(b.data(), b.size());
   ASSERT_EQ(p.size(), 3u);
   EXPECT_EQ(p[0].kind, PrimKind::Point);

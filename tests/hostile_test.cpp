@@ -20,7 +20,9 @@
 namespace ff {
 namespace {
 
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) { return Call{o, std::move(e), std::move(v), 0, 0}; }
+Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
+  return Call{o, std::move(e), std::move(v), 0, 0};
+}
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -63,14 +65,15 @@ long covered(const Outputs& o) {
 // no crash/UB (the sanitizer lane runs this), outputs of the right size, every image value finite
 // or NaN only where a NaN colour reached a fragment (§2.14.6 clamps keep NaN: it is not < 0 or > 1).
 TEST(Hostile, NanAndInfInEveryNumericArgument) {
-  const int counts[] = {0, 0, 4, 4, 4, 0, 0, 0, 0, 0, 3, 4, 3, 4, 0, 0, 0, 0, 16, 16, 3, 4, 3, 6, 6, 9, 0, 0,
-                        4, 4, 2, 4, 1, 1, 4, 0};
-  const Op ops[] = {Op::Enable, Op::Disable, Op::Light, Op::LightModel, Op::Material, Op::ColorMaterial,
-                    Op::FrontFace, Op::CullFace, Op::ShadeModel, Op::Begin, Op::Normal, Op::Color,
-                    Op::SecondaryColor, Op::Vertex, Op::End, Op::MatrixMode, Op::LoadIdentity, Op::PushMatrix,
-                    Op::LoadMatrix, Op::MultMatrix, Op::Translate, Op::Rotate, Op::Scale, Op::Ortho, Op::Frustum,
-                    Op::LookAt, Op::PopMatrix, Op::Clear, Op::Viewport, Op::Scissor, Op::DepthRange,
-                    Op::ClipPlane, Op::PointSize, Op::LineWidth, Op::ClearColor, Op::ClearColor};
+  const int counts[] = {0,  0,  4, 4, 4, 0, 0, 0, 0, 0, 3, 4, 3, 4, 0, 0, 0, 0,
+                        16, 16, 3, 4, 3, 6, 6, 9, 0, 0, 4, 4, 2, 4, 1, 1, 4, 0};
+  const Op ops[] = {
+      Op::Enable,         Op::Disable,    Op::Light,      Op::LightModel, Op::Material,     Op::ColorMaterial,
+      Op::FrontFace,      Op::CullFace,   Op::ShadeModel, Op::Begin,      Op::Normal,       Op::Color,
+      Op::SecondaryColor, Op::Vertex,     Op::End,        Op::MatrixMode, Op::LoadIdentity, Op::PushMatrix,
+      Op::LoadMatrix,     Op::MultMatrix, Op::Translate,  Op::Rotate,     Op::Scale,        Op::Ortho,
+      Op::Frustum,        Op::LookAt,     Op::PopMatrix,  Op::Clear,      Op::Viewport,     Op::Scissor,
+      Op::DepthRange,     Op::ClipPlane,  Op::PointSize,  Op::LineWidth,  Op::ClearColor,   Op::ClearColor};
   static_assert(std::size(ops) == std::size(counts));
   for (float bad : {kNaN, kInf, -kInf}) {
     Scene s = ortho_scene(16, 16);
@@ -138,7 +141,7 @@ TEST(Hostile, ZeroSizeViewport) {
   EXPECT_TRUE(o.glErrors.empty());
   for (const auto& p : o.primitives)
     for (const auto& v : p.v) EXPECT_EQ(v.x, 0.0);
-  EXPECT_EQ(covered(o), 1);   // the point's pixel; the zero-area triangle adds none (§3.5.1)
+  EXPECT_EQ(covered(o), 1);  // the point's pixel; the zero-area triangle adds none (§3.5.1)
 }
 
 // Negative viewport/scissor sizes and NaN/1e38 GLint arguments (built directly, the parser rejects them):
@@ -175,7 +178,7 @@ TEST(Hostile, PointSizeZeroAndHuge) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   EXPECT_TRUE(o.glErrors.empty());
   EXPECT_EQ(covered(o), 64);
-  for (Coverage c : o.coverage) EXPECT_EQ(c, Coverage::Must);   // every variant's square holds the window
+  for (Coverage c : o.coverage) EXPECT_EQ(c, Coverage::Must);  // every variant's square holds the window
 }
 
 // §3.4.2: LineWidth 0 is INVALID_VALUE (width stays 1); 1e6 is clamped and bounded.
@@ -186,7 +189,7 @@ TEST(Hostile, LineWidthZeroAndHuge) {
   Outputs o = run_ok(s);
   ASSERT_EQ(o.glErrors.size(), 1u);
   EXPECT_EQ(o.glErrors[0], gl::INVALID_VALUE);
-  EXPECT_EQ(covered(o), 7);   // hand: x-major, half-open diamond exit: columns 0..6 of row 3
+  EXPECT_EQ(covered(o), 7);  // hand: x-major, half-open diamond exit: columns 0..6 of row 3
 
   Scene h = ortho_scene(8, 8);
   h.calls.push_back(op(Op::LineWidth, {}, {1e6f}));
@@ -194,7 +197,7 @@ TEST(Hostile, LineWidthZeroAndHuge) {
   const auto t0 = std::chrono::steady_clock::now();
   o = run_ok(h);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
-  EXPECT_EQ(covered(o), 7 * 8);   // the 2048-wide line covers every row of columns 0..6
+  EXPECT_EQ(covered(o), 7 * 8);  // the 2048-wide line covers every row of columns 0..6
 }
 
 // 10^6 vertices in one LINE_STRIP and one POINTS primitive: the reference finishes in seconds.
@@ -210,22 +213,23 @@ TEST(Hostile, MillionVertexPrimitives) {
   for (gl::Enum mode : {gl::POINTS, gl::LINE_STRIP}) {
     Scene s = ortho_scene(32, 32);
     s.calls.push_back(op(Op::Begin, {mode}));
-    for (int i = 0; i < 1000000; ++i) s.calls.push_back(op(Op::Vertex, {}, {float(i % 31) + 0.5f, float(i % 29) + 0.5f}));
+    for (int i = 0; i < 1000000; ++i)
+      s.calls.push_back(op(Op::Vertex, {}, {float(i % 31) + 0.5f, float(i % 29) + 0.5f}));
     s.calls.push_back(op(Op::End));
     const auto t0 = std::chrono::steady_clock::now();
     const Outputs o = run_ok(s, Tier::Float);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(sec, kMillionVertexSeconds) << "mode " << mode;   // a hang detector, not a benchmark
+    EXPECT_LT(sec, kMillionVertexSeconds) << "mode " << mode;  // a hang detector, not a benchmark
     EXPECT_EQ(o.primitives.size(), mode == gl::POINTS ? 1000000u : 999999u);
   }
 }
 
-// §2.11.2 and §6.2's implementation-dependent values: the modelview stack holds at most 32 matrices (MAX_MODELVIEW_STACK_DEPTH, the
-// minimum 32; the projection stack 2), and the initial matrix counts. §2.5: an erroneous command is
-// ignored and only sets the error. Hand count: 40 pushes from depth 1 give 31 successes (depth 32) and
-// 9 STACK_OVERFLOW; 40 pops give 31 successes and 9 STACK_UNDERFLOW; on the projection stack 3 pushes
-// give 1 success and 2 STACK_OVERFLOW, 3 pops 1 success and 2 STACK_UNDERFLOW. (The first version of
-// this test expected 8 overflows, which would leave 33 matrices on a 32-deep stack.)
+// §2.11.2 and §6.2's implementation-dependent values: the modelview stack holds at most 32 matrices
+// (MAX_MODELVIEW_STACK_DEPTH, the minimum 32; the projection stack 2), and the initial matrix counts. §2.5: an
+// erroneous command is ignored and only sets the error. Hand count: 40 pushes from depth 1 give 31 successes (depth 32)
+// and 9 STACK_OVERFLOW; 40 pops give 31 successes and 9 STACK_UNDERFLOW; on the projection stack 3 pushes give 1
+// success and 2 STACK_OVERFLOW, 3 pops 1 success and 2 STACK_UNDERFLOW. (The first version of this test expected 8
+// overflows, which would leave 33 matrices on a 32-deep stack.)
 TEST(Hostile, DeepAndUnbalancedPushPop) {
   Scene s = ortho_scene(8, 8);
   s.calls.push_back(op(Op::MatrixMode, {gl::MODELVIEW}));
@@ -249,7 +253,7 @@ TEST(Hostile, PushPopParsed) {
   EXPECT_THROW(parse_case_text(text, "hostile/push.case"), UserError);
   const Scene s = parse_case_text("@robustness\n" + text + "PopMatrix\nPopMatrix\n", "hostile/push.case");
   const Outputs o = run_ok(s);
-  ASSERT_EQ(o.glErrors.size(), 2u);   // pushes 32 and 33 overflow (depth 32, §2.11.2 Table 6.6)
+  ASSERT_EQ(o.glErrors.size(), 2u);  // pushes 32 and 33 overflow (depth 32, §2.11.2 Table 6.6)
   EXPECT_EQ(o.glErrors[0], gl::STACK_OVERFLOW);
 }
 
@@ -318,9 +322,10 @@ void expect_hooked_case_alone_fails(const std::string& hook, const std::string& 
   const std::string cmd = "FFCONFORM_WORKER_HOOK=" + hook + " FFCONFORM_WORKER_HOOK_CASE=clip/point_left_plane " +
                           std::string(FF_BINARY_DIR) + "/tools/ffconform run --quiet --backend osmesa -j 1 --out " +
                           out.string() + " " + src + "/cases/clip/line_in_to_out.case " + src +
-                          "/cases/clip/point_left_plane.case " + src + "/cases/clip/line_near_clip.case > /dev/null 2>&1";
+                          "/cases/clip/point_left_plane.case " + src +
+                          "/cases/clip/line_near_clip.case > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
-  EXPECT_NE(rc, 0);   // a BAD-OUTPUT or CRASH result makes the run fail
+  EXPECT_NE(rc, 0);  // a BAD-OUTPUT or CRASH result makes the run fail
   for (const char* f : {"results.json", "junit.xml", "report.html"}) EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "results.json");
   std::stringstream buf;
@@ -331,7 +336,10 @@ void expect_hooked_case_alone_fails(const std::string& hook, const std::string& 
   const auto value_after = [&](const std::string& key, size_t from, size_t& at) {
     for (const std::string& k : {"\"" + key + "\":\"", "\"" + key + "\": \""}) {
       at = json.find(k, from);
-      if (at != std::string::npos) { at += k.size(); return json.substr(at, json.find('"', at) - at); }
+      if (at != std::string::npos) {
+        at += k.size();
+        return json.substr(at, json.find('"', at) - at);
+      }
     }
     at = std::string::npos;
     return std::string();
@@ -343,7 +351,7 @@ void expect_hooked_case_alone_fails(const std::string& hook, const std::string& 
     verdicts.push_back(verdict);
   }
   ASSERT_EQ(verdicts.size(), 3u) << json.substr(0, 2000);
-  size_t hooked = 0;   // the hooked case's entry (results are sorted by case name, not given order)
+  size_t hooked = 0;  // the hooked case's entry (results are sorted by case name, not given order)
   while (value_after("case", hooked, hooked) != "clip/point_left_plane") ASSERT_NE(hooked, std::string::npos);
   int bad = 0;
   for (const auto& v : verdicts) bad += v == verdict;
@@ -353,7 +361,6 @@ void expect_hooked_case_alone_fails(const std::string& hook, const std::string& 
   EXPECT_EQ(value_after("verdict", hooked, v), verdict);
   fs::remove_all(out);
 }
-
 
 TEST(Hostile, TruncatingWorkerGivesBadOutputAndACompleteRun) {
 #ifndef FFCONFORM_WITH_GL

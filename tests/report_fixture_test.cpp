@@ -48,7 +48,10 @@ Outputs line_reference(int w, int h, int x0, int x1, double y0, double slope) {
     put(o.image, x, y, 1 - t, 0.25f, t);
     o.coverage[static_cast<size_t>(y) * w + x] = (x == x0 || x == x1) ? Coverage::May : Coverage::Must;
   }
-  o.primitives.push_back({PrimKind::Line, {vertex(x0 + 0.5, y0 + 0.5, 1, 0.25, 0), vertex(x1 + 0.5, y0 + slope * (x1 - x0) + 0.5, 0, 0.25, 1)}, 0});
+  o.primitives.push_back(
+      {PrimKind::Line,
+       {vertex(x0 + 0.5, y0 + 0.5, 1, 0.25, 0), vertex(x1 + 0.5, y0 + slope * (x1 - x0) + 0.5, 0, 0.25, 1)},
+       0});
   return o;
 }
 
@@ -123,7 +126,8 @@ struct Fixture {
     c.seconds = 0.05;
     c.info = backend == "osmesa"
                  ? std::map<std::string, std::string>{{"GL_RENDERER", "llvmpipe (LLVM 15.0.6, 256 bits)"},
-                                                      {"GL_VERSION", "2.1 Mesa 22.3.6"}, {"GL_SUBPIXEL_BITS", "8"}}
+                                                      {"GL_VERSION", "2.1 Mesa 22.3.6"},
+                                                      {"GL_SUBPIXEL_BITS", "8"}}
                  : std::map<std::string, std::string>{{"GL_RENDERER", "llvmpipe (LLVM 15.0.6, 256 bits)"},
                                                       {"GL_VERSION", "4.5 (Compatibility Profile) Mesa 22.3.6"},
                                                       {"GL_SUBPIXEL_BITS", "8"}};
@@ -156,7 +160,8 @@ struct Fixture {
               "Light LIGHT0 SPOT_DIRECTION 1 0 0\nLight LIGHT0 SPOT_CUTOFF 90\nLight LIGHT0 AMBIENT 1 1 1 1\n"
               "Material FRONT AMBIENT 1 1 1 1\nBegin POINTS\n  Normal 0 0 1\n  Vertex 0 0.5 0\nEnd\n"
               "@expect vertices\n@expect image fuzzy maxDifference=0-1 totalPixels=0-0\n");
-    CaseResult c = base("lighting/spot_cone_edge_90", "osmesa", "spot cone edge at 90 degrees", {"lighting", "spot", "edge"});
+    CaseResult c =
+        base("lighting/spot_cone_edge_90", "osmesa", "spot cone edge at 90 degrees", {"lighting", "spot", "edge"});
     const Outputs ref = point_outputs(16, 16, 8, 12, true), act = point_outputs(16, 16, 8, 12, false);
     compare(ref, act, c);
     c.verdict = Verdict::KnownDeviation;
@@ -202,7 +207,8 @@ struct Fixture {
 
   void passing(const std::string& name, const std::string& backend, const std::string& title,
                std::vector<std::string> tags, bool deleteDiff) {
-    case_file("cases/" + name + ".case", "@title   " + title + "\nBegin POINTS\n  Vertex 0 0 0\nEnd\n@expect vertices\n");
+    case_file("cases/" + name + ".case",
+              "@title   " + title + "\nBegin POINTS\n  Vertex 0 0 0\nEnd\n@expect vertices\n");
     CaseResult c = base(name, backend, title, std::move(tags));
     const Outputs ref = point_outputs(16, 16, 5, 9, true);
     compare(ref, ref, c);
@@ -217,9 +223,12 @@ struct Fixture {
   void build() {
     run.command = "ffconform run cases --backend osmesa,egl (fixture data)";
     run.seconds = 12.5;
-    run.environment = {{"GALLIUM_DRIVER", "llvmpipe"},  {"LP_NUM_THREADS", "1"},
-                       {"MESA_VERSION", "22.3.6"},      {"LLVM_VERSION", "15.0.6"},
-                       {"host", "x86_64, 2 cores, Debian 12"}, {"ffconform", "0.1 (fixture)"}};
+    run.environment = {{"GALLIUM_DRIVER", "llvmpipe"},
+                       {"LP_NUM_THREADS", "1"},
+                       {"MESA_VERSION", "22.3.6"},
+                       {"LLVM_VERSION", "15.0.6"},
+                       {"host", "x86_64, 2 cores, Debian 12"},
+                       {"ffconform", "0.1 (fixture)"}};
     passing("lighting/diffuse_basic", "osmesa", "diffuse, one directional light", {"lighting", "diffuse"}, false);
     passing("lighting/diffuse_basic", "egl", "diffuse, one directional light", {"lighting", "diffuse"}, true);
     passing("clip/near_plane_points", "osmesa", "points on the near plane", {"clip", "point"}, false);
@@ -232,7 +241,8 @@ struct Fixture {
 
 fs::path output_dir() {
   if (const char* d = std::getenv("FF_REPORT_FIXTURE_DIR"); d && *d) return d;
-  return fs::temp_directory_path() / ("ff_report_fixture_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  return fs::temp_directory_path() /
+         ("ff_report_fixture_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
 }
 
 TEST(ReportFixture, WritesRunDirectoryWithReport) {

@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 double tier_epsilon(Tier t) {
   switch (t) {
     case Tier::Float: return std::ldexp(1.0, -23);
-    case Tier::SimdFloat: return std::ldexp(1.0, -23);   // docs/error-model.md §7: the float tier's budget holds
+    case Tier::SimdFloat: return std::ldexp(1.0, -23);  // docs/error-model.md §7: the float tier's budget holds
     case Tier::Double: return std::ldexp(1.0, -52);
     case Tier::LongDouble: return std::ldexp(1.0, -63);
     case Tier::Float128: return std::ldexp(1.0, -112);
@@ -62,7 +62,11 @@ const Oracle& oracle_for(const Scene& s) {
   if (it != cache.end()) return it->second;
   Oracle o;
   std::optional<Golden> g;
-  try { g = load_golden(FF_SOURCE_DIR, s); } catch (const std::exception&) { g.reset(); }
+  try {
+    g = load_golden(FF_SOURCE_DIR, s);
+  } catch (const std::exception&) {
+    g.reset();
+  }
   if (g && !golden_is_stale(*g, s) && g->tier == "mpfr") {
     o.out = std::move(g->out);
     o.bounds = g->bounds;
@@ -79,7 +83,7 @@ const Oracle& oracle_for(const Scene& s) {
 // Absolute difference that treats two NaNs as equal and one NaN as infinitely far.
 double diff(double a, double b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b) ? 0 : INFINITY;
-  if (a == b) return 0;   // equal infinities
+  if (a == b) return 0;  // equal infinities
   return std::fabs(a - b);
 }
 
@@ -91,7 +95,9 @@ std::string g3(double v) {
 
 struct Mismatch {
   std::vector<std::string> lines;
-  void add(const std::string& s) { if (lines.size() < 40) lines.push_back(s); }
+  void add(const std::string& s) {
+    if (lines.size() < 40) lines.push_back(s);
+  }
 };
 
 // Compares one tier's outputs with the oracle's within `b`; `exactCoverage` also requires identical
@@ -114,7 +120,8 @@ void compare(const Scene& s, const Outputs& got, const Oracle& o, const ref::Err
       const OutVertex &u = p.v[j], &w = q.v[j];
       const double dp = std::max(diff(u.x, w.x), diff(u.y, w.y)), dz = diff(u.z, w.z);
       double dc = 0;
-      for (int k = 0; k < 4; ++k) dc = std::max({dc, diff(u.color[k], w.color[k]), diff(u.secondary[k], w.secondary[k])});
+      for (int k = 0; k < 4; ++k)
+        dc = std::max({dc, diff(u.color[k], w.color[k]), diff(u.secondary[k], w.secondary[k])});
       auto where = at + "primitive " + std::to_string(i) + " vertex " + std::to_string(j) + ": ";
       if (!(dp <= b.position)) mm.add(where + "window x/y off by " + g3(dp) + " > " + g3(b.position));
       if (!(dz <= b.depth)) mm.add(where + "depth off by " + g3(dz) + " > " + g3(b.depth));
@@ -125,24 +132,37 @@ void compare(const Scene& s, const Outputs& got, const Oracle& o, const ref::Err
   if (exactCoverage) {
     if (got.coverage != o.out.coverage) {
       size_t n = 0;
-      for (size_t i = 0; i < std::min(got.coverage.size(), o.out.coverage.size()); ++i) n += got.coverage[i] != o.out.coverage[i];
+      for (size_t i = 0; i < std::min(got.coverage.size(), o.out.coverage.size()); ++i)
+        n += got.coverage[i] != o.out.coverage[i];
       mm.add(at + "coverage differs in " + std::to_string(n) + " pixels");
     }
   }
   // Pixels: the colour bound, the tier's interpolation parameter (16 operations on a colour range
   // of at most 1) and the conversion of both sides to float (2 · 2^-24).
   const double pixTol = b.color + 16 * opEps + std::ldexp(1.0, -23);
-  if (got.image.rgba.size() != o.out.image.rgba.size()) { mm.add(at + "image size differs"); return; }
+  if (got.image.rgba.size() != o.out.image.rgba.size()) {
+    mm.add(at + "image size differs");
+    return;
+  }
   long bad = 0, setDiff = 0;
   double worst = 0;
   for (size_t i = 0; i < got.image.rgba.size(); i += 4) {
     bool gz = true, oz = true;
-    for (int k = 0; k < 4; ++k) { gz = gz && got.image.rgba[i + k] == 0; oz = oz && o.out.image.rgba[i + k] == 0; }
-    if (gz != oz) { ++setDiff; continue; }
+    for (int k = 0; k < 4; ++k) {
+      gz = gz && got.image.rgba[i + k] == 0;
+      oz = oz && o.out.image.rgba[i + k] == 0;
+    }
+    if (gz != oz) {
+      ++setDiff;
+      continue;
+    }
     for (int k = 0; k < 4; ++k) {
       const double d = diff(got.image.rgba[i + k], o.out.image.rgba[i + k]);
       worst = std::max(worst, d);
-      if (!(d <= pixTol)) { ++bad; break; }
+      if (!(d <= pixTol)) {
+        ++bad;
+        break;
+      }
     }
   }
   if (exactCoverage && setDiff) mm.add(at + std::to_string(setDiff) + " pixels written on one side only");
@@ -161,9 +181,17 @@ TEST_P(TierVsOracle, EveryCaseWithinItsOwnBound) {
   for (const auto& f : files) {
     // float at the extremes: reported by the bench (docs/bench.md), not asserted here.
     const bool float32 = tier == Tier::Float || tier == Tier::SimdFloat;
-    if (float32 && f.find("/cases/extreme/") != std::string::npos) { ++skipped; continue; }
+    if (float32 && f.find("/cases/extreme/") != std::string::npos) {
+      ++skipped;
+      continue;
+    }
     Scene s;
-    try { s = parse_case_file(f); } catch (const std::exception& e) { mm.add(f + ": does not parse: " + e.what()); continue; }
+    try {
+      s = parse_case_file(f);
+    } catch (const std::exception& e) {
+      mm.add(f + ": does not parse: " + e.what());
+      continue;
+    }
     const Oracle& o = oracle_for(s);
     RefOptions opt;
     opt.tier = tier;
@@ -211,11 +239,12 @@ std::vector<bool> written(const Image& img) {
 }
 
 void expect_same_decisions(const std::vector<RefRun>& runs) {
-  const RefRun& o = runs.back();   // MPFR
+  const RefRun& o = runs.back();  // MPFR
   for (size_t t = 0; t + 1 < runs.size(); ++t) {
     SCOPED_TRACE(std::string(tier_name(kAllTiers[t])));
     ASSERT_EQ(runs[t].out.primitives.size(), o.out.primitives.size());
-    for (size_t i = 0; i < o.out.primitives.size(); ++i) EXPECT_EQ(runs[t].out.primitives[i].kind, o.out.primitives[i].kind);
+    for (size_t i = 0; i < o.out.primitives.size(); ++i)
+      EXPECT_EQ(runs[t].out.primitives[i].kind, o.out.primitives[i].kind);
     EXPECT_EQ(runs[t].out.coverage, o.out.coverage);
     EXPECT_EQ(written(runs[t].out.image), written(o.out.image));
   }
@@ -261,13 +290,14 @@ TEST(TierTies, LineEndpointsOnDiamondEdgesAndSnapTiesDecideAlikeInEveryTier) {
   // Window = object coordinates (Ortho 0 16 0 16 on a 16x16 viewport: scale 2/16, offset -1, both
   // exact). Endpoints on diamond corners (1, 2.5) and edges (2.25, 3.25): |dx|+|dy| = 1/2 exactly;
   // endpoints at odd multiples of 1/512: ties of the 8-bit subpixel snap (round half to even).
-  std::string t = "@size 16 16\nMatrixMode PROJECTION\nOrtho 0 16 0 16 -1 1\nMatrixMode MODELVIEW\n"
-                  "Begin LINES\n"
-                  "Vertex 1 2.5\nVertex 9 2.5\n"
-                  "Vertex 2.25 3.25\nVertex 10.75 6\n"
-                  "Vertex 0x1.802p+1 0x1.406p+3\nVertex 0x1.c01p+3 0x1.803p+2\n"
-                  "Vertex 12.5 1\nVertex 12.5 13\n"
-                  "End\n";
+  std::string t =
+      "@size 16 16\nMatrixMode PROJECTION\nOrtho 0 16 0 16 -1 1\nMatrixMode MODELVIEW\n"
+      "Begin LINES\n"
+      "Vertex 1 2.5\nVertex 9 2.5\n"
+      "Vertex 2.25 3.25\nVertex 10.75 6\n"
+      "Vertex 0x1.802p+1 0x1.406p+3\nVertex 0x1.c01p+3 0x1.803p+2\n"
+      "Vertex 12.5 1\nVertex 12.5 13\n"
+      "End\n";
   auto runs = run_all_tiers(t, "diamond_edges");
   expect_same_decisions(runs);
   EXPECT_EQ(runs.back().out.primitives.size(), 4u);
@@ -276,9 +306,10 @@ TEST(TierTies, LineEndpointsOnDiamondEdgesAndSnapTiesDecideAlikeInEveryTier) {
 TEST(TierTies, CatalogueTieCasesDecideAlikeInEveryTier) {
   // The catalogue's own tie cases, where present (names from cases/extreme/).
   int found = 0;
-  for (const char* name : {"extreme/point_on_left_plane", "extreme/spot_cutoff90_on_edge", "extreme/line_endpoints_k512",
-                           "extreme/line_on_pixel_boundary", "extreme/line_pixel_centre_endpoints",
-                           "extreme/point_at_integer_coordinates", "extreme/spot_cutoff0_aligned"}) {
+  for (const char* name :
+       {"extreme/point_on_left_plane", "extreme/spot_cutoff90_on_edge", "extreme/line_endpoints_k512",
+        "extreme/line_on_pixel_boundary", "extreme/line_pixel_centre_endpoints", "extreme/point_at_integer_coordinates",
+        "extreme/spot_cutoff0_aligned"}) {
     const fs::path p = fs::path(FF_SOURCE_DIR) / "cases" / (std::string(name) + ".case");
     if (!fs::exists(p)) continue;
     ++found;

@@ -108,7 +108,8 @@ void add_run(CLI::App& app, RunArgs& a) {
               "a backend that cannot run does not make the run incomplete");
   r->add_flag("--warnings-fail", a.o.warningsFail, "QUALITY-WARNING counts as a failure");
   r->add_option("--bench-json", a.o.benchJson, "bench results to embed in the report (if the file exists)");
-  r->add_flag("--no-report", [&a](std::int64_t) { a.o.writeReport = false; }, "write no report.html");
+  r->add_flag(
+      "--no-report", [&a](std::int64_t) { a.o.writeReport = false; }, "write no report.html");
   r->add_option("--variant", a.o.variant,
                 "also draw each case with a named reference variant (phong: per-fragment lighting) beside the "
                 "reference and the implementation; never judged")
@@ -327,9 +328,10 @@ int ff_main(int argc, char** argv) {
   std::vector<std::string> exClassify;
   bool exClassifying = false;
   long exPrint = -1;
-  CLI::App* exp = app.add_subcommand("explore",
-                                     "differential random search: generate scenes, judge them as `run` does, reduce the "
-                                     "first scene of each new signature to DIR/found/<signature>.case");
+  CLI::App* exp =
+      app.add_subcommand("explore",
+                         "differential random search: generate scenes, judge them as `run` does, reduce the "
+                         "first scene of each new signature to DIR/found/<signature>.case");
   exp->footer(kExitStatus);
   exp->add_option("--backend,--backends", ex.backends, backend_help() + " (default osmesa)")
       ->delimiter(',')
@@ -349,7 +351,8 @@ int ff_main(int argc, char** argv) {
       ->check(cli::seconds(86400));
   exp->add_option("--max-reductions", ex.maxReductions, "new signatures reduced at most (default 40)")
       ->check(cli::whole_number("max-reductions", 0, 1000000));
-  exp->add_option("--root", ex.root, "project root holding cases/ and golden/ (default .)")->check(CLI::ExistingDirectory);
+  exp->add_option("--root", ex.root, "project root holding cases/ and golden/ (default .)")
+      ->check(CLI::ExistingDirectory);
   exp->add_flag("--quiet", ex.quiet, "no progress lines");
   exp->add_flag("--classify", exClassifying, "judge the given case files and print their signatures instead");
   exp->add_option("files", exClassify, "case files for --classify")->check(cli::existing_path());

@@ -21,14 +21,12 @@ std::string kind_of(mode_t m) {
   return "special file";
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) {
-  throw std::runtime_error(path + ": " + why);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& why) { throw std::runtime_error(path + ": " + why); }
 
 }  // namespace
 
 std::string file_kind(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return "";
   return kind_of(st.st_mode);
 }
@@ -36,7 +34,7 @@ std::string file_kind(const std::string& path) {
 std::string read_regular_file(const std::string& path, std::size_t maxBytes) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) fail(path, std::string("cannot open: ") + std::strerror(errno));
-  struct stat st{};
+  struct stat st {};
   if (::fstat(fd, &st) != 0) {
     const int e = errno;
     ::close(fd);
@@ -54,7 +52,7 @@ std::string read_regular_file(const std::string& path, std::size_t maxBytes) {
   std::string bytes;
   bytes.reserve(static_cast<std::size_t>(st.st_size));
   char buf[65536];
-  for (;;) {   // the size may change while we read: the limit holds for what is read
+  for (;;) {  // the size may change while we read: the limit holds for what is read
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n < 0) {

@@ -32,7 +32,7 @@ TEST(ReadRegularFile, ReadsARegularFileWhole) {
   fs::path d = scratch("ok");
   std::ofstream(d / "a.txt", std::ios::binary) << std::string("a\0b\n", 4);
   EXPECT_EQ(read_regular_file((d / "a.txt").string(), 4), std::string("a\0b\n", 4));
-  fs::create_symlink(d / "a.txt", d / "link.txt");   // a link to a regular file is that file
+  fs::create_symlink(d / "a.txt", d / "link.txt");  // a link to a regular file is that file
   EXPECT_EQ(read_regular_file((d / "link.txt").string(), 100).size(), 4u);
 }
 

@@ -21,7 +21,7 @@ int array_slot(gl::Enum a) {
     case gl::VERTEX_ARRAY: return 0;
     case gl::NORMAL_ARRAY: return 1;
     case gl::COLOR_ARRAY: return 2;
-    default: return 3;   // SECONDARY_COLOR_ARRAY
+    default: return 3;  // SECONDARY_COLOR_ARRAY
   }
 }
 constexpr const char* kSlotNames[] = {"VERTEX_ARRAY", "NORMAL_ARRAY", "COLOR_ARRAY", "SECONDARY_COLOR_ARRAY"};
@@ -29,8 +29,7 @@ constexpr const char* kSlotNames[] = {"VERTEX_ARRAY", "NORMAL_ARRAY", "COLOR_ARR
 // Reads a whole-number argument >= 0 (a count, index, stride or size).
 long whole(Parser& p, Args& a, const char* what) {
   const float f = a.integer();
-  p.require(f >= 0, a.line().number, a.last(), std::string(what) + " must not be negative",
-            "GL gives INVALID_VALUE");
+  p.require(f >= 0, a.line().number, a.last(), std::string(what) + " must not be negative", "GL gives INVALID_VALUE");
   return static_cast<long>(f);
 }
 
@@ -62,13 +61,14 @@ std::pair<std::string, long> block_ref(Parser& p, Args& a) {
 // mix types. Integer types take decimal integers within the type's range; FLOAT and DOUBLE take the
 // suite's numbers (binary32 values; DOUBLE stores that value exactly).
 void Parser::dir_array(const Line& L) {
-  const std::string usage = "expected: @array NAME FLOAT|DOUBLE|BYTE|UNSIGNED_BYTE|SHORT|UNSIGNED_SHORT|INT|UNSIGNED_INT v...";
+  const std::string usage =
+      "expected: @array NAME FLOAT|DOUBLE|BYTE|UNSIGNED_BYTE|SHORT|UNSIGNED_SHORT|INT|UNSIGNED_INT v...";
   if (L.tokens.size() < 3) fail(L.number, L.tokens.back().end(), "`@array` needs a name and a type", "@array", usage);
   const Token& name = L.tokens[1];
   if (name.text.find_first_of("+=") != std::string::npos || std::isdigit(static_cast<unsigned char>(name.text[0])))
     fail(L.number, name, "`" + name.text + "` is not an array name", "names are letters, digits and _");
   Args a(*this, L);
-  a.raw();   // the name
+  a.raw();  // the name
   a.usage("@array NAME TYPE v...");
   const gl::Enum type = a.enum_arg(kArrayType);
   auto& block = arrays[name.text];
@@ -81,8 +81,10 @@ void Parser::dir_array(const Line& L) {
   while (a.more()) {
     if (type == gl::FLOAT || type == gl::DOUBLE) {
       const float f = a.number();
-      if (type == gl::FLOAT) put(f);
-      else put(static_cast<double>(f));
+      if (type == gl::FLOAT)
+        put(f);
+      else
+        put(static_cast<double>(f));
       continue;
     }
     const Token& t = a.raw();
@@ -126,8 +128,8 @@ void parse_pointer(Parser& p, Args& a, Call& c) {
     size = whole(p, a, "SIZE");
     const long lo = slot == 0 ? 2 : 3, hi = slot == 3 ? 3 : 4;
     if (size < lo || size > hi)
-      p.fail(a.line().number, a.last(), cmd + " SIZE must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
-             "§2.8, Table 2.4");
+      p.fail(a.line().number, a.last(),
+             cmd + " SIZE must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "§2.8, Table 2.4");
   }
   const gl::Enum type = a.enum_arg(kArrayType);
   const bool ok = slot == 0   ? (type == gl::SHORT || type == gl::INT || type == gl::FLOAT || type == gl::DOUBLE)
@@ -169,7 +171,8 @@ void parse_draw_arrays(Parser& p, Args& a, Call& c) {
 // e = {mode, type}, v = {[start, end,] count, offset}, data = the index block.
 void parse_draw_elements(Parser& p, Args& a, Call& c) {
   const bool range = a.command().text == "DrawRangeElements";
-  a.usage(range ? "DrawRangeElements MODE start end count TYPE NAME[+OFFSET]" : "DrawElements MODE count TYPE NAME[+OFFSET]");
+  a.usage(range ? "DrawRangeElements MODE start end count TYPE NAME[+OFFSET]"
+                : "DrawElements MODE count TYPE NAME[+OFFSET]");
   c.e = {a.enum_arg(kMode)};
   long start = -1, end = -1;
   if (range) {
@@ -211,7 +214,8 @@ void Parser::check_draws() const {
       }
       if (d.start >= 0 && d.count > 0 && (lo < d.start || hi > d.end))
         fail(d.line, d.at, "an index lies outside [start, end]",
-             "DrawRangeElements promises every index in [" + std::to_string(d.start) + ", " + std::to_string(d.end) + "]");
+             "DrawRangeElements promises every index in [" + std::to_string(d.start) + ", " + std::to_string(d.end) +
+                 "]");
     }
     if (hi < 0 || d.count == 0) continue;
     for (int s = 0; s < 4; ++s) {
@@ -224,7 +228,9 @@ void Parser::check_draws() const {
       const long need = ptr.offset + hi * step + elem;
       const long have = static_cast<long>(arrays.at(ptr.block)->size());
       if (need > have)
-        fail(d.line, d.at, "element " + std::to_string(hi) + " of " + kSlotNames[s] + " lies past the end of @array `" + ptr.block + "`",
+        fail(d.line, d.at,
+             "element " + std::to_string(hi) + " of " + kSlotNames[s] + " lies past the end of @array `" + ptr.block +
+                 "`",
              "it needs " + std::to_string(need) + " bytes; the block has " + std::to_string(have));
     }
   }

@@ -11,52 +11,52 @@
 #include <cstdint>
 #include <string_view>
 
-#define FF_COMMANDS(X)                                                   \
-  X(Enable, false, parse_enable, 0, 0)                                   \
-  X(Disable, false, parse_enable, 0, 0)                                  \
-  X(Light, false, parse_light, 1, 4, 0, 0, 0)                            \
-  X(LightModel, false, parse_light_model, 0, 4, 0, 0, 0, 0)              \
-  X(Material, true, parse_material, 1, 4, 0, 0, 0)                       \
-  X(ColorMaterial, false, parse_color_material, 0, 0)                    \
-  X(FrontFace, false, parse_front_face, 0, 0)                            \
-  X(CullFace, false, parse_cull_face, 0, 0)                              \
-  X(ShadeModel, false, parse_shade_model, 0, 0)                          \
-  X(Normal, true, parse_normal, 3, 3)                                    \
-  X(Color, true, parse_color, 3, 4, 1)                                   \
-  X(SecondaryColor, true, parse_secondary, 3, 3)                         \
-  X(Vertex, true, parse_vertex, 2, 4, 0, 1)                              \
-  X(Begin, false, parse_begin, 0, 0)                                     \
-  X(End, true, parse_end, 0, 0)                                          \
-  X(MatrixMode, false, parse_matrix_mode, 0, 0)                          \
-  X(LoadIdentity, false, parse_no_args, 0, 0)                            \
-  X(LoadMatrix, false, parse_matrix16, 16, 16)                           \
-  X(MultMatrix, false, parse_matrix16, 16, 16)                           \
-  X(Translate, false, parse_xyz, 3, 3)                                   \
-  X(Rotate, false, parse_rotate, 4, 4)                                   \
-  X(Scale, false, parse_xyz, 3, 3)                                       \
-  X(Ortho, false, parse_ortho, 6, 6)                                     \
-  X(Frustum, false, parse_ortho, 6, 6)                                   \
-  X(LookAt, false, parse_look_at, 9, 9)                                  \
-  X(PushMatrix, false, parse_push, 0, 0)                                 \
-  X(PopMatrix, false, parse_pop, 0, 0)                                   \
-  X(Viewport, false, parse_rect, 4, 4)                                   \
-  X(Scissor, false, parse_rect, 4, 4)                                    \
-  X(DepthRange, false, parse_depth_range, 2, 2)                          \
-  X(ClipPlane, false, parse_clip_plane, 4, 4)                            \
-  X(PointSize, false, parse_size, 1, 1)                                  \
-  X(LineWidth, false, parse_size, 1, 1)                                  \
-  X(ClearColor, false, parse_clear_color, 4, 4)                          \
-  X(Clear, false, parse_clear, 0, 0)                                     \
-  X(BlendFunc, false, parse_blend_func, 0, 0)                            \
-  X(EnableClientState, false, parse_client_state, 0, 0)                  \
-  X(DisableClientState, false, parse_client_state, 0, 0)                 \
-  X(VertexPointer, false, parse_pointer, 3, 3)                           \
-  X(NormalPointer, false, parse_pointer, 3, 3)                           \
-  X(ColorPointer, false, parse_pointer, 3, 3)                            \
-  X(SecondaryColorPointer, false, parse_pointer, 3, 3)                   \
-  X(ArrayElement, true, parse_array_element, 1, 1)                       \
-  X(DrawArrays, false, parse_draw_arrays, 2, 2)                          \
-  X(DrawElements, false, parse_draw_elements, 2, 2)                      \
+#define FF_COMMANDS(X)                                      \
+  X(Enable, false, parse_enable, 0, 0)                      \
+  X(Disable, false, parse_enable, 0, 0)                     \
+  X(Light, false, parse_light, 1, 4, 0, 0, 0)               \
+  X(LightModel, false, parse_light_model, 0, 4, 0, 0, 0, 0) \
+  X(Material, true, parse_material, 1, 4, 0, 0, 0)          \
+  X(ColorMaterial, false, parse_color_material, 0, 0)       \
+  X(FrontFace, false, parse_front_face, 0, 0)               \
+  X(CullFace, false, parse_cull_face, 0, 0)                 \
+  X(ShadeModel, false, parse_shade_model, 0, 0)             \
+  X(Normal, true, parse_normal, 3, 3)                       \
+  X(Color, true, parse_color, 3, 4, 1)                      \
+  X(SecondaryColor, true, parse_secondary, 3, 3)            \
+  X(Vertex, true, parse_vertex, 2, 4, 0, 1)                 \
+  X(Begin, false, parse_begin, 0, 0)                        \
+  X(End, true, parse_end, 0, 0)                             \
+  X(MatrixMode, false, parse_matrix_mode, 0, 0)             \
+  X(LoadIdentity, false, parse_no_args, 0, 0)               \
+  X(LoadMatrix, false, parse_matrix16, 16, 16)              \
+  X(MultMatrix, false, parse_matrix16, 16, 16)              \
+  X(Translate, false, parse_xyz, 3, 3)                      \
+  X(Rotate, false, parse_rotate, 4, 4)                      \
+  X(Scale, false, parse_xyz, 3, 3)                          \
+  X(Ortho, false, parse_ortho, 6, 6)                        \
+  X(Frustum, false, parse_ortho, 6, 6)                      \
+  X(LookAt, false, parse_look_at, 9, 9)                     \
+  X(PushMatrix, false, parse_push, 0, 0)                    \
+  X(PopMatrix, false, parse_pop, 0, 0)                      \
+  X(Viewport, false, parse_rect, 4, 4)                      \
+  X(Scissor, false, parse_rect, 4, 4)                       \
+  X(DepthRange, false, parse_depth_range, 2, 2)             \
+  X(ClipPlane, false, parse_clip_plane, 4, 4)               \
+  X(PointSize, false, parse_size, 1, 1)                     \
+  X(LineWidth, false, parse_size, 1, 1)                     \
+  X(ClearColor, false, parse_clear_color, 4, 4)             \
+  X(Clear, false, parse_clear, 0, 0)                        \
+  X(BlendFunc, false, parse_blend_func, 0, 0)               \
+  X(EnableClientState, false, parse_client_state, 0, 0)     \
+  X(DisableClientState, false, parse_client_state, 0, 0)    \
+  X(VertexPointer, false, parse_pointer, 3, 3)              \
+  X(NormalPointer, false, parse_pointer, 3, 3)              \
+  X(ColorPointer, false, parse_pointer, 3, 3)               \
+  X(SecondaryColorPointer, false, parse_pointer, 3, 3)      \
+  X(ArrayElement, true, parse_array_element, 1, 1)          \
+  X(DrawArrays, false, parse_draw_arrays, 2, 2)             \
+  X(DrawElements, false, parse_draw_elements, 2, 2)         \
   X(DrawRangeElements, false, parse_draw_elements, 4, 4)
 
 namespace ff {

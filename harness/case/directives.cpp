@@ -11,8 +11,8 @@
 
 namespace ff::parse {
 
-constexpr std::string_view kDirectiveNames[] = {"@title",     "@tags",     "@size",       "@expect",
-                                                "@tolerance", "@requires", "@robustness", "@mesh", "@array"};
+constexpr std::string_view kDirectiveNames[] = {"@title",    "@tags",       "@size", "@expect", "@tolerance",
+                                                "@requires", "@robustness", "@mesh", "@array"};
 
 void Parser::directive(const Line& L) {
   const std::string& d = L.tokens[0].text;

@@ -35,9 +35,7 @@ std::vector<std::string_view> enum_names_of(gl::arg::Kinds kind) {
   return v;
 }
 
-std::string_view strip_gl_prefix(std::string_view name) {
-  return name.starts_with("GL_") ? name.substr(3) : name;
-}
+std::string_view strip_gl_prefix(std::string_view name) { return name.starts_with("GL_") ? name.substr(3) : name; }
 
 std::optional<gl::Enum> enum_value(std::string_view name) {
   name = strip_gl_prefix(name);
@@ -77,7 +75,7 @@ std::string nearest_name(std::string_view word, std::span<const std::string_view
   for (std::string_view c : candidates) {
     std::size_t d;
     if (w.size() >= 3 && c.size() >= w.size() && upper(c.substr(0, w.size())) == w) {
-      d = c.size() == w.size() ? 0 : 1;   // an abbreviation counts as 1 edit (the word itself as 0)
+      d = c.size() == w.size() ? 0 : 1;  // an abbreviation counts as 1 edit (the word itself as 0)
     } else {
       // The distance is at least the difference in length: a candidate that cannot beat the best
       // so far is skipped without the O(|w|·|c|) table (hints are built for every bad token).

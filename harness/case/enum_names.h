@@ -15,11 +15,11 @@ namespace ff {
 struct EnumName {
   std::string_view name;  // canonical spelling, no GL_ prefix
   gl::Enum value;
-  gl::arg::Kinds kinds;   // the arguments it may fill (ref/glenum.h)
+  gl::arg::Kinds kinds;  // the arguments it may fill (ref/glenum.h)
 };
 
-// Every enum the suite knows, in the order of ref/glenum.h's FF_GL_ENUMS. Values are not unique (POINTS == NO_ERROR == 0,
-// LIGHT0 == COLOR_BUFFER_BIT == 0x4000): a value's name depends on the argument it fills.
+// Every enum the suite knows, in the order of ref/glenum.h's FF_GL_ENUMS. Values are not unique (POINTS == NO_ERROR ==
+// 0, LIGHT0 == COLOR_BUFFER_BIT == 0x4000): a value's name depends on the argument it fills.
 std::span<const EnumName> all_enum_names();
 
 // The names that may fill an argument of this kind, in list order (for the parser and its hints).

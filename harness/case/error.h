@@ -19,7 +19,7 @@ struct UserError : std::runtime_error {
       : std::runtime_error(
             format(where, excerpt(msg, 4 * kExcerptBytes), excerpt(tok), excerpt(hnt, 12 * kExcerptBytes))),
         loc(std::move(where)),
-        token(excerpt(tok)),   // a hostile token is quoted, not echoed (harness/base/excerpt.h)
+        token(excerpt(tok)),  // a hostile token is quoted, not echoed (harness/base/excerpt.h)
         hint(std::move(hnt)) {}
 
   // Builds what(): location, message, then the token and hint lines when present.

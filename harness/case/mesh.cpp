@@ -16,9 +16,7 @@ namespace {
 using V3 = ref::Vec3<double>;
 
 // What GL will receive: each coordinate rounded to binary32 (round to nearest).
-V3 to_binary32(const V3& p) {
-  return V3(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
-}
+V3 to_binary32(const V3& p) { return V3(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)); }
 
 std::uint32_t add_vertex(TriMesh& m, const V3& p) {
   m.positions.push_back(to_binary32(p));
@@ -50,12 +48,12 @@ TriMesh tessellate_ellipsoid(const MeshSpec& s, double a, double b, double c) {
   auto at = [&](int ring, int j) { return ring0[ring] + static_cast<std::uint32_t>(j % s.slices); };
   const int rings = s.stacks - 1;
   for (int j = 0; j < s.slices; ++j) {
-    add_triangle(m, north, at(0, j), at(0, j + 1));                     // CCW seen from +z
-    for (int i = 0; i + 1 < rings; ++i) {                                  // band between ring i and i+1
+    add_triangle(m, north, at(0, j), at(0, j + 1));  // CCW seen from +z
+    for (int i = 0; i + 1 < rings; ++i) {            // band between ring i and i+1
       add_triangle(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
       add_triangle(m, at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
-    add_triangle(m, south, at(rings - 1, j + 1), at(rings - 1, j));      // CCW seen from -z
+    add_triangle(m, south, at(rings - 1, j + 1), at(rings - 1, j));  // CCW seen from -z
   }
   return m;
 }
@@ -70,9 +68,7 @@ TriMesh tessellate_torus(const MeshSpec& s) {
       const double rho = s.R + s.r * std::cos(v);
       add_vertex(m, V3(rho * std::cos(u), rho * std::sin(u), s.r * std::sin(v)));
     }
-  auto at = [&](int i, int j) {
-    return static_cast<std::uint32_t>((i % s.slices) * s.stacks + (j % s.stacks));
-  };
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % s.slices) * s.stacks + (j % s.stacks)); };
   for (int i = 0; i < s.slices; ++i)
     for (int j = 0; j < s.stacks; ++j) {  // du x dv points away from the tube's centre circle
       add_triangle(m, at(i, j), at(i + 1, j), at(i + 1, j + 1));
@@ -116,17 +112,14 @@ class MarchingTets {
         for (int k = 0; k < n_; ++k)
           for (const auto& t : tets) {
             std::array<std::size_t, 4> v{};
-            for (int q = 0; q < 4; ++q)
-              v[q] = id(i + corner[t[q]][0], j + corner[t[q]][1], k + corner[t[q]][2]);
+            for (int q = 0; q < 4; ++q) v[q] = id(i + corner[t[q]][0], j + corner[t[q]][1], k + corner[t[q]][2]);
             tet(v);
           }
     return std::move(m_);
   }
 
  private:
-  std::size_t id(int i, int j, int k) const {
-    return (static_cast<std::size_t>(i) * (n_ + 1) + j) * (n_ + 1) + k;
-  }
+  std::size_t id(int i, int j, int k) const { return (static_cast<std::size_t>(i) * (n_ + 1) + j) * (n_ + 1) + k; }
   V3 point(std::size_t id) const {
     const int k = static_cast<int>(id % (n_ + 1)), j = static_cast<int>(id / (n_ + 1) % (n_ + 1)),
               i = static_cast<int>(id / (n_ + 1) / (n_ + 1));
@@ -165,7 +158,7 @@ class MarchingTets {
       const std::size_t lone = ni == 1 ? in[0] : out[0];
       const auto& rest = ni == 1 ? out : in;
       oriented(edge_vertex(lone, rest[0]), edge_vertex(lone, rest[1]), edge_vertex(lone, rest[2]));
-    } else if (ni == 2) {      // two and two: a quad a-c, a-d, b-d, b-c split into two triangles
+    } else if (ni == 2) {  // two and two: a quad a-c, a-d, b-d, b-c split into two triangles
       const std::uint32_t ac = edge_vertex(in[0], out[0]), ad = edge_vertex(in[0], out[1]),
                           bd = edge_vertex(in[1], out[1]), bc = edge_vertex(in[1], out[0]);
       oriented(ac, ad, bd);
@@ -243,7 +236,8 @@ std::vector<Call> mesh_calls(const MeshSpec& s, int line, int column) {
   for (const ref::Triangle& t : m.triangles) {
     const V3 face = ref::face_normal<double>(m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]);
     for (std::uint32_t i : t) {
-      calls.push_back(make_call(Op::Normal, floats(s.normals == MeshNormals::Face ? face : perVertex[i]), line, column));
+      calls.push_back(
+          make_call(Op::Normal, floats(s.normals == MeshNormals::Face ? face : perVertex[i]), line, column));
       calls.push_back(make_call(Op::Vertex, floats(m.positions[i]), line, column));
     }
   }
@@ -260,10 +254,18 @@ struct MeshKey {
   unsigned kinds;  // bit per MeshKind
 };
 constexpr unsigned kAll = 0xF, kSph = 1, kEll = 2, kTor = 4, kImp = 8;
-constexpr MeshKey kMeshKeys[] = {
-    {"normals", kAll}, {"mode", kAll}, {"slices", kSph | kEll | kTor}, {"stacks", kSph | kEll | kTor},
-    {"grid", kImp}, {"surface", kImp}, {"radius", kSph | kImp}, {"a", kEll | kImp}, {"b", kEll | kImp},
-    {"c", kEll | kImp}, {"R", kTor | kImp}, {"r", kTor | kImp}};
+constexpr MeshKey kMeshKeys[] = {{"normals", kAll},
+                                 {"mode", kAll},
+                                 {"slices", kSph | kEll | kTor},
+                                 {"stacks", kSph | kEll | kTor},
+                                 {"grid", kImp},
+                                 {"surface", kImp},
+                                 {"radius", kSph | kImp},
+                                 {"a", kEll | kImp},
+                                 {"b", kEll | kImp},
+                                 {"c", kEll | kImp},
+                                 {"R", kTor | kImp},
+                                 {"r", kTor | kImp}};
 constexpr std::string_view kMeshKinds[] = {"sphere", "ellipsoid", "torus", "implicit"};
 
 }  // namespace
@@ -301,18 +303,30 @@ void set_mesh_key(MeshSpec& spec, const std::string& key, const std::string& val
   static constexpr std::string_view normalsNames[] = {"face", "average", "gradient"};
   static constexpr std::string_view modeNames[] = {"TRIANGLES"};
   static constexpr std::string_view surfaceNames[] = {"sphere", "ellipsoid", "torus"};
-  if (key == "normals") spec.normals = static_cast<MeshNormals>(choice(normalsNames));
-  else if (key == "mode") choice(modeNames);
-  else if (key == "surface") spec.surface = static_cast<MeshKind>(choice(surfaceNames));
-  else if (key == "slices") spec.slices = integer(3, 1024);
-  else if (key == "stacks") spec.stacks = integer(spec.kind == MeshKind::Torus ? 3 : 2, 1024);
-  else if (key == "grid") spec.grid = integer(2, 128);
-  else if (key == "radius") spec.radius = positive();
-  else if (key == "a") spec.a = positive();
-  else if (key == "b") spec.b = positive();
-  else if (key == "c") spec.c = positive();
-  else if (key == "R") spec.R = positive();
-  else spec.r = positive();
+  if (key == "normals")
+    spec.normals = static_cast<MeshNormals>(choice(normalsNames));
+  else if (key == "mode")
+    choice(modeNames);
+  else if (key == "surface")
+    spec.surface = static_cast<MeshKind>(choice(surfaceNames));
+  else if (key == "slices")
+    spec.slices = integer(3, 1024);
+  else if (key == "stacks")
+    spec.stacks = integer(spec.kind == MeshKind::Torus ? 3 : 2, 1024);
+  else if (key == "grid")
+    spec.grid = integer(2, 128);
+  else if (key == "radius")
+    spec.radius = positive();
+  else if (key == "a")
+    spec.a = positive();
+  else if (key == "b")
+    spec.b = positive();
+  else if (key == "c")
+    spec.c = positive();
+  else if (key == "R")
+    spec.R = positive();
+  else
+    spec.r = positive();
 }
 
 long mesh_triangle_count(const MeshSpec& spec) {

@@ -22,11 +22,11 @@ struct MeshSpec {
   MeshKind kind = MeshKind::Sphere;
   MeshKind surface = MeshKind::Sphere;  // implicit only: which f(x,y,z) = 0 it polygonizes
   MeshNormals normals = MeshNormals::Gradient;
-  int slices = 16, stacks = 8;          // sphere/ellipsoid: longitude x latitude; torus: ring x tube
-  int grid = 16;                        // implicit: grid cells per axis over the bounding box
-  double radius = 1;                    // sphere
-  double a = 1, b = 1, c = 1;           // ellipsoid semi-axes along x, y, z
-  double R = 1, r = 0.25;               // torus (axis z): ring radius, tube radius
+  int slices = 16, stacks = 8;  // sphere/ellipsoid: longitude x latitude; torus: ring x tube
+  int grid = 16;                // implicit: grid cells per axis over the bounding box
+  double radius = 1;            // sphere
+  double a = 1, b = 1, c = 1;   // ellipsoid semi-axes along x, y, z
+  double R = 1, r = 0.25;       // torus (axis z): ring radius, tube radius
 };
 
 // An indexed triangle mesh, CCW seen from outside. Positions hold binary32 values.
@@ -54,9 +54,9 @@ std::vector<std::string_view> mesh_keys_of(MeshKind kind);
 // column) when the value is out of range or of the wrong form.
 void set_mesh_key(MeshSpec& spec, const std::string& key, const std::string& value, const SourceLoc& at);
 
-// Triangles the spec makes at most (rounding may drop a degenerate one), counted before any work: sphere/ellipsoid 2*slices*(stacks-1) (two fans
-// of `slices` at the poles, 2*slices per inner band), torus 2*slices*stacks; implicit: its lattice
-// cells grid^3 bound the work instead (the result is counted after polygonizing), so -1.
+// Triangles the spec makes at most (rounding may drop a degenerate one), counted before any work: sphere/ellipsoid
+// 2*slices*(stacks-1) (two fans of `slices` at the poles, 2*slices per inner band), torus 2*slices*stacks; implicit:
+// its lattice cells grid^3 bound the work instead (the result is counted after polygonizing), so -1.
 long mesh_triangle_count(const MeshSpec& spec);
 
 // The calls @mesh expands to; each carries the directive's line and column.

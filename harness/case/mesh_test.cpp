@@ -147,7 +147,8 @@ TEST(Mesh, TorusNormalsPointOutOfTheTube) {
     const double rho = std::hypot(cen.x, cen.y);
     const V tube(2 * cen.x / rho, 2 * cen.y / rho, 0);
     EXPECT_GT(ref::dot<double>(ref::face_cross<double>(m.positions[tri[0]], m.positions[tri[1]], m.positions[tri[2]]),
-                               cen - tube), 0);
+                               cen - tube),
+              0);
   }
 }
 
@@ -175,7 +176,8 @@ TEST(Mesh, ImplicitSphereIsClosedOutwardAndOnTheSurface) {
   for (const V& p : m.positions) EXPECT_NEAR(len(p), 1.0, 1e-6);
   for (const ref::Triangle& t : m.triangles) {
     const V cen = (m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0;
-    EXPECT_GT(ref::dot<double>(ref::face_cross<double>(m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]), cen), 0);
+    EXPECT_GT(ref::dot<double>(ref::face_cross<double>(m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]), cen),
+              0);
   }
 }
 
@@ -201,7 +203,7 @@ TEST(Mesh, CallsCarryTheDirectiveLocation) {
 // depended on the build type. ref/strict_fp_test.cpp has the minimal case.)
 TEST(Mesh, PositionsAreBinary32Values) {
   auto is_binary32 = [](double d) {
-    volatile float f = static_cast<float>(d);   // rounding through memory: the optimiser keeps it
+    volatile float f = static_cast<float>(d);  // rounding through memory: the optimiser keeps it
     return static_cast<double>(f) == d;
   };
   MeshSpec sphere;

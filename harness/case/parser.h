@@ -14,9 +14,9 @@ namespace ff {
 // defaults keep a case under ~200 MB; the catalogue's largest mesh has 256 triangles. Over a limit is
 // a UserError at the @mesh line that says which key to lower.
 struct ParseLimits {
-  long maxMeshTriangles = 1L << 15;   // sphere/ellipsoid/torus: counted before tessellating;
-                                      // implicit: the polygonized result
-  long maxImplicitCells = 128L * 128 * 128;   // implicit: grid^3 lattice cells (grid <= 128)
+  long maxMeshTriangles = 1L << 15;          // sphere/ellipsoid/torus: counted before tessellating;
+                                             // implicit: the polygonized result
+  long maxImplicitCells = 128L * 128 * 128;  // implicit: grid^3 lattice cells (grid <= 128)
 };
 
 // Parses a case's text; `file` names it in errors and decides Scene::name and expectFail.

@@ -100,14 +100,14 @@ class Parser {
     int line = 0;
     Token at;
     Pointer arrays[4];
-    long first = 0, count = 0;   // DrawArrays / ArrayElement: elements first..first+count-1
-    std::string indexBlock;      // DrawElements: the indices' block, type and offset
+    long first = 0, count = 0;  // DrawArrays / ArrayElement: elements first..first+count-1
+    std::string indexBlock;     // DrawElements: the indices' block, type and offset
     gl::Enum indexType = 0;
     long indexOffset = 0;
-    long start = -1, end = -1;   // DrawRangeElements: every index must lie in [start, end]
+    long start = -1, end = -1;  // DrawRangeElements: every index must lie in [start, end]
   };
   std::map<std::string, std::shared_ptr<std::vector<std::uint8_t>>> arrays;
-  Pointer pointers[4];   // VERTEX_ARRAY, NORMAL_ARRAY, COLOR_ARRAY, SECONDARY_COLOR_ARRAY
+  Pointer pointers[4];  // VERTEX_ARRAY, NORMAL_ARRAY, COLOR_ARRAY, SECONDARY_COLOR_ARRAY
   std::vector<DrawCheck> drawChecks;
   void dir_array(const Line& L);
   void check_draws() const;

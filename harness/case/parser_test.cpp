@@ -25,9 +25,9 @@ UserError error_of(const std::string& text, const std::string& file = "t.case", 
   return UserError({file, -1, -1}, "parsed without error");
 }
 
-#define EXPECT_ERROR_AT(err, LINE, COL)       \
-  do {                                        \
-    EXPECT_EQ((err).loc.line, LINE) << (err).what(); \
+#define EXPECT_ERROR_AT(err, LINE, COL)               \
+  do {                                                \
+    EXPECT_EQ((err).loc.line, LINE) << (err).what();  \
     EXPECT_EQ((err).loc.column, COL) << (err).what(); \
   } while (0)
 
@@ -116,8 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
                       RangeCase{"Light LIGHT0 SPOT_CUTOFF 179\n", 1, 26, "INVALID_VALUE"},
                       RangeCase{"Light LIGHT0 SPOT_EXPONENT 129\n", 1, 28, "[0, 128]"},
                       RangeCase{"Light LIGHT0 LINEAR_ATTENUATION -0.5\n", 1, 33, "negative attenuation"},
-                      RangeCase{"PointSize 0\n", 1, 11, "size <= 0"},
-                      RangeCase{"LineWidth -1\n", 1, 11, "size <= 0"},
+                      RangeCase{"PointSize 0\n", 1, 11, "size <= 0"}, RangeCase{"LineWidth -1\n", 1, 11, "size <= 0"},
                       RangeCase{"Viewport 0 0 -1 64\n", 1, 14, "negative size"},
                       RangeCase{"Scissor 0 0 64 -2\n", 1, 16, "negative size"},
                       RangeCase{"Frustum -1 1 -1 1 0 10\n", 1, 1, "INVALID_VALUE"},
@@ -285,7 +284,8 @@ TEST(Parser, DefaultExpectationsAreVerticesCoverageColor) {
 }
 
 TEST(Parser, CrLfAndCommentsAnywhere) {
-  const Scene s = parse_case_text("Enable LIGHTING#no space needed\r\n\r\n# only a comment\r\nDisable LIGHTING\r\n", "t.case");
+  const Scene s =
+      parse_case_text("Enable LIGHTING#no space needed\r\n\r\n# only a comment\r\nDisable LIGHTING\r\n", "t.case");
   ASSERT_EQ(s.calls.size(), 2u);
   EXPECT_EQ(s.calls[1].line, 4);
 }
@@ -321,24 +321,24 @@ TEST(ParserError, MeshUnknownKindKeyAndValue) {
 // Hand counts: a sphere has 2*slices*(stacks-1) triangles (slices=1024 stacks=1024: 2,095,104), a
 // torus 2*slices*stacks; "at most" is inclusive.
 TEST(ParserError, MeshOverItsSizeLimitNamesTheKeyToLower) {
-  UserError e = error_of("@mesh sphere slices=1024 stacks=1024\n");   // default limit 32,768
+  UserError e = error_of("@mesh sphere slices=1024 stacks=1024\n");  // default limit 32,768
   EXPECT_ERROR_AT(e, 1, 14);
   EXPECT_THAT(e.what(), HasSubstr("2095104 triangles; at most 32768"));
   EXPECT_THAT(e.hint, HasSubstr("slices= or stacks="));
   ParseLimits small;
-  small.maxMeshTriangles = 8;                                          // sphere 4x2: exactly 8
+  small.maxMeshTriangles = 8;  // sphere 4x2: exactly 8
   EXPECT_NO_THROW(parse_case_text("@mesh sphere slices=4 stacks=2\n", "t.case", small));
   e = error_of("@mesh sphere slices=4 stacks=3\n", "t.case", small);  // 16 triangles
   EXPECT_ERROR_AT(e, 1, 14);
-  e = error_of("@mesh torus stacks=3 slices=3\n", "t.case", small);    // 18 triangles; slices= at col 22
+  e = error_of("@mesh torus stacks=3 slices=3\n", "t.case", small);  // 18 triangles; slices= at col 22
   EXPECT_ERROR_AT(e, 1, 22);
-  small.maxImplicitCells = 1000;                                       // grid=10: exactly 1000 cells
+  small.maxImplicitCells = 1000;  // grid=10: exactly 1000 cells
   small.maxMeshTriangles = 1L << 18;
   EXPECT_NO_THROW(parse_case_text("@mesh implicit grid=10\n", "t.case", small));
   e = error_of("@mesh implicit grid=11\n", "t.case", small);
   EXPECT_ERROR_AT(e, 1, 16);
   EXPECT_THAT(e.what(), HasSubstr("1331 cells; at most 1000"));
-  small.maxMeshTriangles = 10;                                         // a closed polygonized sphere has more
+  small.maxMeshTriangles = 10;  // a closed polygonized sphere has more
   e = error_of("@mesh implicit grid=8\n", "t.case", small);
   EXPECT_ERROR_AT(e, 1, 1);
   EXPECT_THAT(e.what(), HasSubstr("triangles; at most 10"));
@@ -352,7 +352,8 @@ TEST(ParserError, MeshInsideBeginEnd) {
 
 TEST(Parser, MeshExpandsIntoCallsAtTheDirectivesLocation) {
   // slices=4 stacks=2: 4 triangles per pole cap, 8 triangles, 24 corners -> 1 + 24*2 + 1 calls.
-  const Scene s = parse_case_text("Enable LIGHTING\n  @mesh sphere slices=4 stacks=2 radius=0.5\nDisable LIGHTING\n", "t.case");
+  const Scene s =
+      parse_case_text("Enable LIGHTING\n  @mesh sphere slices=4 stacks=2 radius=0.5\nDisable LIGHTING\n", "t.case");
   ASSERT_EQ(s.calls.size(), 1u + 50u + 1u);
   for (std::size_t i = 1; i <= 50; ++i) {
     EXPECT_EQ(s.calls[i].line, 2);
@@ -398,7 +399,8 @@ TEST(ParserFuzz, MutantsParseOrReportALocatedUserError) {
       ++errors;
       std::vector<std::size_t> lengths;
       std::size_t start = 0;
-      for (std::size_t nl; (nl = t.find('\n', start)) != std::string::npos; start = nl + 1) lengths.push_back(nl - start);
+      for (std::size_t nl; (nl = t.find('\n', start)) != std::string::npos; start = nl + 1)
+        lengths.push_back(nl - start);
       if (start < t.size()) lengths.push_back(t.size() - start);
       ASSERT_GE(e.loc.line, 1) << t;
       ASSERT_LE(static_cast<std::size_t>(e.loc.line), lengths.size()) << t;

@@ -7,64 +7,64 @@
 #include <string_view>
 
 // X(NAME, WHERE): NAME as a case file would spell it; WHERE: the section and what it governs.
-#define FF_REFUSED_ENUMS(X)                                                  \
-  X(POINT_SMOOTH, "§3.3.2 antialiased points")                               \
-  X(LINE_SMOOTH, "§3.4.2 antialiased lines")                                 \
-  X(POLYGON_SMOOTH, "§3.5.6 antialiased polygons")                           \
-  X(MULTISAMPLE, "§3.2.1 multisampling")                                     \
-  X(DITHER, "§4.1.9 dithering")                                              \
-  X(DEPTH_TEST, "§4.1.6 the depth buffer test")                              \
-  X(LINE_STIPPLE, "§3.4.2 line stipple")                                     \
-  X(POLYGON_STIPPLE, "§3.5.5 polygon stipple")                               \
-  X(POLYGON_OFFSET_FILL, "§3.5.5 polygon offset")                            \
-  X(ALPHA_TEST, "§4.1.4 the alpha test")                                     \
-  X(STENCIL_TEST, "§4.1.5 the stencil test")                                 \
-  X(FOG, "§3.10 fog")                                                        \
-  X(TEXTURE_1D, "§3.8 texturing")                                            \
-  X(TEXTURE_2D, "§3.8 texturing")                                            \
-  X(COLOR_LOGIC_OP, "§4.1.10 logical operation")                             \
-  X(AUTO_NORMAL, "§5.1 evaluators")                                          \
+#define FF_REFUSED_ENUMS(X)                        \
+  X(POINT_SMOOTH, "§3.3.2 antialiased points")     \
+  X(LINE_SMOOTH, "§3.4.2 antialiased lines")       \
+  X(POLYGON_SMOOTH, "§3.5.6 antialiased polygons") \
+  X(MULTISAMPLE, "§3.2.1 multisampling")           \
+  X(DITHER, "§4.1.9 dithering")                    \
+  X(DEPTH_TEST, "§4.1.6 the depth buffer test")    \
+  X(LINE_STIPPLE, "§3.4.2 line stipple")           \
+  X(POLYGON_STIPPLE, "§3.5.5 polygon stipple")     \
+  X(POLYGON_OFFSET_FILL, "§3.5.5 polygon offset")  \
+  X(ALPHA_TEST, "§4.1.4 the alpha test")           \
+  X(STENCIL_TEST, "§4.1.5 the stencil test")       \
+  X(FOG, "§3.10 fog")                              \
+  X(TEXTURE_1D, "§3.8 texturing")                  \
+  X(TEXTURE_2D, "§3.8 texturing")                  \
+  X(COLOR_LOGIC_OP, "§4.1.10 logical operation")   \
+  X(AUTO_NORMAL, "§5.1 evaluators")                \
   X(VERTEX_PROGRAM_POINT_SIZE, "§2.15 vertex shaders")
 
-#define FF_REFUSED_COMMANDS(X)                                               \
-  X(PolygonMode, "§3.5.4 polygon rasterization modes")                       \
-  X(EdgeFlag, "§2.6.2 polygon edges")                                        \
-  X(LineStipple, "§3.4.2 line stipple")                                      \
-  X(ProvokingVertex, "GL 3.2 §2.18 / EXT_provoking_vertex flat shading")     \
-  X(DepthFunc, "§4.1.6 the depth buffer test")                               \
-  X(DepthMask, "§4.2.2 the depth buffer mask")                               \
-  X(ClearDepth, "§4.2.3 clearing the depth buffer")                          \
-  X(PointParameter, "§3.3 point parameters")                                 \
-  X(RasterPos, "§2.13 the current raster position")                          \
-  X(NewList, "§5.4 display lists")                                           \
-  X(EndList, "§5.4 display lists")                                           \
-  X(CallList, "§5.4 display lists")                                          \
-  X(PushAttrib, "§6.1.14 attribute stacks")                                  \
-  X(PopAttrib, "§6.1.14 attribute stacks")                                   \
-  X(PushClientAttrib, "§6.1.14 attribute stacks")                            \
-  X(BindBuffer, "§2.9 buffer objects")                                       \
-  X(BufferData, "§2.9 buffer objects")                                       \
-  X(PopClientAttrib, "§6.1.14 attribute stacks")                             \
-  X(TexCoord, "§3.8 texturing")                                              \
-  X(MultiTexCoord, "§3.8 texturing")                                         \
-  X(Fog, "§3.10 fog")                                                        \
-  X(FogCoord, "§3.10 fog")                                                   \
-  X(Index, "§2.7 colour index mode")                                         \
-  X(Rect, "§2.10 rectangles")                                                \
-  X(Bitmap, "§3.7 bitmaps")                                                  \
-  X(DrawPixels, "§3.6 pixel rectangles")                                     \
-  X(PolygonOffset, "§3.5.5 polygon offset")                                  \
-  X(PolygonStipple, "§3.5.5 polygon stipple")                                \
-  X(AlphaFunc, "§4.1.4 the alpha test")                                      \
-  X(StencilFunc, "§4.1.5 the stencil test")                                  \
-  X(LogicOp, "§4.1.10 logical operation")                                    \
-  X(ColorMask, "§4.2.2 buffer masks")                                        \
-  X(BlendEquation, "§4.1.8 blend equations other than FUNC_ADD")             \
-  X(BlendColor, "§4.1.8 constant blend colour")                              \
-  X(Hint, "§5.6 hints")                                                      \
-  X(TexImage2D, "§3.8 texturing")                                            \
-  X(EvalCoord, "§5.1 evaluators")                                            \
-  X(VertexAttrib, "§2.7 generic vertex attributes")                          \
+#define FF_REFUSED_COMMANDS(X)                                           \
+  X(PolygonMode, "§3.5.4 polygon rasterization modes")                   \
+  X(EdgeFlag, "§2.6.2 polygon edges")                                    \
+  X(LineStipple, "§3.4.2 line stipple")                                  \
+  X(ProvokingVertex, "GL 3.2 §2.18 / EXT_provoking_vertex flat shading") \
+  X(DepthFunc, "§4.1.6 the depth buffer test")                           \
+  X(DepthMask, "§4.2.2 the depth buffer mask")                           \
+  X(ClearDepth, "§4.2.3 clearing the depth buffer")                      \
+  X(PointParameter, "§3.3 point parameters")                             \
+  X(RasterPos, "§2.13 the current raster position")                      \
+  X(NewList, "§5.4 display lists")                                       \
+  X(EndList, "§5.4 display lists")                                       \
+  X(CallList, "§5.4 display lists")                                      \
+  X(PushAttrib, "§6.1.14 attribute stacks")                              \
+  X(PopAttrib, "§6.1.14 attribute stacks")                               \
+  X(PushClientAttrib, "§6.1.14 attribute stacks")                        \
+  X(BindBuffer, "§2.9 buffer objects")                                   \
+  X(BufferData, "§2.9 buffer objects")                                   \
+  X(PopClientAttrib, "§6.1.14 attribute stacks")                         \
+  X(TexCoord, "§3.8 texturing")                                          \
+  X(MultiTexCoord, "§3.8 texturing")                                     \
+  X(Fog, "§3.10 fog")                                                    \
+  X(FogCoord, "§3.10 fog")                                               \
+  X(Index, "§2.7 colour index mode")                                     \
+  X(Rect, "§2.10 rectangles")                                            \
+  X(Bitmap, "§3.7 bitmaps")                                              \
+  X(DrawPixels, "§3.6 pixel rectangles")                                 \
+  X(PolygonOffset, "§3.5.5 polygon offset")                              \
+  X(PolygonStipple, "§3.5.5 polygon stipple")                            \
+  X(AlphaFunc, "§4.1.4 the alpha test")                                  \
+  X(StencilFunc, "§4.1.5 the stencil test")                              \
+  X(LogicOp, "§4.1.10 logical operation")                                \
+  X(ColorMask, "§4.2.2 buffer masks")                                    \
+  X(BlendEquation, "§4.1.8 blend equations other than FUNC_ADD")         \
+  X(BlendColor, "§4.1.8 constant blend colour")                          \
+  X(Hint, "§5.6 hints")                                                  \
+  X(TexImage2D, "§3.8 texturing")                                        \
+  X(EvalCoord, "§5.1 evaluators")                                        \
+  X(VertexAttrib, "§2.7 generic vertex attributes")                      \
   X(UseProgram, "§2.15 shaders")
 
 namespace ff {

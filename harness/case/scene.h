@@ -21,7 +21,6 @@ struct SourceLoc {
   std::string str() const { return file + ":" + std::to_string(line) + ":" + std::to_string(column); }
 };
 
-
 // One call. `e` holds enum arguments in order, `v` the numeric ones in order, complete (every
 // optional value filled in by complete_call, harness/case/commands.h).
 // Examples: Light LIGHT0 POSITION 0 0 1 0 -> e={LIGHT0, POSITION}, v={0,0,1,0}
@@ -44,11 +43,11 @@ struct FuzzyBudget {
 };
 
 struct Expectations {
-  bool vertices = false;               // @expect vertices
-  bool coverage = false;               // @expect coverage
-  bool color = false;                  // @expect color   (colour of covered pixels)
-  std::optional<FuzzyBudget> image;    // @expect image fuzzy maxDifference=a-b totalPixels=c-d
-  bool noCrash = false;                // @expect defined  (robustness: a defined verdict only)
+  bool vertices = false;             // @expect vertices
+  bool coverage = false;             // @expect coverage
+  bool color = false;                // @expect color   (colour of covered pixels)
+  std::optional<FuzzyBudget> image;  // @expect image fuzzy maxDifference=a-b totalPixels=c-d
+  bool noCrash = false;              // @expect defined  (robustness: a defined verdict only)
 };
 
 // @tolerance NAME VALUE reason...   (NAME: color, position, depth; in the unit documented)
@@ -60,17 +59,17 @@ struct ToleranceOverride {
 };
 
 struct Scene {
-  std::string file;     // path as given (relative to the repo when run from it)
-  std::string name;     // readable id: folder/stem
+  std::string file;  // path as given (relative to the repo when run from it)
+  std::string name;  // readable id: folder/stem
   std::string title;
   std::vector<std::string> tags;
   int width = 64, height = 64;
   std::vector<Call> calls;
   Expectations expect;
   std::vector<ToleranceOverride> tolerances;
-  std::vector<std::string> requires_;   // "GL 2.1", "GL_ARB_xxx"
-  bool expectFail = false;              // *.expect_fail.case: must FAIL against the reference
-  std::string text;                     // the file's text, for reports
+  std::vector<std::string> requires_;  // "GL 2.1", "GL_ARB_xxx"
+  bool expectFail = false;             // *.expect_fail.case: must FAIL against the reference
+  std::string text;                    // the file's text, for reports
 };
 
 }  // namespace ff

@@ -33,7 +33,6 @@ double now_seconds() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-
 // One line: no newlines, no '#' (a case-file comment would end there).
 std::string one_line(std::string s, size_t max = 300) {
   for (char& c : s)

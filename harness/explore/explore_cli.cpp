@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-
 #include "harness/explore/explore.h"
 #include "harness/explore/generator.h"
 

@@ -38,7 +38,11 @@ int bless_cases(const BlessOptions& a) {
         Scene s = parse_case_file(files[i]);
         std::optional<Golden> old;
         if (a.staleOnly) {
-          try { old = load_golden(a.root, s); } catch (const std::exception&) { old.reset(); }
+          try {
+            old = load_golden(a.root, s);
+          } catch (const std::exception&) {
+            old.reset();
+          }
         }
         if (old && !golden_is_stale(*old, s)) {
           status = "fresh, kept";
@@ -56,7 +60,8 @@ int bless_cases(const BlessOptions& a) {
       }
       std::lock_guard<std::mutex> lock(printMutex);
       ++done;
-      std::printf("[%4zu/%zu] %6.2f s  %s  (%s)\n", done, files.size(), seconds_since(c0), status.c_str(), files[i].c_str());
+      std::printf("[%4zu/%zu] %6.2f s  %s  (%s)\n", done, files.size(), seconds_since(c0), status.c_str(),
+                  files[i].c_str());
       std::fflush(stdout);
     }
   };
@@ -64,7 +69,8 @@ int bless_cases(const BlessOptions& a) {
   for (int j = 0; j < std::min<int>(a.jobs, int(std::max<size_t>(files.size(), 1))); ++j) pool.emplace_back(work);
   for (auto& t : pool) t.join();
   std::printf("bless: %d written, %d kept, %d failed, %zu cases, tier %s, %d jobs, %.1f s total\n", written.load(),
-              skipped.load(), failed.load(), files.size(), std::string(tier_name(a.tier)).c_str(), a.jobs, seconds_since(t0));
+              skipped.load(), failed.load(), files.size(), std::string(tier_name(a.tier)).c_str(), a.jobs,
+              seconds_since(t0));
   return failed.load();
 }
 

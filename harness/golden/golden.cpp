@@ -64,11 +64,14 @@ bool image_is_zero(const Image& img) {
 
 // Run-length encoding of a per-pixel byte map (the coverage classes, the writer counts):
 // "<name> <runs>" then "<value>:<count>" tokens, 16 per line.
-template <class T> std::string rle_record(const char* name, const std::vector<T>& values) {
+template <class T>
+std::string rle_record(const char* name, const std::vector<T>& values) {
   std::vector<std::pair<int, size_t>> runs;
   for (T c : values) {
-    if (!runs.empty() && runs.back().first == int(c)) ++runs.back().second;
-    else runs.push_back({int(c), 1});
+    if (!runs.empty() && runs.back().first == int(c))
+      ++runs.back().second;
+    else
+      runs.push_back({int(c), 1});
   }
   std::string s = std::string(name) + " " + std::to_string(runs.size()) + "\n";
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -87,7 +90,10 @@ std::string image_hex_record(const Image& img) {
       if (p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0 && !std::signbit(p[0] + p[1] + p[2] + p[3])) continue;
       ++n;
       body += std::to_string(x) + " " + std::to_string(y);
-      for (int k = 0; k < 4; ++k) { body += ' '; body += hex_double(p[k]); }
+      for (int k = 0; k < 4; ++k) {
+        body += ' ';
+        body += hex_double(p[k]);
+      }
       body += "\n";
     }
   return std::string("image hex ") + std::to_string(n) + "\n" + body;
@@ -110,7 +116,8 @@ void write_exr(const Image& img, const std::string& path) {
     // EXR rows run top to bottom; ff::Image row 0 is the bottom.
     const std::ptrdiff_t row = std::ptrdiff_t(img.width) * 4 * sizeof(float);
     const float* last = img.rgba.data() + size_t(img.height - 1) * img.width * 4;
-    if (!out->write_image(OIIO::TypeDesc::FLOAT, last, OIIO::AutoStride, -row)) throw std::runtime_error(tmp + ": " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, last, OIIO::AutoStride, -row))
+      throw std::runtime_error(tmp + ": " + out->geterror());
     out->close();
   });
 }
@@ -131,8 +138,8 @@ void read_exr(const std::string& path, Image& img) {
   if (!in) throw std::runtime_error(path + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width != img.width || spec.height != img.height || spec.nchannels != 4)
-    throw std::runtime_error(path + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
-                             std::to_string(spec.nchannels) + ", golden says " + std::to_string(img.width) + "x" +
+    throw std::runtime_error(path + ": image is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                             "x" + std::to_string(spec.nchannels) + ", golden says " + std::to_string(img.width) + "x" +
                              std::to_string(img.height) + "x4");
   const std::ptrdiff_t row = std::ptrdiff_t(img.width) * 4 * sizeof(float);
   float* last = img.rgba.data() + size_t(img.height - 1) * img.width * 4;
@@ -182,8 +189,8 @@ std::string golden_text(const Golden& g, const std::string& imageRecord) {
   t += std::string("ref-version ") + g.refVersion + "\n";
   t += std::string("tier ") + g.tier + "\n";
   t += std::string("size ") + std::to_string(g.out.image.width) + " " + std::to_string(g.out.image.height) + "\n";
-  t += std::string("bounds ") + hex_double(g.bounds.color) + " " + hex_double(g.bounds.position) + " " + hex_double(g.bounds.depth) +
-       " " + hex_double(g.bounds.gradient) + "\n";
+  t += std::string("bounds ") + hex_double(g.bounds.color) + " " + hex_double(g.bounds.position) + " " +
+       hex_double(g.bounds.depth) + " " + hex_double(g.bounds.gradient) + "\n";
   t += std::string("derivation ") + one_line(g.bounds.derivation) + "\n";
   t += std::string("color-ties ") + std::to_string(g.bounds.colorTieDraws.size());
   for (int d : g.bounds.colorTieDraws) t += " " + std::to_string(d);
@@ -192,11 +199,18 @@ std::string golden_text(const Golden& g, const std::string& imageRecord) {
   for (auto e : g.out.glErrors) t += std::string(" ") + std::to_string(e);
   t += std::string("\nprimitives ") + std::to_string(g.out.primitives.size()) + "\n";
   for (const OutPrimitive& p : g.out.primitives) {
-    t += std::string("p ") + std::to_string(int(p.kind)) + " " + std::to_string(p.drawIndex) + " " + std::to_string(p.v.size()) + "\n";
+    t += std::string("p ") + std::to_string(int(p.kind)) + " " + std::to_string(p.drawIndex) + " " +
+         std::to_string(p.v.size()) + "\n";
     for (const OutVertex& v : p.v) {
       t += std::string("v ") + hex_double(v.x) + " " + hex_double(v.y) + " " + hex_double(v.z) + " " + hex_double(v.w);
-      for (double c : v.color) { t += ' '; t += hex_double(c); }
-      for (double c : v.secondary) { t += ' '; t += hex_double(c); }
+      for (double c : v.color) {
+        t += ' ';
+        t += hex_double(c);
+      }
+      for (double c : v.secondary) {
+        t += ' ';
+        t += hex_double(c);
+      }
       t += "\n";
     }
   }
@@ -280,8 +294,14 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
       auto v = words(next("v"));
       if (v.size() != 12) throw fail("v needs 12 numbers");
       OutVertex o;
-      o.x = num(v[0]); o.y = num(v[1]); o.z = num(v[2]); o.w = num(v[3]);
-      for (int k = 0; k < 4; ++k) { o.color[k] = num(v[4 + k]); o.secondary[k] = num(v[8 + k]); }
+      o.x = num(v[0]);
+      o.y = num(v[1]);
+      o.z = num(v[2]);
+      o.w = num(v[3]);
+      for (int k = 0; k < 4; ++k) {
+        o.color[k] = num(v[4 + k]);
+        o.secondary[k] = num(v[8 + k]);
+      }
       prim.v.push_back(o);
     }
     g.out.primitives.push_back(std::move(prim));
@@ -303,7 +323,8 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
       }
     }
     if (runs && out.size() != pixels)
-      throw fail(std::string(key) + " covers " + std::to_string(out.size()) + " of " + std::to_string(pixels) + " pixels");
+      throw fail(std::string(key) + " covers " + std::to_string(out.size()) + " of " + std::to_string(pixels) +
+                 " pixels");
   };
   rle("coverage", static_cast<size_t>(Coverage::Must), g.out.coverage);
   rle("writers", 255, g.out.writers);
@@ -339,7 +360,7 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
 std::optional<Golden> load_golden(const std::string& root, const Scene& s) {
   const std::string path = golden_path(root, s);
   std::error_code ec;
-  if (!fs::exists(fs::symlink_status(path, ec))) return std::nullopt;   // a dangling link is not "absent"
+  if (!fs::exists(fs::symlink_status(path, ec))) return std::nullopt;  // a dangling link is not "absent"
   std::string exr;
   Golden g = parse_golden_text(read_regular_file(path, kMaxGoldenBytes), path, &exr);
   if (g.caseName != s.name)
@@ -351,9 +372,11 @@ std::optional<Golden> load_golden(const std::string& root, const Scene& s) {
 std::string golden_staleness(const Golden& g, const Scene& s) {
   std::string why;
   const std::string h = case_input_hash(s);
-  if (g.inputHash != h) why = std::string("case text or its generated calls changed (") + g.inputHash + " -> " + h + ")";
+  if (g.inputHash != h)
+    why = std::string("case text or its generated calls changed (") + g.inputHash + " -> " + h + ")";
   if (g.refVersion != kRefVersion)
-    why += (why.empty() ? "" : "; ") + std::string("reference version ") + g.refVersion + " -> " + std::string(kRefVersion);
+    why += (why.empty() ? "" : "; ") + std::string("reference version ") + g.refVersion + " -> " +
+           std::string(kRefVersion);
   return why;
 }
 
@@ -389,6 +412,8 @@ void write_golden(const std::string& root, const Scene& s, const RefRun& run, Ti
   write_file_atomic(path.string(), golden_text(g, imageRecord));
 }
 
-void write_golden(const std::string& root, const Scene& s, const RefRun& run) { write_golden(root, s, run, Tier::Mpfr); }
+void write_golden(const std::string& root, const Scene& s, const RefRun& run) {
+  write_golden(root, s, run, Tier::Mpfr);
+}
 
 }  // namespace ff

@@ -17,8 +17,8 @@
 //   primitives <n>
 //   p <kind 0-3> <drawIndex> <nverts>                  then nverts lines:
 //   v <x> <y> <z> <w> <r> <g> <b> <a> <sr> <sg> <sb> <sa>
-//   coverage <nruns>                                    then lines of runs "<class>:<count>" (class 0 MustNot, 1 May, 2 Near, 3 Must)
-//   writers <nruns>                                     then runs "<n>:<count>": Outputs::writers (0-255)
+//   coverage <nruns>                                    then lines of runs "<class>:<count>" (class 0 MustNot, 1 May, 2
+//   Near, 3 Must) writers <nruns>                                     then runs "<n>:<count>": Outputs::writers (0-255)
 //   image none | image exr <stem>.exr | image hex <npixels>   then "<x> <y> <r> <g> <b> <a>" lines (hex)
 //   end
 #pragma once
@@ -49,14 +49,14 @@ struct Golden {
   Outputs out;
   ref::ErrorBounds bounds;
   std::string refVersion;
-  std::string inputHash;   // "fnv1a64:<hex>" of the case text and its expanded calls
-  std::string tier;        // the tier that produced it ("mpfr" for blessed goldens)
+  std::string inputHash;  // "fnv1a64:<hex>" of the case text and its expanded calls
+  std::string tier;       // the tier that produced it ("mpfr" for blessed goldens)
 };
 
 // FNV-1a 64 of the case text, as written in the golden's header.
 std::string case_input_hash(const Scene& s);
 
-std::string golden_dir(const std::string& root);                  // root + "/golden/cases"
+std::string golden_dir(const std::string& root);                   // root + "/golden/cases"
 std::string golden_path(const std::string& root, const Scene& s);  // golden_dir/<name>.golden
 
 // nullopt when absent; throws std::runtime_error naming the file and line when malformed, when it
@@ -67,7 +67,8 @@ std::optional<Golden> load_golden(const std::string& root, const Scene& s);
 
 // True when the input hash (case text + expanded calls) or kRefVersion differs from what the golden was made from.
 bool golden_is_stale(const Golden& g, const Scene& s);
-// Why, in words ("case text or its generated calls changed (hash a -> b)", "reference version 1 -> 2"), empty when fresh.
+// Why, in words ("case text or its generated calls changed (hash a -> b)", "reference version 1 -> 2"), empty when
+// fresh.
 std::string golden_staleness(const Golden& g, const Scene& s);
 
 // Writes the golden and its image atomically (harness/base/atomic_file.h): image first, then the text.
@@ -83,11 +84,11 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
 
 // What `ffconform bless` regenerates (tools/cli_bless.cpp parses the command line).
 struct BlessOptions {
-  std::vector<std::string> files;   // case files, already discovered
-  std::string root = ".";           // where golden/cases lives
+  std::vector<std::string> files;  // case files, already discovered
+  std::string root = ".";          // where golden/cases lives
   Tier tier = Tier::Mpfr;
   int jobs = 2;
-  bool staleOnly = false;           // keep goldens that are fresh
+  bool staleOnly = false;  // keep goldens that are fresh
 };
 // Runs the tier over every case (on `jobs` threads) and writes goldens; prints progress and the total
 // time. Returns the number of cases that failed.

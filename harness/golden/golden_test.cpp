@@ -57,16 +57,32 @@ void expect_identical(const Outputs& a, const Outputs& b) {
 // Awkward doubles: subnormal, -0, 0.1 (inexact in binary), the extremes, infinities.
 Outputs awkward_outputs(int w, int h, bool denseImage) {
   Outputs o;
-  const double vals[] = {0.1, -0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
-                         -std::numeric_limits<double>::min(), 1.0 / 3.0, INFINITY, -INFINITY, 1.0, 0.0, 255.5, -1e-300};
+  const double vals[] = {0.1,
+                         -0.0,
+                         std::numeric_limits<double>::denorm_min(),
+                         std::numeric_limits<double>::max(),
+                         -std::numeric_limits<double>::min(),
+                         1.0 / 3.0,
+                         INFINITY,
+                         -INFINITY,
+                         1.0,
+                         0.0,
+                         255.5,
+                         -1e-300};
   for (int p = 0; p < 3; ++p) {
     OutPrimitive prim;
     prim.kind = PrimKind(p);
     prim.drawIndex = p * 7;
     for (int k = 0; k <= p; ++k) {
       OutVertex v;
-      v.x = vals[(p + k) % 12]; v.y = vals[(p + k + 1) % 12]; v.z = vals[(p + k + 2) % 12]; v.w = vals[(p + k + 3) % 12];
-      for (int c = 0; c < 4; ++c) { v.color[c] = vals[(c + k + 4) % 12]; v.secondary[c] = vals[(c + k + 8) % 12]; }
+      v.x = vals[(p + k) % 12];
+      v.y = vals[(p + k + 1) % 12];
+      v.z = vals[(p + k + 2) % 12];
+      v.w = vals[(p + k + 3) % 12];
+      for (int c = 0; c < 4; ++c) {
+        v.color[c] = vals[(c + k + 4) % 12];
+        v.secondary[c] = vals[(c + k + 8) % 12];
+      }
       prim.v.push_back(v);
     }
     o.primitives.push_back(prim);
@@ -85,7 +101,8 @@ Outputs awkward_outputs(int w, int h, bool denseImage) {
       px[1] = 1.0f / float(y + 3);
       px[2] = std::nextafter(1.0f, 0.0f);
       px[3] = 1;
-      o.coverage[size_t(y) * w + x] = (x + y) % 3 ? ((x + y) % 3 == 1 ? Coverage::Must : Coverage::Near) : Coverage::May;
+      o.coverage[size_t(y) * w + x] =
+          (x + y) % 3 ? ((x + y) % 3 == 1 ? Coverage::Must : Coverage::Near) : Coverage::May;
       o.writers[size_t(y) * w + x] = std::uint8_t(1 + (x * 7 + y) % 255);
     }
   return o;
@@ -138,7 +155,7 @@ TEST(Golden, TextRoundTripIsBitExact) {
   EXPECT_EQ(back.caseName, g.caseName);
   EXPECT_EQ(back.refVersion, "7");
   EXPECT_EQ(back.inputHash, g.inputHash);
-  EXPECT_EQ(golden_text(back, imageRecord), text);   // and the text is canonical
+  EXPECT_EQ(golden_text(back, imageRecord), text);  // and the text is canonical
 }
 
 TEST(Golden, WriteLoadRoundTripIsBitExactForSparseAndDenseImages) {
@@ -204,7 +221,7 @@ TEST(Golden, EditedCaseTextMakesTheGoldenStale) {
   ASSERT_TRUE(g.has_value());
   EXPECT_FALSE(golden_is_stale(*g, s)) << golden_staleness(*g, s);
   EXPECT_EQ(g->tier, "double");
-  EXPECT_EQ(g->out.primitives.size(), 1u);   // one line, wholly inside (hand check)
+  EXPECT_EQ(g->out.primitives.size(), 1u);  // one line, wholly inside (hand check)
   // A one-character edit (a vertex moved) in the temp copy.
   std::string edited = kCase;
   edited.replace(edited.find("0.8 0.6"), 7, "0.8 0.7");
@@ -235,7 +252,7 @@ TEST(Golden, MalformedGoldenNamesFileAndLine) {
   g.tier = "mpfr";
   std::string text = golden_text(g, "image none\n");
   std::string bad = text;
-  bad.replace(bad.find("\nv ") + 3, 1, "zz");   // corrupt the first vertex's x
+  bad.replace(bad.find("\nv ") + 3, 1, "zz");  // corrupt the first vertex's x
   try {
     parse_golden_text(bad, "demo/x.golden");
     FAIL() << "accepted a corrupt number";
@@ -272,12 +289,10 @@ TEST(Golden, OnlyARegularFileOfBoundedSizeIsRead) {
   EXPECT_NE(load_error(root, s).find("not a regular file (a directory)"), std::string::npos);
   fs::remove(g);
   fs::create_symlink("nowhere.golden", g);
-  EXPECT_NE(load_error(root, s).find("cannot open"), std::string::npos);   // dangling: not "absent"
+  EXPECT_NE(load_error(root, s).find("cannot open"), std::string::npos);  // dangling: not "absent"
   fs::remove(g);
-  {
-    std::ofstream(g) << "ffconform-golden 2\n";
-  }
-  fs::resize_file(g, kMaxGoldenBytes + 1);   // sparse: refused by its size before any byte is read
+  { std::ofstream(g) << "ffconform-golden 2\n"; }
+  fs::resize_file(g, kMaxGoldenBytes + 1);  // sparse: refused by its size before any byte is read
   EXPECT_NE(load_error(root, s).find("over the limit of " + std::to_string(kMaxGoldenBytes)), std::string::npos);
   fs::remove_all(root);
 }
@@ -337,7 +352,9 @@ TEST(Golden, CommittedGoldensAreFresh) {
   }
   std::string all;
   for (const auto& l : stale) all += "  " + l + "\n";
-  EXPECT_TRUE(stale.empty()) << stale.size() << " stale goldens of " << checked << "; run `ffconform bless --stale-only`:\n" << all;
+  EXPECT_TRUE(stale.empty()) << stale.size() << " stale goldens of " << checked
+                             << "; run `ffconform bless --stale-only`:\n"
+                             << all;
 }
 
 }  // namespace

@@ -66,9 +66,7 @@ void vertex_rows(const OutVertex& r, const OutVertex& a, int prim, int vert, con
 struct Score {
   long failures = 0;
   double worst = INFINITY;
-  bool better_than(const Score& o) const {
-    return failures != o.failures ? failures < o.failures : worst > o.worst;
-  }
+  bool better_than(const Score& o) const { return failures != o.failures ? failures < o.failures : worst > o.worst; }
 };
 
 Score score(const std::vector<VertexRow>& rows) {
@@ -89,8 +87,7 @@ std::vector<VertexRow> rotated_rows(const std::vector<OutVertex>& rv, const OutP
   Score bestScore{1L << 60, -INFINITY};
   for (size_t k = 0; k < (allowRotation ? n : 1); ++k) {
     std::vector<VertexRow> rows;
-    for (size_t i = 0; i < n; ++i)
-      vertex_rows(rv[i], a.v[(k + i) % n], prim, static_cast<int>(i), b, rows);
+    for (size_t i = 0; i < n; ++i) vertex_rows(rv[i], a.v[(k + i) % n], prim, static_cast<int>(i), b, rows);
     Score s = score(rows);
     if (s.better_than(bestScore)) {
       bestScore = s;
@@ -106,8 +103,7 @@ std::vector<VertexRow> rotated_rows(const std::vector<OutVertex>& rv, const OutP
 std::vector<std::vector<OutVertex>> fan(const OutPrimitive& p, size_t apex) {
   const size_t n = p.v.size();
   std::vector<std::vector<OutVertex>> tris;
-  for (size_t t = 0; t + 2 < n; ++t)
-    tris.push_back({p.v[apex], p.v[(apex + 1 + t) % n], p.v[(apex + 2 + t) % n]});
+  for (size_t t = 0; t + 2 < n; ++t) tris.push_back({p.v[apex], p.v[(apex + 1 + t) % n], p.v[(apex + 2 + t) % n]});
   return tris;
 }
 
@@ -185,8 +181,7 @@ void compare_draw(VertexLayerState& st, int draw, const PrimList& R, const PrimL
     size_t asTriangles = 0;
     for (const OutPrimitive* p : R)
       asTriangles += (split && p->kind == PrimKind::Polygon && p->v.size() > 3) ? p->v.size() - 2 : 1;
-    std::string msg = "draw " + std::to_string(draw) + ": reference has " + std::to_string(R.size()) +
-                      " primitives";
+    std::string msg = "draw " + std::to_string(draw) + ": reference has " + std::to_string(R.size()) + " primitives";
     if (split) msg += " (" + std::to_string(asTriangles) + " as triangles)";
     st.problems.push_back(msg + ", GL has " + std::to_string(A.size()));
   }
@@ -223,8 +218,8 @@ std::string image_problem(const Image& ref, const Image& actual) {
   if (!has_pixels(ref)) return "the reference produced no image";
   if (!has_pixels(actual)) return "GL produced no image";
   if (!same_size(ref, actual))
-    return "image size mismatch: reference " + std::to_string(ref.width) + "x" + std::to_string(ref.height) +
-           ", GL " + std::to_string(actual.width) + "x" + std::to_string(actual.height);
+    return "image size mismatch: reference " + std::to_string(ref.width) + "x" + std::to_string(ref.height) + ", GL " +
+           std::to_string(actual.width) + "x" + std::to_string(actual.height);
   return "";
 }
 
@@ -292,7 +287,7 @@ void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBo
     out.notes.push_back("GL primitives carry no draw index: matched with the reference as one stream");
     PrimList all;
     for (auto& [d, l] : R) all.insert(all.end(), l.begin(), l.end());
-    CompareBounds one = b;   // a colour tie anywhere: the one stream's colours are not compared
+    CompareBounds one = b;  // a colour tie anywhere: the one stream's colours are not compared
     if (!b.colorTieDraws.empty()) one.color = INFINITY;
     VertexLayerState ost{one, out, {}, 0};
     compare_draw(ost, 0, all, A.empty() ? PrimList{} : A.begin()->second);
@@ -317,8 +312,9 @@ void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBo
     }
   }
   if (has_secondary(ref.primitives))
-    out.notes.push_back("feedback has no secondary colour: vertex colours compare the primary only; "
-                        "the image layers see primary + secondary");
+    out.notes.push_back(
+        "feedback has no secondary colour: vertex colours compare the primary only; "
+        "the image layers see primary + secondary");
   Score s = score(out.rows);
   out.vertices.worstMargin = s.worst;
   out.vertices.failures = s.failures + static_cast<long>(st.problems.size());
@@ -394,7 +390,7 @@ void compare_pixel_colors(const Outputs& ref, const Image& actual, const float c
     why = "reference coverage does not match the image size";
   if (!why.empty()) return fail_layer(out.color, why);
   if (!classes) out.notes.push_back("no reference coverage classes: colour compared where both images are covered");
-  if (!b.colorTieDraws.empty()) {   // which pixels a tie draw wrote is not recorded: the layer is skipped
+  if (!b.colorTieDraws.empty()) {  // which pixels a tie draw wrote is not recorded: the layer is skipped
     out.notes.push_back("colour layer skipped: " + std::to_string(b.colorTieDraws.size()) +
                         " draw(s) have a colour tie under §2.1.1's precision");
     return;
@@ -427,10 +423,10 @@ void compare_pixel_colors(const Outputs& ref, const Image& actual, const float c
       out.color.failures += !ok;
     }
   out.color.pass = out.color.failures == 0;
-  out.color.summary = std::to_string(compared - out.color.failures) + " of " + std::to_string(compared) +
-                      " covered pixels within " + fmt(b.pixelColor) +
-                      (worstAt.empty() ? "" : "; worst margin " + fmt(out.color.worstMargin) + " at " + worstAt) +
-                      (shared ? "; " + std::to_string(shared) + " covered pixels two primitives may write not compared" : "");
+  out.color.summary =
+      std::to_string(compared - out.color.failures) + " of " + std::to_string(compared) + " covered pixels within " +
+      fmt(b.pixelColor) + (worstAt.empty() ? "" : "; worst margin " + fmt(out.color.worstMargin) + " at " + worstAt) +
+      (shared ? "; " + std::to_string(shared) + " covered pixels two primitives may write not compared" : "");
 }
 
 // Layer 4, WPT fuzzy semantics: both images quantised to 8 bits (WPT compares 8-bit screenshots;

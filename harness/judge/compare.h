@@ -13,11 +13,11 @@
 namespace ff {
 
 struct CompareBounds {
-  double color = 0;       // per channel, absolute, for vertex colours (includes ½ LSB conversion)
-  double position = 0;    // window x/y, pixels
-  double depth = 0;       // window z
-  double pixelColor = 0;  // per channel for covered pixels (vertex bound + interpolation slack)
-  std::string derivation; // one line: which terms contributed
+  double color = 0;                // per channel, absolute, for vertex colours (includes ½ LSB conversion)
+  double position = 0;             // window x/y, pixels
+  double depth = 0;                // window z
+  double pixelColor = 0;           // per channel for covered pixels (vertex bound + interpolation slack)
+  std::string derivation;          // one line: which terms contributed
   std::vector<int> colorTieDraws;  // draws whose colours are a tie (ref/vertex_bounds.h): not compared
 };
 
@@ -56,17 +56,14 @@ struct CompareResult {
   bool passed() const { return vertices.pass && coverage.pass && color.pass && image.pass; }
 };
 
-CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outputs& actual,
-                              const CompareBounds& b);
+CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b);
 
 // The layers one at a time (compare_outputs runs those the scene expects).
-void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBounds& b,
-                      CompareResult& out);
+void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBounds& b, CompareResult& out);
 void compare_coverage(const Outputs& ref, const Image& actual, const float clear[4], CompareResult& out);
-void compare_pixel_colors(const Outputs& ref, const Image& actual, const float clear[4],
-                          const CompareBounds& b, CompareResult& out);
-void compare_image_budget(const Image& ref, const Image& actual, const FuzzyBudget& budget,
+void compare_pixel_colors(const Outputs& ref, const Image& actual, const float clear[4], const CompareBounds& b,
                           CompareResult& out);
+void compare_image_budget(const Image& ref, const Image& actual, const FuzzyBudget& budget, CompareResult& out);
 
 // The clear colour in effect at the scene's last Clear call (ClearColor values clamped to [0,1],
 // §4.2.3); (0,0,0,0), GL's initial value, when the scene sets none.

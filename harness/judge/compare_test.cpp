@@ -30,7 +30,7 @@ OutPrimitive P(PrimKind k, std::vector<OutVertex> v, int draw = 0) {
 // Bounds chosen so that each sits on a value exactly representable in double.
 CompareBounds bounds() {
   CompareBounds b;
-  b.color = 1.0 / 64;      // 0.015625
+  b.color = 1.0 / 64;  // 0.015625
   b.position = 0.5;
   b.depth = 1.0 / 1024;
   b.pixelColor = 2.0 / 256;
@@ -61,7 +61,7 @@ TEST(VertexLayer, IdenticalOutputsPassWithTheSmallestBoundAsMargin) {
   CompareResult c = compare_outputs(scene_expecting(true), r, r, bounds());
   EXPECT_TRUE(c.vertices.ran);
   EXPECT_TRUE(c.vertices.pass) << c.vertices.summary;
-  EXPECT_EQ(c.rows.size(), 14u);  // 2 vertices x (x,y,z,r,g,b,a)
+  EXPECT_EQ(c.rows.size(), 14u);                  // 2 vertices x (x,y,z,r,g,b,a)
   EXPECT_EQ(c.vertices.worstMargin, 1.0 / 1024);  // every diff is 0: margin = smallest bound (depth)
   EXPECT_FALSE(c.coverage.ran);
   EXPECT_TRUE(c.passed());
@@ -278,7 +278,8 @@ Image image(int w, int h, float r = 0, float g = 0, float b = 0, float a = 0) {
   Image im;
   im.width = w, im.height = h;
   im.rgba.resize(static_cast<size_t>(w) * h * 4);
-  for (size_t i = 0; i < im.rgba.size(); i += 4) im.rgba[i] = r, im.rgba[i + 1] = g, im.rgba[i + 2] = b, im.rgba[i + 3] = a;
+  for (size_t i = 0; i < im.rgba.size(); i += 4)
+    im.rgba[i] = r, im.rgba[i + 1] = g, im.rgba[i + 2] = b, im.rgba[i + 3] = a;
   return im;
 }
 
@@ -308,9 +309,9 @@ TEST(CoverageLayer, IdenticalPasses) {
 TEST(CoverageLayer, MissingExtraAndMay) {
   Outputs r = coverage_ref(), a;
   a.image = image(4, 1);
-  set(a.image, 0, 0, 0, 0, 0, 1);    // alpha only: covered (differs from clear 0,0,0,0)
-  set(a.image, 1, 0, 0.2f, 0, 0, 0); // red only, alpha 0: covered too -> extra on a MUST-NOT
-  set(a.image, 2, 0, 1, 1, 1, 1);    // MAY covered: fine
+  set(a.image, 0, 0, 0, 0, 0, 1);     // alpha only: covered (differs from clear 0,0,0,0)
+  set(a.image, 1, 0, 0.2f, 0, 0, 0);  // red only, alpha 0: covered too -> extra on a MUST-NOT
+  set(a.image, 2, 0, 1, 1, 1, 1);     // MAY covered: fine
   // pixel 3 left at the clear colour: a MUST pixel missing
   CompareResult c = compare_outputs(scene_expecting(false, true), r, a, bounds());
   EXPECT_FALSE(c.coverage.pass);

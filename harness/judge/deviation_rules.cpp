@@ -74,7 +74,8 @@ PartSet pred_IntegerNormalConversion(const RuleInput& in) {
   // so 0 is not 0. GL 4.2 changed the rule to max(c/(2^(b-1) - 1), -1), under which 0 stays 0; an
   // implementation that follows it lights such normals differently, and only colours can show it.
   const bool integerNormals = any_call(in.scene, [](const Call& c) {
-    return c.op == Op::NormalPointer && !c.e.empty() && (c.e[0] == gl::BYTE || c.e[0] == gl::SHORT || c.e[0] == gl::INT);
+    return c.op == Op::NormalPointer && !c.e.empty() &&
+           (c.e[0] == gl::BYTE || c.e[0] == gl::SHORT || c.e[0] == gl::INT);
   });
   return integerNormals ? kColourParts : 0;
 }

@@ -31,7 +31,7 @@ namespace ff {
   X(LineWidthUnrounded, "line-width-unrounded",                                                         \
     "lines of a fractional width, and only coverage, pixel colours or the image fail")                  \
   X(LineGrazeFragment, "line-graze-fragment",                                                           \
-    "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")             \
+    "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")            \
   X(IntegerNormalConversion, "integer-normal-conversion",                                               \
     "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)")
 

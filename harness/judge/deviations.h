@@ -47,8 +47,12 @@ struct Deviation {
   Deviation() = default;
   Deviation(std::string rule_, std::string section_, std::string reason_, int line_ = 0, std::string predicate_ = {},
             std::string file_ = {})
-      : rule(std::move(rule_)), section(std::move(section_)), reason(std::move(reason_)), line(line_),
-        predicate(std::move(predicate_)), file(std::move(file_)) {}
+      : rule(std::move(rule_)),
+        section(std::move(section_)),
+        reason(std::move(reason_)),
+        line(line_),
+        predicate(std::move(predicate_)),
+        file(std::move(file_)) {}
 };
 
 struct DeviationList {

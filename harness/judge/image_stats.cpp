@@ -32,8 +32,8 @@ unsigned char to_unorm8(float c) {
 // The bytes are stored as given: "oiio:UnassociatedAlpha" tells OpenImageIO's PNG writer that the
 // buffer is not premultiplied, so it does not divide by alpha (PNG's alpha is unassociated, W3C
 // PNG §12.8, and so is GL's framebuffer: colour and alpha are stored side by side, §4.1.8).
-void write_rgb8(const std::vector<unsigned char>& px, int width, int height, int channels,
-                const std::string& path, const std::string& description) {
+void write_rgb8(const std::vector<unsigned char>& px, int width, int height, int channels, const std::string& path,
+                const std::string& description) {
   oiio::ImageSpec spec(width, height, channels, oiio::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!description.empty()) spec.attribute("ImageDescription", description);
@@ -68,8 +68,8 @@ ImageStats image_stats(const Image& ref, const Image& actual, double failThresh)
     throw std::invalid_argument("image_stats: images must have the same, non-zero size");
   oiio::ImageBuf a = to_imagebuf(ref), b = to_imagebuf(actual);
   // warnthresh = failthresh: we report only failures.
-  oiio::ImageBufAlgo::CompareResults r = oiio::ImageBufAlgo::compare(
-      a, b, static_cast<float>(failThresh), static_cast<float>(failThresh));
+  oiio::ImageBufAlgo::CompareResults r =
+      oiio::ImageBufAlgo::compare(a, b, static_cast<float>(failThresh), static_cast<float>(failThresh));
   ImageStats s;
   s.maxError = r.maxerror * 255.0;
   s.meanError = r.meanerror * 255.0;
@@ -144,25 +144,27 @@ long write_excess_mask(const Image& diff, double bound, const std::string& path)
       const float v = max_channel(diff.at(x, y));
       unsigned char* o = &px[(static_cast<size_t>(diff.height - 1 - y) * diff.width + x) * 3];
       // Strict: a difference equal to the bound is within it (margin 0 passes, compare.h).
-      if (std::isnan(v)) o[0] = 255, o[1] = 0, o[2] = 255, ++over;   // NaN: magenta
-      else if (v > bound) o[0] = 255, o[1] = 255, o[2] = 255, ++over;  // beyond the bound: white
-      else if (v > 0) o[0] = o[1] = o[2] = 64;                          // within, not exact: grey
+      if (std::isnan(v))
+        o[0] = 255, o[1] = 0, o[2] = 255, ++over;  // NaN: magenta
+      else if (v > bound)
+        o[0] = 255, o[1] = 255, o[2] = 255, ++over;  // beyond the bound: white
+      else if (v > 0)
+        o[0] = o[1] = o[2] = 64;  // within, not exact: grey
     }
   write_rgb8(px, diff.width, diff.height, 3, path,
-             "excess over " + std::to_string(bound * 255.0) + "/255: white beyond, grey within, black exact, "
-             "magenta NaN");
+             "excess over " + std::to_string(bound * 255.0) +
+                 "/255: white beyond, grey within, black exact, "
+                 "magenta NaN");
   return over;
 }
 
-void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height,
-                         const std::string& path) {
-  static const unsigned char kPalette[6][3] = {
-      {0, 0, 0},       // ok-empty
-      {0, 170, 0},     // ok-covered: green
-      {230, 0, 0},     // extra: red
-      {150, 0, 200},   // missing: purple
-      {240, 220, 0},   // MAY: yellow
-      {0, 150, 230}};  // moved by one unit (a line, §3.4.1 rule 1): blue
+void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height, const std::string& path) {
+  static const unsigned char kPalette[6][3] = {{0, 0, 0},       // ok-empty
+                                               {0, 170, 0},     // ok-covered: green
+                                               {230, 0, 0},     // extra: red
+                                               {150, 0, 200},   // missing: purple
+                                               {240, 220, 0},   // MAY: yellow
+                                               {0, 150, 230}};  // moved by one unit (a line, §3.4.1 rule 1): blue
   if (width <= 0 || height <= 0 || mask.size() != static_cast<size_t>(width) * height)
     throw std::invalid_argument("write_coverage_mask: mask size does not match for " + path);
   std::vector<unsigned char> px(mask.size() * 3);
@@ -172,8 +174,9 @@ void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int h
       unsigned char* o = &px[(static_cast<size_t>(height - 1 - y) * width + x) * 3];
       for (int c = 0; c < 3; ++c) o[c] = kPalette[v][c];
     }
-  write_rgb8(px, width, height, 3, path, "coverage: black ok-empty, green ok-covered, red extra, "
-                                         "purple missing, yellow MAY, blue moved by one unit");
+  write_rgb8(px, width, height, 3, path,
+             "coverage: black ok-empty, green ok-covered, red extra, "
+             "purple missing, yellow MAY, blue moved by one unit");
 }
 
 }  // namespace ff

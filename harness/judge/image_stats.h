@@ -49,7 +49,6 @@ long write_excess_mask(const Image& diff, double bound, const std::string& path)
 
 // Coverage error mask (values as CompareResult::coverageMask): 0 ok-empty black, 1 ok-covered
 // green, 2 extra red, 3 missing purple, 4 MAY yellow, 5 moved by one unit blue. Atomic.
-void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height,
-                         const std::string& path);
+void write_coverage_mask(const std::vector<std::uint8_t>& mask, int width, int height, const std::string& path);
 
 }  // namespace ff

@@ -50,8 +50,8 @@ const char* sensitivity_layer(ref::Mutant m) {
 std::string apply_sensitivity(ref::Mutant m, const Scene& s, Outputs& out) {
   float clear[4];
   scene_clear_color(s, clear);
-  const bool vertexMutant = m == ref::Mutant::SenseVertexColor || m == ref::Mutant::SenseWindowXY ||
-                            m == ref::Mutant::SenseWindowZ;
+  const bool vertexMutant =
+      m == ref::Mutant::SenseVertexColor || m == ref::Mutant::SenseWindowXY || m == ref::Mutant::SenseWindowZ;
   if (vertexMutant) {
     if (out.primitives.empty() || out.primitives[0].v.empty()) return "";
     OutVertex& v = out.primitives[0].v[0];

@@ -12,8 +12,8 @@
 namespace ff {
 
 inline constexpr double kSenseColor = 2.0 / 255.0;
-inline constexpr double kSenseWindowXY = 0.25;   // pixels
-inline constexpr double kSenseWindowZ = 1e-4;    // window z, depth range [0, 1]
+inline constexpr double kSenseWindowXY = 0.25;  // pixels
+inline constexpr double kSenseWindowZ = 1e-4;   // window z, depth range [0, 1]
 
 bool is_sensitivity_mutant(ref::Mutant m);
 

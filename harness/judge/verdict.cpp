@@ -163,8 +163,8 @@ Judgement judge(const Scene& scene, const WorkerOutcome& worker, const CompareRe
   }
   if (ctx.loose && ctx.bounds && within_loose_bound(scene, *cmp, *ctx.bounds, *ctx.loose)) {
     j.verdict = Verdict::QualityWarning;
-    j.message = "beyond the tight bound, within §2.1.1's loose bound (position " +
-                std::to_string(ctx.loose->position) + " px, colour " + std::to_string(ctx.loose->color) + "): " + why;
+    j.message = "beyond the tight bound, within §2.1.1's loose bound (position " + std::to_string(ctx.loose->position) +
+                " px, colour " + std::to_string(ctx.loose->color) + "): " + why;
     return j;
   }
   j.verdict = Verdict::Fail;

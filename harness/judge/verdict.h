@@ -15,17 +15,17 @@
 namespace ff {
 
 // id, name in results/reports, whether CI counts it as a failure
-#define FF_VERDICTS(X)                         \
-  X(Pass, "PASS", false)                       \
-  X(Fail, "FAIL", true)                        \
-  X(KnownDeviation, "KNOWN-DEVIATION", false)  \
-  X(QualityWarning, "QUALITY-WARNING", false)  \
-  X(UnexpectedPass, "UNEXPECTED-PASS", true)   \
-  X(Crash, "CRASH", true)                      \
-  X(Timeout, "TIMEOUT", true)                  \
-  X(Unsupported, "UNSUPPORTED", false)         \
-  X(BadOutput, "BAD-OUTPUT", true)              \
-  X(ResourceLimit, "RESOURCE-LIMIT", true)  /* a child went over the per-case memory limit (--max-memory) */
+#define FF_VERDICTS(X)                        \
+  X(Pass, "PASS", false)                      \
+  X(Fail, "FAIL", true)                       \
+  X(KnownDeviation, "KNOWN-DEVIATION", false) \
+  X(QualityWarning, "QUALITY-WARNING", false) \
+  X(UnexpectedPass, "UNEXPECTED-PASS", true)  \
+  X(Crash, "CRASH", true)                     \
+  X(Timeout, "TIMEOUT", true)                 \
+  X(Unsupported, "UNSUPPORTED", false)        \
+  X(BadOutput, "BAD-OUTPUT", true)            \
+  X(ResourceLimit, "RESOURCE-LIMIT", true) /* a child went over the per-case memory limit (--max-memory) */
 
 enum class Verdict {
 #define FF_X(id, name, failure) id,

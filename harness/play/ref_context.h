@@ -12,7 +12,6 @@
 
 namespace ff {
 
-
 struct RefOptions {
   Tier tier = Tier::Double;
   ref::Variants variants;

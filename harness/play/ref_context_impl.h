@@ -11,7 +11,8 @@
 
 namespace ff {
 
-template <class S> class RefContextT final : public RefContext, private Sink {
+template <class S>
+class RefContextT final : public RefContext, private Sink {
  public:
   explicit RefContextT(const RefOptions& o, ref::simd::RunFn batch = nullptr, int threads = 1)
       : opt_(o), batch_(batch), threads_(threads) {}
@@ -129,7 +130,7 @@ template <class S> class RefContextT final : public RefContext, private Sink {
     m().end();
   }
   void draw_range_elements(gl::Enum mode, int, int, int count, gl::Enum type, const void* indices) override {
-    draw_elements(mode, count, type, indices);   // §2.8: DrawElements with a promise about the indices
+    draw_elements(mode, count, type, indices);  // §2.8: DrawElements with a promise about the indices
   }
 
   Outputs finish() override {
@@ -154,7 +155,7 @@ template <class S> class RefContextT final : public RefContext, private Sink {
   static std::array<float, 6> floats(double a, double b, double c, double d, double e, double f) {
     return {float(a), float(b), float(c), float(d), float(e), float(f)};
   }
-  ref::ClientArray arrays_[4];   // VERTEX, NORMAL, COLOR, SECONDARY_COLOR (§2.8, Table 6.6)
+  ref::ClientArray arrays_[4];  // VERTEX, NORMAL, COLOR, SECONDARY_COLOR (§2.8, Table 6.6)
   RefOptions opt_;
   ref::simd::RunFn batch_ = nullptr;
   int threads_ = 1;

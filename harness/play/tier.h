@@ -8,13 +8,13 @@
 namespace ff {
 
 // id, name on the command line and in goldens
-#define FF_TIERS(X)              \
-  X(Float, "float")              \
-  X(Double, "double")            \
-  X(LongDouble, "long-double")   \
-  X(Float128, "float128")        \
-  X(Mpfr, "mpfr")                \
-  X(SimdFloat, "simd-float")  /* the SIMD batch tier (ref/simd_batch.h): float32, its own bound */
+#define FF_TIERS(X)            \
+  X(Float, "float")            \
+  X(Double, "double")          \
+  X(LongDouble, "long-double") \
+  X(Float128, "float128")      \
+  X(Mpfr, "mpfr")              \
+  X(SimdFloat, "simd-float") /* the SIMD batch tier (ref/simd_batch.h): float32, its own bound */
 
 enum class Tier {
 #define FF_X(id, name) id,

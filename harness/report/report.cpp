@@ -568,8 +568,7 @@ void write_report_html(const RunResults& r, const std::string& path, const Repor
 void resolve_image_paths(RunResults& r, const std::string& resultsDir) {
   std::error_code ec;
   for (CaseResult& c : r.cases)
-    for (std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath,
-                           &c.excessImagePath})
+    for (std::string* p : {&c.refImagePath, &c.actualImagePath, &c.diffImagePath, &c.maskImagePath, &c.excessImagePath})
       if (!p->empty() && fs::path(*p).is_relative() && !fs::exists(*p, ec) && fs::exists(fs::path(resultsDir) / *p, ec))
         *p = (fs::path(resultsDir) / *p).string();
   for (CaseResult& c : r.cases)

@@ -130,7 +130,8 @@ RunResults sample_run() {
   fail.message = "<script>alert(1)</script>";
   fail.cmp.vertices = {true, false, "1 of 2", -0.5, 1};
   fail.cmp.color = {true, true, "ok", 0.25, 0};
-  fail.cmp.rows = {{0, 0, "x", 1.25, 1.25, 0, 0.0625, 0.0625, true}, {0, 1, "y", 7.5, 8.0, 0.5, 0.0625, -0.4375, false}};
+  fail.cmp.rows = {{0, 0, "x", 1.25, 1.25, 0, 0.0625, 0.0625, true},
+                   {0, 1, "y", 7.5, 8.0, 0.5, 0.0625, -0.4375, false}};
   fail.refImagePath = "nowhere/ref.png";  // absent: "image missing"
   r.cases.push_back(fail);
   CaseResult kd = make_case("lighting/spot", "osmesa", Verdict::KnownDeviation);
@@ -196,8 +197,8 @@ TEST(ReportHtml, SelfContainedAndOnlyItsOwnScriptRuns) {
   const size_t a = h.find(tag) + tag.size();
   const std::string script = h.substr(a, h.find("</script>", a) - a);
   const auto d = sha256(script);
-  const std::string want = "script-src 'sha256-" +
-                           base64_encode(std::string_view(reinterpret_cast<const char*>(d.data()), d.size())) + "'";
+  const std::string want =
+      "script-src 'sha256-" + base64_encode(std::string_view(reinterpret_cast<const char*>(d.data()), d.size())) + "'";
   EXPECT_NE(h.find(want), std::string::npos);
   EXPECT_EQ(h.find("script-src 'unsafe-inline'"), std::string::npos);
   EXPECT_EQ(occurrences(h, "<script"), 2u);  // the data and the script
@@ -239,15 +240,23 @@ TEST(ReportHtml, DeviationReasonsTable) {
   kd2.deviation = Deviation{"lighting/spot", "2.14.1", "strict spot test", 9};
   r.cases.push_back(kd2);
   CaseResult kd3 = make_case("clip/far", "egl", Verdict::KnownDeviation);
-  kd3.deviation = Deviation{"clip/far", "GL 2.1 \xC2\xA7" "2.12", "float interpolation", 18};
+  kd3.deviation = Deviation{"clip/far",
+                            "GL 2.1 \xC2\xA7"
+                            "2.12",
+                            "float interpolation", 18};
   r.cases.push_back(kd3);
   const std::string h = report_html(r);
   const std::string t = section_of(h, "deviation-reasons");
   EXPECT_EQ(occurrences(t, "<tr><td>"), 2u);  // two distinct reasons
-  EXPECT_NE(t.find("<td>strict spot test</td><td>\xC2\xA7" "2.14.1</td><td>egl, osmesa</td>"), std::string::npos) << t;
+  EXPECT_NE(t.find("<td>strict spot test</td><td>\xC2\xA7"
+                   "2.14.1</td><td>egl, osmesa</td>"),
+            std::string::npos)
+      << t;
   EXPECT_NE(t.find("golden/deviations/egl.txt:9\ngolden/deviations/osmesa.txt:4"), std::string::npos) << t;
   EXPECT_NE(t.find("data-target=\"case-3\""), std::string::npos);
-  EXPECT_NE(t.find("<td>GL 2.1 \xC2\xA7" "2.12</td>"), std::string::npos);  // not "§GL 2.1 §2.12"
+  EXPECT_NE(t.find("<td>GL 2.1 \xC2\xA7"
+                   "2.12</td>"),
+            std::string::npos);  // not "§GL 2.1 §2.12"
   EXPECT_EQ(h.find("\xC2\xA7GL"), std::string::npos);
   const auto j = page_data(h);
   EXPECT_EQ(j["cases"][6]["dev"]["file"], "golden/deviations/egl.txt");
@@ -286,7 +295,7 @@ TEST(ReportHtml, ReadsNoFileOutsideTheResultsFolder) {
   std::ofstream(d / "notes.txt") << "NOT-A-CASE\n";
   RunResults r;
   CaseResult c = make_case("raster/p", "osmesa", Verdict::Fail);
-  c.refImagePath = (outside / "secret.png").string();                      // absolute, outside
+  c.refImagePath = (outside / "secret.png").string();                                 // absolute, outside
   c.actualImagePath = (fs::path("..") / outside.filename() / "secret.png").string();  // relative, escaping
   c.file = (outside / "secret.case").string();
   r.cases.push_back(c);
@@ -363,8 +372,9 @@ TEST(ReportHtml, BenchTableAndPlotAsImage) {
   std::ofstream(d / "bench.json") << R"({"context":{},"benchmarks":[
     {"name":"BM_Light<float>","run_type":"iteration","real_time":12.5,"cpu_time":12.4,"time_unit":"ns","maxErr":3e-7},
     {"name":"BM_Light<double>","run_type":"iteration","real_time":20.0,"cpu_time":19.9,"time_unit":"ns","maxErr":1e-15}]})";
-  const std::string svg = "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
-                          "width=\"10\" height=\"10\"><rect width=\"5\" height=\"5\"/></svg>\n";
+  const std::string svg =
+      "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+      "width=\"10\" height=\"10\"><rect width=\"5\" height=\"5\"/></svg>\n";
   std::ofstream(d / "bench.svg") << svg;
   ReportOptions o;
   o.benchJsonPath = (d / "bench.json").string();
@@ -425,7 +435,7 @@ TEST(ResolveImagePaths, RelativeToTheShardFolderWhenNotFoundFromHere) {
   write_png(tiny_image(), (d / "images" / "a.png").string());
   RunResults r;
   r.cases.push_back(make_case("raster/p", "osmesa", Verdict::Fail));
-  r.cases[0].refImagePath = "images/a.png";         // exists under d only
+  r.cases[0].refImagePath = "images/a.png";          // exists under d only
   r.cases[0].actualImagePath = "images/absent.png";  // exists nowhere: left as it was
   resolve_image_paths(r, d.string());
   EXPECT_EQ(r.cases[0].refImagePath, (d / "images" / "a.png").string());

@@ -50,7 +50,10 @@ T get_or(const json& o, const char* key, T dflt) {
 // ---- CompareResult <-> JSON --------------------------------------------------------------------
 
 json layer_json(const LayerResult& l) {
-  return {{"ran", l.ran}, {"pass", l.pass}, {"summary", l.summary}, {"worstMargin", num(l.worstMargin)},
+  return {{"ran", l.ran},
+          {"pass", l.pass},
+          {"summary", l.summary},
+          {"worstMargin", num(l.worstMargin)},
           {"failures", l.failures}};
 }
 
@@ -68,15 +71,15 @@ LayerResult layer_of(const json& j) {
 const std::vector<std::string> kRowColumns{"prim", "vert", "field", "ref", "actual", "diff", "bound", "margin", "pass"};
 
 json row_json(const VertexRow& r) {
-  return json::array({r.prim, r.vert, r.field, num(r.ref), num(r.actual), num(r.diff), num(r.bound), num(r.margin),
-                      r.pass});
+  return json::array(
+      {r.prim, r.vert, r.field, num(r.ref), num(r.actual), num(r.diff), num(r.bound), num(r.margin), r.pass});
 }
 
 VertexRow row_of(const json& j) {
   if (!j.is_array() || j.size() != kRowColumns.size())
     throw std::runtime_error("results.json: a vertex row must be an array of " + std::to_string(kRowColumns.size()));
-  return VertexRow{j[0].get<int>(), j[1].get<int>(), j[2].get<std::string>(), num_of(j[3]), num_of(j[4]),
-                   num_of(j[5]),    num_of(j[6]),    num_of(j[7]),            j[8].get<bool>()};
+  return VertexRow{j[0].get<int>(), j[1].get<int>(), j[2].get<std::string>(), num_of(j[3]), num_of(j[4]), num_of(j[5]),
+                   num_of(j[6]),    num_of(j[7]),    j[8].get<bool>()};
 }
 
 json compare_json(const CompareResult& c) {
@@ -88,9 +91,15 @@ json compare_json(const CompareResult& c) {
             {"color", layer_json(c.color)},
             {"image", layer_json(c.image)}}},
           {"stats",
-           {{"haveImageStats", c.haveImageStats}, {"maxError", num(c.maxError)}, {"meanError", num(c.meanError)},
-            {"rmsError", num(c.rmsError)}, {"psnr", num(c.psnr)}, {"maxX", c.maxX}, {"maxY", c.maxY},
-            {"failingPixels", c.failingPixels}, {"nanPixels", c.nanPixels}}},
+           {{"haveImageStats", c.haveImageStats},
+            {"maxError", num(c.maxError)},
+            {"meanError", num(c.meanError)},
+            {"rmsError", num(c.rmsError)},
+            {"psnr", num(c.psnr)},
+            {"maxX", c.maxX},
+            {"maxY", c.maxY},
+            {"failingPixels", c.failingPixels},
+            {"nanPixels", c.nanPixels}}},
           {"rowColumns", kRowColumns},
           {"rows", rows},
           {"notes", c.notes}};
@@ -115,13 +124,17 @@ CompareResult compare_of(const json& j) {
 }
 
 json bounds_json(const CompareBounds& b) {
-  return {{"color", num(b.color)}, {"position", num(b.position)}, {"depth", num(b.depth)},
-          {"pixelColor", num(b.pixelColor)}, {"derivation", b.derivation}, {"colorTieDraws", b.colorTieDraws}};
+  return {{"color", num(b.color)},           {"position", num(b.position)}, {"depth", num(b.depth)},
+          {"pixelColor", num(b.pixelColor)}, {"derivation", b.derivation},  {"colorTieDraws", b.colorTieDraws}};
 }
 
 CompareBounds bounds_of(const json& j) {
-  return CompareBounds{num_at(j, "color"), num_at(j, "position"), num_at(j, "depth"), num_at(j, "pixelColor"),
-                       get_or<std::string>(j, "derivation", ""), get_or(j, "colorTieDraws", std::vector<int>{})};
+  return CompareBounds{num_at(j, "color"),
+                       num_at(j, "position"),
+                       num_at(j, "depth"),
+                       num_at(j, "pixelColor"),
+                       get_or<std::string>(j, "derivation", ""),
+                       get_or(j, "colorTieDraws", std::vector<int>{})};
 }
 
 // ---- CaseResult <-> JSON -----------------------------------------------------------------------
@@ -129,7 +142,9 @@ CompareBounds bounds_of(const json& j) {
 json case_json(const CaseResult& c) {
   json dev = nullptr;
   if (c.deviation)
-    dev = {{"rule", c.deviation->rule}, {"section", c.deviation->section}, {"reason", c.deviation->reason},
+    dev = {{"rule", c.deviation->rule},
+           {"section", c.deviation->section},
+           {"reason", c.deviation->reason},
            {"line", c.deviation->line}};
   return {{"case", c.caseName},
           {"file", c.file},
@@ -146,8 +161,12 @@ json case_json(const CaseResult& c) {
           {"seconds", num(c.seconds)},
           {"info", c.info},
           {"images",
-           {{"ref", c.refImagePath}, {"actual", c.actualImagePath}, {"diff", c.diffImagePath},
-            {"mask", c.maskImagePath}, {"excess", c.excessImagePath}, {"extra", c.extraImages},
+           {{"ref", c.refImagePath},
+            {"actual", c.actualImagePath},
+            {"diff", c.diffImagePath},
+            {"mask", c.maskImagePath},
+            {"excess", c.excessImagePath},
+            {"extra", c.extraImages},
             {"diffScale", num(c.diffScale)}}}};
 }
 
@@ -169,8 +188,9 @@ CaseResult case_of(const json& j) {
   c.stderrTail = get_or<std::string>(j, "stderrTail", "");
   if (j.contains("deviation") && !j["deviation"].is_null()) {
     const json& d = j["deviation"];
-    c.deviation = Deviation{d.at(d.contains("rule") ? "rule" : "case").get<std::string>(), d.at("section").get<std::string>(),
-                            d.at("reason").get<std::string>(), get_or(d, "line", 0)};
+    c.deviation =
+        Deviation{d.at(d.contains("rule") ? "rule" : "case").get<std::string>(), d.at("section").get<std::string>(),
+                  d.at("reason").get<std::string>(), get_or(d, "line", 0)};
   }
   c.seconds = num_at(j, "seconds");
   c.info = get_or(j, "info", std::map<std::string, std::string>{});
@@ -312,7 +332,8 @@ void testcase(std::ostringstream& x, const CaseResult& c, const std::string& jun
   if (!c.stderrTail.empty() && verdict_is_failure(c.verdict))
     x << "      <system-err>" << xml_escape(c.stderrTail) << "</system-err>\n";
   if (c.verdict == Verdict::QualityWarning)  // green, but said: beyond the tight bound, within §2.1.1's loose one
-    x << "      <system-err>" << xml_escape("QUALITY-WARNING: " + (c.message.empty() ? "" : c.message)) << "</system-err>\n";
+    x << "      <system-err>" << xml_escape("QUALITY-WARNING: " + (c.message.empty() ? "" : c.message))
+      << "</system-err>\n";
   x << "    </testcase>\n";
 }
 
@@ -323,8 +344,11 @@ void testcase(std::ostringstream& x, const CaseResult& c, const std::string& jun
 std::string results_to_json(const RunResults& r) {
   std::map<std::string, long> counts;
   for (const CaseResult& c : r.cases) ++counts[std::string(verdict_name(c.verdict))];
-  json rest = {{"schema", "ffconform-results/1"}, {"command", r.command}, {"environment", r.environment},
-               {"seconds", num(r.seconds)},         {"counts", counts}};
+  json rest = {{"schema", "ffconform-results/1"},
+               {"command", r.command},
+               {"environment", r.environment},
+               {"seconds", num(r.seconds)},
+               {"counts", counts}};
   // Invalid UTF-8 (a driver's stderr) is replaced, not thrown on.
   auto dump = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
   std::string out = "{\"cases\":[";
@@ -374,8 +398,8 @@ RunResults merge_results(const std::vector<RunResults>& shards) {
 
 std::vector<std::string> case_image_paths(const CaseResult& c) {
   std::vector<std::string> v;
-  for (const std::string* p : {&c.diffImagePath, &c.actualImagePath, &c.refImagePath, &c.excessImagePath,
-                               &c.maskImagePath})
+  for (const std::string* p :
+       {&c.diffImagePath, &c.actualImagePath, &c.refImagePath, &c.excessImagePath, &c.maskImagePath})
     if (!p->empty()) v.push_back(*p);
   for (auto& [caption, p] : c.extraImages)
     if (!p.empty()) v.push_back(p);

@@ -20,11 +20,11 @@ struct CaseResult {
   std::string caseName, file, backend, title;  // caseName: "folder/stem" (Scene::name)
   std::vector<std::string> tags;
   Verdict verdict = Verdict::Fail;
-  CompareBounds bounds;    // the tolerances the comparison used
-  CompareResult cmp;       // diff image and coverage mask are not stored in JSON (see the PNGs)
-  std::string message;     // one line: why this verdict
-  int signal = 0;          // the worker's signal for CRASH
-  std::string stderrTail;  // the worker's last stderr lines
+  CompareBounds bounds;                // the tolerances the comparison used
+  CompareResult cmp;                   // diff image and coverage mask are not stored in JSON (see the PNGs)
+  std::string message;                 // one line: why this verdict
+  int signal = 0;                      // the worker's signal for CRASH
+  std::string stderrTail;              // the worker's last stderr lines
   std::optional<Deviation> deviation;  // the known-deviation entry that applied, copied
   double seconds = 0;
   std::map<std::string, std::string> info;  // GL_RENDERER, GL_VERSION, GL_SUBPIXEL_BITS, ...
@@ -33,7 +33,7 @@ struct CaseResult {
   // Further pictures of the case, shown after the actual image: caption -> path (e.g. a third
   // rendering from another model). Empty for most runs.
   std::map<std::string, std::string> extraImages;
-  double diffScale = 0;    // the heatmap's bound (the middle of its palette), 1/255 units
+  double diffScale = 0;  // the heatmap's bound (the middle of its palette), 1/255 units
 };
 
 struct RunResults {

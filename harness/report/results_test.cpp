@@ -26,9 +26,8 @@ namespace fs = std::filesystem;
 struct TempDir {
   fs::path path;
   TempDir() {
-    path = fs::temp_directory_path() /
-           ("ff_results_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    path = fs::temp_directory_path() / ("ff_results_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -361,8 +360,8 @@ TEST(JunitXml, WellFormedOneSuitePerBackend) {
   TempDir d;
   const std::string path = (d.path / "junit.xml").string();
   RunResults r = sample_run();
-  for (std::string* p : {&r.cases[0].refImagePath, &r.cases[0].actualImagePath, &r.cases[0].diffImagePath,
-                         &r.cases[0].maskImagePath})
+  for (std::string* p :
+       {&r.cases[0].refImagePath, &r.cases[0].actualImagePath, &r.cases[0].diffImagePath, &r.cases[0].maskImagePath})
     *p = (d.path / *p).string();  // absolute, as with an absolute --out
   write_junit_xml(r, path);
   XmlElement root = XmlReader(slurp(path)).document();
@@ -468,7 +467,7 @@ TEST(CaseImages, WritesPngsWithTheRightOrientationAndPalette) {
     o->image.rgba.assign(16, 0.0f);
   }
   ref.image.at(0, 1)[0] = 1, ref.image.at(0, 1)[3] = 1;  // top-left (row 1 is the top) red
-  act.image.at(1, 0)[1] = 3.0f / 255;                     // one green difference of 3 steps
+  act.image.at(1, 0)[1] = 3.0f / 255;                    // one green difference of 3 steps
   CaseResult c;
   c.cmp.diff.width = 2, c.cmp.diff.height = 2;
   c.cmp.diff.rgba.assign(16, 0.0f);

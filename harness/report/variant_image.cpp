@@ -37,7 +37,7 @@ ref::Variants variants_for(NamedVariant v) {
 
 NamedVariant parse_named_variant(const std::string& name) {
   std::string known;
-#define FF_X(id, label, doc) \
+#define FF_X(id, label, doc)                \
   if (name == #id) return NamedVariant::id; \
   known += std::string(" ") + #id + " (" + doc + ")";
   FF_NAMED_VARIANTS(FF_X)

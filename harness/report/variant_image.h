@@ -12,8 +12,7 @@
 namespace ff {
 
 // The named variants, one list: X(name, report label, what it changes).
-#define FF_NAMED_VARIANTS(X) \
-  X(phong, "Phong (not GL)", "smooth-shaded lit polygons lit per fragment (ref/phong.h)")
+#define FF_NAMED_VARIANTS(X) X(phong, "Phong (not GL)", "smooth-shaded lit polygons lit per fragment (ref/phong.h)")
 
 enum class NamedVariant {
 #define FF_X(id, label, doc) id,
@@ -22,7 +21,7 @@ enum class NamedVariant {
 };
 
 std::string_view variant_name(NamedVariant v);
-std::string_view variant_label(NamedVariant v);   // the report's caption: says the picture is not GL
+std::string_view variant_label(NamedVariant v);  // the report's caption: says the picture is not GL
 // The reference's variants with `v` applied over GL's defaults.
 ref::Variants variants_for(NamedVariant v);
 // Throws std::invalid_argument naming the known variants.

@@ -20,7 +20,7 @@ TEST(VariantImage, NamesRoundTripAndAnUnknownNameListsTheKnownOnes) {
   EXPECT_EQ(variant_name(NamedVariant::phong), "phong");
   EXPECT_EQ(variant_label(NamedVariant::phong), "Phong (not GL)");
   EXPECT_EQ(variants_for(NamedVariant::phong).shading, ref::Shading::Phong);
-  EXPECT_EQ(variants_for(NamedVariant::phong).mutant, ref::Mutant::None);   // a variant is not a mutant
+  EXPECT_EQ(variants_for(NamedVariant::phong).mutant, ref::Mutant::None);  // a variant is not a mutant
   try {
     parse_named_variant("gouraud-ish");
     FAIL() << "an unknown name must throw";

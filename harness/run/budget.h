@@ -9,8 +9,8 @@
 
 namespace ff {
 
-inline constexpr std::size_t kPassRowsKept = 8;          // rows of a PASS: the smallest margins
-inline constexpr std::size_t kOtherRowsKept = 100'000;   // rows of any other verdict, failing first
+inline constexpr std::size_t kPassRowsKept = 8;         // rows of a PASS: the smallest margins
+inline constexpr std::size_t kOtherRowsKept = 100'000;  // rows of any other verdict, failing first
 
 // Trims c.cmp.rows as above and, when rows were dropped, says so in c.cmp.notes.
 void apply_row_budget(CaseResult& c);

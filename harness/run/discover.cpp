@@ -29,7 +29,7 @@ std::string link_target(const std::string& path) {
 
 // Why a path whose stat() failed (errno e) cannot be read.
 std::string stat_failure(const std::string& path, int e) {
-  struct stat l{};
+  struct stat l {};
   const bool isLink = ::lstat(path.c_str(), &l) == 0 && S_ISLNK(l.st_mode);
   if (e == ELOOP) return "symbolic link loop (too many levels of symbolic links)";
   if (isLink && e == ENOENT) return "dangling symbolic link to '" + link_target(path) + "'";
@@ -48,24 +48,45 @@ struct Walker {
   void walk(const fs::path& dir) {
     std::error_code ec;
     fs::directory_iterator it(dir, ec), end;
-    if (ec) { add(dir.string(), "cannot read folder: " + ec.message()); return; }
+    if (ec) {
+      add(dir.string(), "cannot read folder: " + ec.message());
+      return;
+    }
     for (; it != end; it.increment(ec)) {
-      if (ec) { add(dir.string(), "cannot read folder: " + ec.message()); return; }
+      if (ec) {
+        add(dir.string(), "cannot read folder: " + ec.message());
+        return;
+      }
       const std::string p = it->path().string();
-      struct stat l{};
-      if (::lstat(p.c_str(), &l) != 0) { add(p, stat_failure(p, errno)); continue; }
-      if (S_ISDIR(l.st_mode)) { walk(it->path()); continue; }
+      struct stat l {};
+      if (::lstat(p.c_str(), &l) != 0) {
+        add(p, stat_failure(p, errno));
+        continue;
+      }
+      if (S_ISDIR(l.st_mode)) {
+        walk(it->path());
+        continue;
+      }
       const bool caseName = it->path().extension() == ".case";
-      if (S_ISREG(l.st_mode)) { if (caseName) add(p, ""); continue; }
+      if (S_ISREG(l.st_mode)) {
+        if (caseName) add(p, "");
+        continue;
+      }
       if (S_ISLNK(l.st_mode)) {
-        struct stat t{};
-        if (::stat(p.c_str(), &t) != 0) { add(p, stat_failure(p, errno)); continue; }
-        if (S_ISDIR(t.st_mode)) continue;                       // links to folders are not followed
-        if (S_ISREG(t.st_mode)) { if (caseName) add(p, ""); continue; }
+        struct stat t {};
+        if (::stat(p.c_str(), &t) != 0) {
+          add(p, stat_failure(p, errno));
+          continue;
+        }
+        if (S_ISDIR(t.st_mode)) continue;  // links to folders are not followed
+        if (S_ISREG(t.st_mode)) {
+          if (caseName) add(p, "");
+          continue;
+        }
         add(p, "symbolic link to a " + file_kind(p) + ", not a regular file");
         continue;
       }
-      add(p, "a " + file_kind(p) + ", not a regular file");    // FIFO, device, socket
+      add(p, "a " + file_kind(p) + ", not a regular file");  // FIFO, device, socket
     }
   }
 };
@@ -73,10 +94,10 @@ struct Walker {
 }  // namespace
 
 std::string entry_problem(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return stat_failure(path, errno);
   if (S_ISREG(st.st_mode)) return "";
-  struct stat l{};
+  struct stat l {};
   const bool isLink = ::lstat(path.c_str(), &l) == 0 && S_ISLNK(l.st_mode);
   return std::string(isLink ? "symbolic link to a " : "a ") + file_kind(path) + ", not a regular file";
 }
@@ -84,9 +105,11 @@ std::string entry_problem(const std::string& path) {
 std::vector<DiscoveredInput> discover_inputs(const std::vector<std::string>& inputs) {
   Walker w;
   for (const std::string& in : inputs) {
-    struct stat st{};
-    if (::stat(in.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) w.walk(in);
-    else w.add(in, entry_problem(in));   // a missing or unreadable file becomes that entry's error
+    struct stat st {};
+    if (::stat(in.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      w.walk(in);
+    else
+      w.add(in, entry_problem(in));  // a missing or unreadable file becomes that entry's error
   }
   std::sort(w.found.begin(), w.found.end(),
             [](const DiscoveredInput& a, const DiscoveredInput& b) { return a.path < b.path; });
@@ -95,9 +118,9 @@ std::vector<DiscoveredInput> discover_inputs(const std::vector<std::string>& inp
   std::set<std::pair<dev_t, ino_t>> files;
   for (DiscoveredInput& d : w.found) {
     if (!paths.insert(d.path).second) continue;
-    struct stat st{};
+    struct stat st {};
     if (d.problem.empty() && ::stat(d.path.c_str(), &st) == 0 && !files.insert({st.st_dev, st.st_ino}).second)
-      continue;   // the same file by another path
+      continue;  // the same file by another path
     out.push_back(std::move(d));
   }
   return out;
@@ -122,7 +145,7 @@ std::string duplicate_backends(const std::vector<std::string>& backends, std::st
     try {
       label = labelOf(b);
     } catch (const std::exception&) {
-      continue;   // an unknown backend is that backend's error, per case
+      continue;  // an unknown backend is that backend's error, per case
     }
     auto [it, fresh] = byLabel.emplace(label, b);
     if (!fresh)

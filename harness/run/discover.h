@@ -8,8 +8,8 @@
 namespace ff {
 
 struct DiscoveredInput {
-  std::string path;      // lexically normal
-  std::string problem;   // "" for a readable case file; else why the entry cannot be read, in words
+  std::string path;     // lexically normal
+  std::string problem;  // "" for a readable case file; else why the entry cannot be read, in words
 };
 
 // Every *.case regular file under the folders (recursively; links to folders are not followed, so a

@@ -37,11 +37,11 @@ TEST(Discover, EveryUnreadableEntryIsListedWithItsReasonAndTheRestIsFound) {
   write(d / "a.case");
   write(d / "sub" / "b.case");
   write(d / "notes.txt");
-  fs::create_symlink("loop.case", d / "loop.case");          // a link to itself
+  fs::create_symlink("loop.case", d / "loop.case");  // a link to itself
   fs::create_symlink("absent.case", d / "dangling.case");
   fs::create_symlink("/dev/zero", d / "zero.case");
   ASSERT_EQ(mkfifo((d / "fifo.case").c_str(), 0600), 0);
-  fs::create_directory_symlink(d, d / "sub" / "up");          // a folder loop: not followed
+  fs::create_directory_symlink(d, d / "sub" / "up");  // a folder loop: not followed
   std::vector<DiscoveredInput> found;
   ASSERT_NO_THROW(found = discover_inputs({d.string()}));
   EXPECT_EQ(problem_of(found, d / "a.case"), "<readable>");
@@ -71,7 +71,7 @@ TEST(Discover, OneFileByTwoPathsIsListedOnce) {
   fs::create_symlink(d / "x.case", d / "y.case");
   const std::string a = (d / "x.case").string(), b = (d / "." / "x.case").string();
   EXPECT_EQ(discover_inputs({a, b}).size(), 1u);
-  EXPECT_EQ(discover_inputs({d.string(), a}).size(), 1u);   // y.case is x.case
+  EXPECT_EQ(discover_inputs({d.string(), a}).size(), 1u);  // y.case is x.case
 }
 
 TEST(Discover, CollidingCaseNamesAndBackendsAreRefused) {

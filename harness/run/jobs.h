@@ -1,7 +1,7 @@
 // Parallel jobs of one run: forked processes, each writing its share to a file private to this run.
-// A run owns <out>/.ffconform.lock (OutputDir, harness/run/output.h) while it writes into <out>, so a second run into the same
-// folder refuses rather than interleaving; its job files live in <out>/.run-<run id>/, which only this
-// run reads and which it removes at its end, so files of a killed earlier run are never merged.
+// A run owns <out>/.ffconform.lock (OutputDir, harness/run/output.h) while it writes into <out>, so a second run into
+// the same folder refuses rather than interleaving; its job files live in <out>/.run-<run id>/, which only this run
+// reads and which it removes at its end, so files of a killed earlier run are never merged.
 #pragma once
 #include <functional>
 #include <string>

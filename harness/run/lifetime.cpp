@@ -10,7 +10,7 @@ namespace ff {
 namespace {
 
 constexpr int kMaxHelpers = 256;
-std::atomic<pid_t> gHelpers[kMaxHelpers];   // 0 = free slot; read by the signal handler
+std::atomic<pid_t> gHelpers[kMaxHelpers];  // 0 = free slot; read by the signal handler
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct sigaction gOld[3];
 
@@ -19,7 +19,7 @@ extern "C" void end_helpers_and_die(int sig) {
     const pid_t p = h.load();
     if (p > 0) kill(p, SIGKILL);
   }
-  signal(sig, SIG_DFL);   // async-signal-safe: kill, signal, raise
+  signal(sig, SIG_DFL);  // async-signal-safe: kill, signal, raise
   raise(sig);
 }
 
@@ -27,12 +27,12 @@ extern "C" void end_helpers_and_die(int sig) {
 
 void die_with_parent(pid_t parent) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != parent) _exit(1);   // the parent died before prctl took effect
+  if (getppid() != parent) _exit(1);  // the parent died before prctl took effect
   for (int sig : kSignals) signal(sig, SIG_DFL);
 }
 
 HelperGuard::HelperGuard() {
-  struct sigaction sa{};
+  struct sigaction sa {};
   sa.sa_handler = end_helpers_and_die;
   sigemptyset(&sa.sa_mask);
   for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &sa, &gOld[i]);

@@ -18,8 +18,8 @@ class HelperGuard {
   ~HelperGuard();
   HelperGuard(const HelperGuard&) = delete;
   HelperGuard& operator=(const HelperGuard&) = delete;
-  void add(pid_t pid);      // at most 256 helpers are remembered
-  void remove(pid_t pid);   // after the helper was reaped
+  void add(pid_t pid);     // at most 256 helpers are remembered
+  void remove(pid_t pid);  // after the helper was reaped
 };
 
 }  // namespace ff

@@ -14,7 +14,7 @@ struct MutantTable {
   std::string killTable, controlTable;  // Markdown
   std::string sensitivityTables;        // Markdown: kills and blind cases per sensitivity mutant
   int survivors = 0, rejectedControls = 0;
-  int unexplainedBlind = 0;             // blind cases with no reason
+  int unexplainedBlind = 0;  // blind cases with no reason
 };
 
 // Eligible cases: conformance cases (no @robustness, no expect_fail) that the clean float-tier

@@ -29,8 +29,10 @@ int remove_stale(const fs::path& dir, bool recurse) {
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     std::error_code ec2;
-    if (recurse && it->is_directory(ec2) && !it->is_symlink(ec2)) n += remove_stale(it->path(), true);
-    else if (is_stale_temporary(name) && fs::remove(it->path(), ec2)) ++n;
+    if (recurse && it->is_directory(ec2) && !it->is_symlink(ec2))
+      n += remove_stale(it->path(), true);
+    else if (is_stale_temporary(name) && fs::remove(it->path(), ec2))
+      ++n;
   }
   return n;
 }
@@ -49,8 +51,10 @@ std::string space_problem(const std::string& dir, std::uint64_t freeBytes, long 
   const std::uint64_t need = estimated_output_bytes(results);
   if (freeBytes >= need) return "";
   return std::to_string(freeBytes >> 20) + " MiB free, but " + std::to_string(results) + " results need about " +
-         std::to_string(need >> 20) + " MiB (256 KiB per result plus 16 MiB); free some space or choose another "
-         "--out than " + dir;
+         std::to_string(need >> 20) +
+         " MiB (256 KiB per result plus 16 MiB); free some space or choose another "
+         "--out than " +
+         dir;
 }
 
 OutputDir::OutputDir(const std::string& dir, long results) : dir_(dir) {
@@ -78,7 +82,7 @@ OutputDir::OutputDir(const std::string& dir, long results) : dir_(dir) {
   ::close(fd);
   ::unlink(probe.c_str());
   if (!wrote) throw out_error(dir, std::string("cannot write a file there (") + std::strerror(writeErr) + ")");
-  struct statvfs vfs{};
+  struct statvfs vfs {};
   if (::statvfs(dir.c_str(), &vfs) == 0) {
     const std::uint64_t freeBytes = static_cast<std::uint64_t>(vfs.f_bavail) * vfs.f_frsize;
     if (std::string why = space_problem(dir, freeBytes, results); !why.empty()) throw out_error(dir, why);
@@ -86,7 +90,7 @@ OutputDir::OutputDir(const std::string& dir, long results) : dir_(dir) {
 }
 
 OutputDir::~OutputDir() {
-  if (lockFd_ >= 0) ::close(lockFd_);   // closing releases the flock
+  if (lockFd_ >= 0) ::close(lockFd_);  // closing releases the flock
 }
 
 void publish_together(const std::string& dir, const std::vector<OutputFile>& files) {

@@ -23,7 +23,7 @@ class OutputDir {
   // probe file, and checks the free space for `results` results. Throws std::runtime_error with a
   // message naming the folder and the reason.
   OutputDir(const std::string& dir, long results);
-  ~OutputDir();   // releases the lock
+  ~OutputDir();  // releases the lock
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 

@@ -61,7 +61,7 @@ TEST(OutputDir, OneRunAtATimeAndStaleTemporariesAreRemoved) {
   for (const char* n : {".results.json.tmp.AbC123", ".junit.xml.tmp.x1", ".job-0.json", ".staged-77.report.html"})
     std::ofstream(d / n) << "partial";
   std::ofstream(d / "images" / "osmesa" / ".a.ref.png.tmp.Q1w2e3.png") << "partial";
-  std::ofstream(d / "results.json") << "{}";       // the previous run's outputs stay
+  std::ofstream(d / "results.json") << "{}";  // the previous run's outputs stay
   std::ofstream(d / ".hidden-but-not-ours") << "keep";
   {
     OutputDir o(d.string(), 1);
@@ -72,15 +72,13 @@ TEST(OutputDir, OneRunAtATimeAndStaleTemporariesAreRemoved) {
   EXPECT_TRUE(fs::exists(d / ".hidden-but-not-ours"));
   EXPECT_FALSE(fs::exists(d / ".job-0.json"));
   EXPECT_FALSE(fs::exists(d / "images" / "osmesa" / ".a.ref.png.tmp.Q1w2e3.png"));
-  EXPECT_EQ(error_of(d.string(), 1), "");   // the lock went with the first OutputDir
+  EXPECT_EQ(error_of(d.string(), 1), "");  // the lock went with the first OutputDir
 }
 
 TEST(PublishTogether, AllOrNothing) {
   fs::path d = scratch("publish");
   for (const char* n : {"results.json", "junit.xml", "report.html"}) std::ofstream(d / n) << "old";
-  auto writer = [](const std::string& text) {
-    return [text](const std::string& p) { std::ofstream(p) << text; };
-  };
+  auto writer = [](const std::string& text) { return [text](const std::string& p) { std::ofstream(p) << text; }; };
   // The report fails (a full disk while writing it): nothing is published, no staged file is left.
   const std::vector<OutputFile> failing = {
       {"results.json", writer("new")},
@@ -96,10 +94,13 @@ TEST(PublishTogether, AllOrNothing) {
   }
   for (const char* n : {"results.json", "junit.xml", "report.html"}) EXPECT_EQ(slurp(d / n), "old") << n;
   int entries = 0;
-  for (const auto& e : fs::directory_iterator(d)) { (void)e; ++entries; }
+  for (const auto& e : fs::directory_iterator(d)) {
+    (void)e;
+    ++entries;
+  }
   EXPECT_EQ(entries, 3);
-  publish_together(d.string(), {{"results.json", writer("new")}, {"junit.xml", writer("new")},
-                                {"report.html", writer("new")}});
+  publish_together(d.string(),
+                   {{"results.json", writer("new")}, {"junit.xml", writer("new")}, {"report.html", writer("new")}});
   for (const char* n : {"results.json", "junit.xml", "report.html"}) EXPECT_EQ(slurp(d / n), "new") << n;
 }
 

@@ -97,7 +97,8 @@ Verdict verdict_for_reference(WorkerStatus s) {
 // a reference tier or mutant in a contained child of its own.
 WorkerResult run_backend(const Scene& s, const Backend& backend, const CaseContext& ctx) {
   if (const auto* gl = std::get_if<GlBackend>(&backend.kind))
-    return ctx.isolate ? run_in_worker(s, *gl, limits_for(ctx)) : WorkerPool::process_pool().run(s, *gl, limits_for(ctx));
+    return ctx.isolate ? run_in_worker(s, *gl, limits_for(ctx))
+                       : WorkerPool::process_pool().run(s, *gl, limits_for(ctx));
   RefOptions ro;
   if (const auto* t = std::get_if<RefTierBackend>(&backend.kind)) ro.tier = t->tier;
   if (const auto* m = std::get_if<MutantBackend>(&backend.kind)) {  // a mutant plays a float32 implementation
@@ -106,8 +107,8 @@ WorkerResult run_backend(const Scene& s, const Backend& backend, const CaseConte
   }
   RefRun run;
   std::string note;
-  WorkerResult w = run_reference_contained([&](std::string&) { return run_reference(s, ro); }, limits_for(ctx), run,
-                                           note);
+  WorkerResult w =
+      run_reference_contained([&](std::string&) { return run_reference(s, ro); }, limits_for(ctx), run, note);
   w.out = std::move(run.out);
   if (w.status != WorkerStatus::Ok) return w;
   w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
@@ -176,8 +177,11 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
       if (ref.magnitudes.extent == 0) {  // a golden holds no magnitudes: a live double run, contained too
         RefRun live;
         std::string note;
-        if (run_reference_contained([&](std::string&) { return run_reference(s, RefOptions{Tier::Double, {}, true}); },
-                                    limits_for(ctx), live, note)
+        if (run_reference_contained(
+                [&](std::string&) {
+                  return run_reference(s, RefOptions{Tier::Double, {}, true});
+                },
+                limits_for(ctx), live, note)
                 .status == WorkerStatus::Ok)
           ref.magnitudes = live.magnitudes;
       }

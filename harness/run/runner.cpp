@@ -269,7 +269,8 @@ ExitStatus run_cases(const RunOptions& optIn) {
   } else {
     // One process per job, forked before any GL or thread exists.
     JobsOutcome j = run_jobs(
-        jobs, opt.outDir, make_run_id(), [&](int k) {
+        jobs, opt.outDir, make_run_id(),
+        [&](int k) {
           die_with_parent(runPid);
           RunResults part = run_shard(files, opt, ctx, k, jobs, progress);
           WorkerPool::process_pool().stop_all();
@@ -302,9 +303,8 @@ ExitStatus run_cases(const RunOptions& optIn) {
   results.command = opt.command;
 
   // The three files together or none (harness/run/output.h).
-  std::vector<OutputFile> outputs = {
-      {"results.json", [&](const std::string& p) { write_results_json(results, p); }},
-      {"junit.xml", [&](const std::string& p) { write_junit_xml(results, p); }}};
+  std::vector<OutputFile> outputs = {{"results.json", [&](const std::string& p) { write_results_json(results, p); }},
+                                     {"junit.xml", [&](const std::string& p) { write_junit_xml(results, p); }}};
   if (opt.writeReport) {
     ReportOptions ro;
     std::error_code ec;

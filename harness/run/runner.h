@@ -17,14 +17,14 @@ namespace ff {
 
 // What one case's pipeline needs to know, and nothing of the CLI's options.
 struct CaseContext {
-  std::string root;              // project root: golden/cases, golden/deviations ("" = none found)
-  bool liveReference = false;    // compare against the live tier; no golden required
-  Tier liveTier = Tier::Double;  // that tier
-  double timeoutSeconds = 60;     // per child: the reference's, then the backend's
-  std::size_t maxMemoryBytes = 0; // per child (RLIMIT_AS); 0: default_max_memory(1)
-  bool isolate = false;           // one GL process per case instead of one kept per backend and job
-  std::string imagesDir;         // where non-PASS images go ("" = none written)
-  std::string variant;           // also draw this named reference variant beside the images (never judged)
+  std::string root;                // project root: golden/cases, golden/deviations ("" = none found)
+  bool liveReference = false;      // compare against the live tier; no golden required
+  Tier liveTier = Tier::Double;    // that tier
+  double timeoutSeconds = 60;      // per child: the reference's, then the backend's
+  std::size_t maxMemoryBytes = 0;  // per child (RLIMIT_AS); 0: default_max_memory(1)
+  bool isolate = false;            // one GL process per case instead of one kept per backend and job
+  std::string imagesDir;           // where non-PASS images go ("" = none written)
+  std::string variant;             // also draw this named reference variant beside the images (never judged)
   Tier variantTier = Tier::Double;
   // The deviation rules per backend label, loaded once per run (run_cases fills it; run_one loads
   // a missing entry itself).
@@ -37,20 +37,20 @@ struct RunOptions {
   std::string outDir = "out";
   std::string root;  // --root; "" = the nearest folder above the cases with cases/ and golden/
   int jobs = 1;
-  double timeoutSeconds = 60;               // per child: the reference's, then each backend's
-  std::size_t maxMemoryBytes = 0;           // per child (RLIMIT_AS); 0: default_max_memory(jobs)
-  bool isolate = false;                     // one GL process per case instead of one per backend and job
-  Tier tier = Tier::Double;                 // the live reference tier (--live-reference, or --tier alone)
-  bool liveReference = false;               // no golden required: compare against the live tier
+  double timeoutSeconds = 60;      // per child: the reference's, then each backend's
+  std::size_t maxMemoryBytes = 0;  // per child (RLIMIT_AS); 0: default_max_memory(jobs)
+  bool isolate = false;            // one GL process per case instead of one per backend and job
+  Tier tier = Tier::Double;        // the live reference tier (--live-reference, or --tier alone)
+  bool liveReference = false;      // no golden required: compare against the live tier
   bool quiet = false;
   bool writeReport = true;
   bool requireAgreement = false;                   // the real-GL backends must give every case the same verdict
   bool allowUnsupported = false;                   // a backend that cannot run is not an incomplete run
   bool warningsFail = false;                       // QUALITY-WARNING counts as a failure
   std::string benchJson = "out/bench/bench.json";  // embedded in the report when the file exists
-  std::string variant;                      // --variant NAME: also draw that reference variant (not judged)
-  int shardIndex = 0, shardCount = 1;       // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
-  std::string command;                      // the command line, for the record
+  std::string variant;                             // --variant NAME: also draw that reference variant (not judged)
+  int shardIndex = 0, shardCount = 1;              // --shard i/n (also GTEST_SHARD_INDEX/GTEST_TOTAL_SHARDS)
+  std::string command;                             // the command line, for the record
 };
 
 // Sorted, de-duplicated list of *.case files under the inputs, and every entry that cannot be read

@@ -63,9 +63,12 @@ SensitivityTables sensitivity_tables(const std::vector<std::string>& eligible, c
     for (const std::string& f : eligible) {
       CaseResult c = run_one(f, Backend{MutantBackend{m}}, ctx);
       auto it = c.info.find("sensitivity");
-      if (it == c.info.end() || it->second.empty() || !layer_of(c, m).ran) continue;   // nothing it compares
+      if (it == c.info.end() || it->second.empty() || !layer_of(c, m).ran) continue;  // nothing it compares
       ++applicable;
-      if (c.verdict == Verdict::Fail) { ++killed; continue; }
+      if (c.verdict == Verdict::Fail) {
+        ++killed;
+        continue;
+      }
       ++blindCount;
       std::string why = blind_reason(c, m);
       if (why.empty()) {
@@ -78,7 +81,8 @@ SensitivityTables sensitivity_tables(const std::vector<std::string>& eligible, c
              std::to_string(killed) + " | " + std::to_string(blindCount) + " |\n";
     std::fprintf(stderr, "%-26s killed by %zu of %zu case(s) that compare it\n", name.c_str(), killed, applicable);
   }
-  t.markdown = kills + "\nBlind cases (a case that compares the quantity but passes the perturbed output), each with "
+  t.markdown = kills +
+               "\nBlind cases (a case that compares the quantity but passes the perturbed output), each with "
                "its reason:\n\n" +
                (blind.empty() ? std::string("none\n") : "| mutant | case | why |\n|---|---|---|\n" + blind);
   return t;

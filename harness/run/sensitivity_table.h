@@ -9,8 +9,8 @@
 namespace ff {
 
 struct SensitivityTables {
-  std::string markdown;   // the kill table and the blind list
-  int unexplained = 0;    // blind cases with no reason (a bound below the perturbation that still passed)
+  std::string markdown;  // the kill table and the blind list
+  int unexplained = 0;   // blind cases with no reason (a bound below the perturbation that still passed)
 };
 
 SensitivityTables sensitivity_tables(const std::vector<std::string>& eligible, const CaseContext& ctx);

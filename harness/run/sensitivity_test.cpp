@@ -28,10 +28,10 @@ Outputs two_pixel_point() {
 }
 
 TEST(Sensitivity, EachMutantMovesItsQuantityByItsAmount) {
-  const Scene s;   // clear colour (0,0,0,0)
+  const Scene s;  // clear colour (0,0,0,0)
   Outputs o = two_pixel_point();
   EXPECT_FALSE(apply_sensitivity(ref::Mutant::SenseVertexColor, s, o).empty());
-  EXPECT_DOUBLE_EQ(o.primitives[0].v[0].color[0], 0.75 - 2.0 / 255);   // towards the middle of [0,1]
+  EXPECT_DOUBLE_EQ(o.primitives[0].v[0].color[0], 0.75 - 2.0 / 255);  // towards the middle of [0,1]
   o = two_pixel_point();
   apply_sensitivity(ref::Mutant::SenseWindowXY, s, o);
   EXPECT_DOUBLE_EQ(o.primitives[0].v[0].x, 1.75);
@@ -40,12 +40,12 @@ TEST(Sensitivity, EachMutantMovesItsQuantityByItsAmount) {
   EXPECT_DOUBLE_EQ(o.primitives[0].v[0].z, 0.25 + 1e-4);
   o = two_pixel_point();
   apply_sensitivity(ref::Mutant::SensePixelColor, s, o);
-  EXPECT_FLOAT_EQ(o.image.rgba[4], static_cast<float>(0.25 + 2.0 / 255));   // the one MUST, one-writer pixel
+  EXPECT_FLOAT_EQ(o.image.rgba[4], static_cast<float>(0.25 + 2.0 / 255));  // the one MUST, one-writer pixel
   o = two_pixel_point();
   EXPECT_EQ(apply_sensitivity(ref::Mutant::SensePixelRemoved, s, o), "MUST pixel 1,0 removed");
   for (int c = 0; c < 4; ++c) EXPECT_EQ(o.image.rgba[4 + c], 0.0f);
   Outputs empty;
-  EXPECT_EQ(apply_sensitivity(ref::Mutant::SenseVertexColor, s, empty), "");   // nothing to move
+  EXPECT_EQ(apply_sensitivity(ref::Mutant::SenseVertexColor, s, empty), "");  // nothing to move
 }
 
 const std::string kCase = std::string(FF_SOURCE_DIR) + "/cases/lighting/attenuation_k0_zero_linear1.case";
@@ -64,7 +64,7 @@ TEST(Sensitivity, ZeroConstantAttenuationSceneFailsAColourOffByOneHundredth) {
   EXPECT_TRUE(compare_outputs(s, ref.out, ref.out, b).passed());
   for (size_t v = 0; v < ref.out.primitives.size(); ++v) {
     Outputs off = ref.out;
-    off.primitives[v].v[0].color[1] += 0.01;   // hand-set: point v's green 0.01 high
+    off.primitives[v].v[0].color[1] += 0.01;  // hand-set: point v's green 0.01 high
     const CompareResult r = compare_outputs(s, ref.out, off, b);
     EXPECT_FALSE(r.vertices.pass) << "vertex " << v;
   }
@@ -75,7 +75,7 @@ TEST(Sensitivity, ZeroConstantAttenuationCaseKillsTheColourMutant) {
   ctx.root = FF_SOURCE_DIR;
   EXPECT_EQ(run_one(kCase, parse_any_backend("mutant:sense-vertex-color"), ctx).verdict, Verdict::Fail);
   EXPECT_EQ(run_one(kCase, parse_any_backend("mutant:sense-pixel-color"), ctx).verdict, Verdict::Fail);
-  EXPECT_EQ(run_one(kCase, parse_any_backend("ref:float"), ctx).verdict, Verdict::Pass);   // the unperturbed float tier
+  EXPECT_EQ(run_one(kCase, parse_any_backend("ref:float"), ctx).verdict, Verdict::Pass);  // the unperturbed float tier
 }
 
 // Every in-range (non-robustness) case's bounds can see an error users care about: vertex colour
@@ -87,7 +87,7 @@ TEST(Sensitivity, CatalogueBoundsAreSmallUnlessTheCaseSaysWhy) {
   int checked = 0;
   for (const std::string& f : discover_cases({std::string(FF_SOURCE_DIR) + "/cases"})) {
     const Scene s = parse_case_file(f);
-    if (s.expect.noCrash) continue;   // robustness cases: no bound is claimed
+    if (s.expect.noCrash) continue;  // robustness cases: no bound is claimed
     bool colorTol = false, positionTol = false;
     for (const ToleranceOverride& t : s.tolerances) {
       colorTol = colorTol || t.name == "color";

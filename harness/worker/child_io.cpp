@@ -99,7 +99,10 @@ bool drain(int fd, std::string& into) {
   char buf[65536];
   for (;;) {
     const ssize_t k = read(fd, buf, sizeof buf);
-    if (k > 0) { into.append(buf, static_cast<std::size_t>(k)); continue; }
+    if (k > 0) {
+      into.append(buf, static_cast<std::size_t>(k));
+      continue;
+    }
     if (k < 0 && errno == EINTR) continue;
     if (k < 0 && errno == EAGAIN) return true;
     return false;
@@ -118,7 +121,10 @@ bool reap(pid_t pid, Clock::time_point deadline, int& status) {
   for (;;) {
     const pid_t r = waitpid(pid, &status, WNOHANG);
     if (r == pid) return true;
-    if (r < 0 && errno != EINTR) { status = 0; return true; }
+    if (r < 0 && errno != EINTR) {
+      status = 0;
+      return true;
+    }
     if (ms_left(deadline) == 0) return false;
     usleep(500);
   }
@@ -174,8 +180,16 @@ void classify(int status, const std::string& answer, std::size_t maxMemoryBytes,
   }
   const char tag = answer[sizeof kFrameMagic];
   std::string body = answer.substr(kFrameHeader);
-  if (tag == 'U') { r.status = WorkerStatus::Unsupported; r.message = body; return; }
-  if (tag == 'X') { r.status = WorkerStatus::Crash; r.message = "child failed: " + body; return; }
+  if (tag == 'U') {
+    r.status = WorkerStatus::Unsupported;
+    r.message = body;
+    return;
+  }
+  if (tag == 'X') {
+    r.status = WorkerStatus::Crash;
+    r.message = "child failed: " + body;
+    return;
+  }
   if (tag == 'M') {
     r.status = WorkerStatus::ResourceLimit;
     r.message = body + " under the per-case memory limit of " + mib(maxMemoryBytes) + " (--max-memory)";

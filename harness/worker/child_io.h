@@ -53,7 +53,6 @@ std::string mib(std::size_t bytes);
 
 // Turns a child's exit status and its complete frame into status and message; for tag 'O' the
 // body goes to `payload` and the status is Ok (the caller decodes it).
-void classify(int status, const std::string& answer, std::size_t maxMemoryBytes, WorkerResult& r,
-              std::string& payload);
+void classify(int status, const std::string& answer, std::size_t maxMemoryBytes, WorkerResult& r, std::string& payload);
 
 }  // namespace ff::child_io

@@ -23,12 +23,19 @@ std::uint64_t fnv1a(const char* p, std::size_t n) {
 class Writer {
  public:
   void u8(std::uint8_t v) { s_.push_back(static_cast<char>(v)); }
-  void u32(std::uint32_t v) { for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i))); }
-  void u64(std::uint64_t v) { for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i))); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
   void i32(int v) { u32(static_cast<std::uint32_t>(v)); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
-  void str(const std::string& v) { u32(static_cast<std::uint32_t>(v.size())); s_ += v; }
+  void str(const std::string& v) {
+    u32(static_cast<std::uint32_t>(v.size()));
+    s_ += v;
+  }
   std::string& bytes() { return s_; }
 
  private:
@@ -42,14 +49,20 @@ struct Malformed : std::runtime_error {
 class Reader {
  public:
   Reader(const char* p, std::size_t n) : p_(p), n_(n) {}
-  std::uint8_t u8() { need(1, "byte"); return static_cast<std::uint8_t>(p_[pos_++]); }
+  std::uint8_t u8() {
+    need(1, "byte");
+    return static_cast<std::uint8_t>(p_[pos_++]);
+  }
   std::uint32_t u32() {
     need(4, "u32");
     std::uint32_t v = 0;
     for (int i = 0; i < 4; ++i) v |= std::uint32_t{static_cast<unsigned char>(p_[pos_++])} << (8 * i);
     return v;
   }
-  std::uint64_t u64() { const std::uint64_t lo = u32(); return lo | (std::uint64_t{u32()} << 32); }
+  std::uint64_t u64() {
+    const std::uint64_t lo = u32();
+    return lo | (std::uint64_t{u32()} << 32);
+  }
   int i32() { return static_cast<int>(u32()); }
   double f64() { return std::bit_cast<double>(u64()); }
   float f32() { return std::bit_cast<float>(u32()); }
@@ -63,8 +76,8 @@ class Reader {
   std::uint32_t count(std::size_t itemBytes, const char* what) {
     const std::uint32_t n = u32();
     if (static_cast<std::uint64_t>(n) * itemBytes > left())
-      throw Malformed(std::string("count of ") + what + " (" + std::to_string(n) +
-                      ") exceeds the bytes left (" + std::to_string(left()) + ")");
+      throw Malformed(std::string("count of ") + what + " (" + std::to_string(n) + ") exceeds the bytes left (" +
+                      std::to_string(left()) + ")");
     return n;
   }
   std::size_t left() const { return n_ - pos_; }
@@ -85,7 +98,10 @@ void write_vertex(Writer& w, const OutVertex& v) {
 
 OutVertex read_vertex(Reader& r) {
   OutVertex v;
-  v.x = r.f64(); v.y = r.f64(); v.z = r.f64(); v.w = r.f64();
+  v.x = r.f64();
+  v.y = r.f64();
+  v.z = r.f64();
+  v.w = r.f64();
   for (double& d : v.color) d = r.f64();
   for (double& d : v.secondary) d = r.f64();
   return v;
@@ -110,7 +126,10 @@ void write_body(Writer& w, const Outputs& o) {
   w.u32(static_cast<std::uint32_t>(o.glErrors.size()));
   for (std::uint32_t e : o.glErrors) w.u32(e);
   w.u32(static_cast<std::uint32_t>(o.info.size()));
-  for (const auto& [k, v] : o.info) { w.str(k); w.str(v); }
+  for (const auto& [k, v] : o.info) {
+    w.str(k);
+    w.str(v);
+  }
 }
 
 OutPrimitive read_primitive(Reader& r) {
@@ -129,8 +148,7 @@ void read_image(Reader& r, Image& img) {
   img.width = r.i32();
   img.height = r.i32();
   if (img.width < 0 || img.height < 0 || img.width > kMaxImageSide || img.height > kMaxImageSide)
-    throw Malformed("image size " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                    " out of range");
+    throw Malformed("image size " + std::to_string(img.width) + "x" + std::to_string(img.height) + " out of range");
   const std::uint32_t n = r.count(4, "image floats");
   if (n != static_cast<std::uint64_t>(img.width) * img.height * 4)
     throw Malformed("image holds " + std::to_string(n) + " floats, not width*height*4");
@@ -145,7 +163,8 @@ void read_body(Reader& r, Outputs& o) {
   const std::uint32_t cov = r.count(1, "coverage entries");
   for (std::uint32_t i = 0; i < cov; ++i) {
     const std::uint8_t c = r.u8();
-    if (c > static_cast<std::uint8_t>(Coverage::Must)) throw Malformed("coverage value out of range");  // Must is the largest
+    if (c > static_cast<std::uint8_t>(Coverage::Must))
+      throw Malformed("coverage value out of range");  // Must is the largest
     o.coverage.push_back(static_cast<Coverage>(c));
   }
   const std::uint32_t writers = r.count(1, "writer counts");
@@ -232,7 +251,7 @@ bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err) {
     s.name = r.str();
     s.width = r.i32();
     s.height = r.i32();
-    const std::uint32_t n = r.count(17, "calls");   // op + two counts + line + column
+    const std::uint32_t n = r.count(17, "calls");  // op + two counts + line + column
     s.calls.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       Call c;

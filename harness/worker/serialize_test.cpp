@@ -17,7 +17,10 @@ Outputs sample_outputs() {
   Outputs o;
   OutPrimitive pt{PrimKind::Point, {}, 0};
   OutVertex v;
-  v.x = 10.25; v.y = -0.0; v.z = std::numeric_limits<double>::denorm_min(); v.w = 1;
+  v.x = 10.25;
+  v.y = -0.0;
+  v.z = std::numeric_limits<double>::denorm_min();
+  v.w = 1;
   v.color[0] = std::numeric_limits<double>::quiet_NaN();
   v.secondary[2] = std::numeric_limits<double>::infinity();
   pt.v.push_back(v);
@@ -36,7 +39,9 @@ Outputs sample_outputs() {
 }
 
 template <class T>
-bool same_bits(T a, T b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expect_same(const OutVertex& a, const OutVertex& b) {
   for (auto [x, y] : {std::pair{a.x, b.x}, {a.y, b.y}, {a.z, b.z}, {a.w, b.w}}) EXPECT_TRUE(same_bits(x, y));
@@ -56,7 +61,8 @@ TEST(Serialize, RoundTripsEveryFieldBitExactly) {
     EXPECT_EQ(out.primitives[i].kind, in.primitives[i].kind);
     EXPECT_EQ(out.primitives[i].drawIndex, in.primitives[i].drawIndex);
     ASSERT_EQ(out.primitives[i].v.size(), in.primitives[i].v.size());
-    for (std::size_t k = 0; k < in.primitives[i].v.size(); ++k) expect_same(out.primitives[i].v[k], in.primitives[i].v[k]);
+    for (std::size_t k = 0; k < in.primitives[i].v.size(); ++k)
+      expect_same(out.primitives[i].v[k], in.primitives[i].v[k]);
   }
   EXPECT_EQ(out.image.width, 3);
   EXPECT_EQ(out.image.height, 2);
@@ -121,7 +127,9 @@ TEST(Serialize, RejectsHugeCountsWithValidChecksum) {
   std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64, by its published definition
   for (unsigned char c : body) h = (h ^ c) * 0x100000001b3ull;
   std::string p("FFOUT\0", 6);
-  auto le = [&](std::uint64_t v, int n) { for (int i = 0; i < n; ++i) p.push_back(static_cast<char>(v >> (8 * i))); };
+  auto le = [&](std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) p.push_back(static_cast<char>(v >> (8 * i)));
+  };
   le(kSerializeVersion, 4);
   le(body.size(), 8);
   p += body;
@@ -155,8 +163,7 @@ TEST(Serialize, SceneRoundTripAndCorruption) {
   EXPECT_EQ(back.calls[0].e, s.calls[0].e);
   EXPECT_EQ(back.calls[0].line, 4);
   EXPECT_EQ(back.calls[0].column, 2);
-  for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(std::memcmp(&back.calls[0].v[k], &s.calls[0].v[k], sizeof(float)), 0) << k;
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(std::memcmp(&back.calls[0].v[k], &s.calls[0].v[k], sizeof(float)), 0) << k;
   EXPECT_FALSE(deserialize_scene(bytes.substr(0, bytes.size() - 1), back, err));
   std::string flipped = bytes;
   flipped[20] ^= 0x40;

@@ -38,8 +38,8 @@ const char* to_string(WorkerStatus s) {
 
 std::size_t default_max_memory(int jobs) {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  const std::size_t phys = pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page)
-                                                 : std::size_t{8} << 30;
+  const std::size_t phys =
+      pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : std::size_t{8} << 30;
   return std::max<std::size_t>(std::size_t{1} << 30, phys / (2 * static_cast<std::size_t>(std::max(1, jobs))));
 }
 
@@ -65,8 +65,12 @@ std::string active_hook(const Scene& s) {
 }
 
 void apply_hook(const std::string& hook, int fd) {
-  if (hook == "crash") { signal(SIGSEGV, SIG_DFL); raise(SIGSEGV); }
-  if (hook == "hang") for (;;) pause();
+  if (hook == "crash") {
+    signal(SIGSEGV, SIG_DFL);
+    raise(SIGSEGV);
+  }
+  if (hook == "hang")
+    for (;;) pause();
   if (hook == "exit") _exit(3);
   if (hook == "garbage") {
     std::mt19937 rng(12345);
@@ -83,7 +87,7 @@ void write_answer(const std::string& hook, int fd, std::string f) {
     write_all(fd, f.data(), f.size());
     _exit(0);
   }
-  if (hook == "kill-mid-write") {   // half the answer on the pipe, then death by SIGKILL
+  if (hook == "kill-mid-write") {  // half the answer on the pipe, then death by SIGKILL
     write_all(fd, f.data(), f.size() / 2);
     raise(SIGKILL);
   }
@@ -130,7 +134,8 @@ WorkerResult fork_and_collect(const std::function<void(int)>& child, const Worke
   int res[2], err[2];
   if (pipe2(res, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   if (pipe2(err, O_CLOEXEC) != 0) {
-    close(res[0]); close(res[1]);
+    close(res[0]);
+    close(res[1]);
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   }
   std::fflush(nullptr);  // no buffered parent output may be duplicated into the child

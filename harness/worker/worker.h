@@ -17,12 +17,12 @@ const char* to_string(WorkerStatus s);
 
 struct WorkerResult {
   WorkerStatus status = WorkerStatus::BadOutput;
-  Outputs out;              // valid only when status == Ok
-  int signal = 0;           // the signal that ended the child (Crash), or 0
-  int exitCode = 0;         // the child's exit status when it exited normally
-  std::string message;      // why, in words ("killed by SIGSEGV (Segmentation fault)", ...)
-  std::string stderrTail;   // the last ~4 KiB the child wrote to stderr/stdout
-  double seconds = 0;       // fork to reap, wall clock
+  Outputs out;             // valid only when status == Ok
+  int signal = 0;          // the signal that ended the child (Crash), or 0
+  int exitCode = 0;        // the child's exit status when it exited normally
+  std::string message;     // why, in words ("killed by SIGSEGV (Segmentation fault)", ...)
+  std::string stderrTail;  // the last ~4 KiB the child wrote to stderr/stdout
+  double seconds = 0;      // fork to reap, wall clock
 };
 
 // What one child may use: wall-clock seconds, and bytes of address space beyond what it had when
@@ -45,7 +45,8 @@ std::size_t default_max_memory(int jobs);
 //
 // Test hook: FFCONFORM_WORKER_HOOK=crash|hang|garbage|truncate|kill-mid-write|exit makes the CHILD misbehave
 // (crash: SIGSEGV after context creation; hang: sleep forever; garbage: random bytes; truncate: half
-// the answer then _exit(0); kill-mid-write: half the answer, then SIGKILL; exit: _exit(3)); FFCONFORM_WORKER_HOOK_CASE=<scene name> limits it to one.
+// the answer then _exit(0); kill-mid-write: half the answer, then SIGKILL; exit: _exit(3));
+// FFCONFORM_WORKER_HOOK_CASE=<scene name> limits it to one.
 WorkerResult run_in_worker(const Scene& scene, const BackendSpec& backend, const WorkerLimits& limits);
 WorkerResult run_in_worker(const Scene& scene, const BackendSpec& backend, double timeoutSeconds);
 
@@ -57,7 +58,8 @@ WorkerResult run_contained(const std::function<std::string()>& produce, const Wo
 
 // The environment a GL child sets before GL initialises, each only if the user has not set it:
 // LIBGL_ALWAYS_SOFTWARE=1 and GALLIUM_DRIVER=<driver> (software drivers only), EGL_PLATFORM=surfaceless
-// (egl surfaceless), LP_NUM_THREADS=1, LP_PERF=no_rast_linear: the state a conformance run pins, so that results do not move with the host.
+// (egl surfaceless), LP_NUM_THREADS=1, LP_PERF=no_rast_linear: the state a conformance run pins, so that results do not
+// move with the host.
 void pin_gl_environment(const BackendSpec& backend);
 
 namespace worker_detail {

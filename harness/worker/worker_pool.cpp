@@ -84,7 +84,7 @@ bool read_request(int fd, std::string& req) {
   std::unique_ptr<Context> ctx;
   std::string req;
   for (;;) {
-    if (!read_request(reqFd, req)) _exit(0);   // the parent closed the pipe: the run is over
+    if (!read_request(reqFd, req)) _exit(0);  // the parent closed the pipe: the run is over
     Scene s;
     std::string why;
     try {
@@ -94,7 +94,7 @@ bool read_request(int fd, std::string& req) {
       worker_detail::apply_hook(hook, resFd);
       worker_detail::write_answer(hook, resFd, frame('O', serialize(play(s, *ctx))));
     } catch (...) {
-      _exit(answer_exception(resFd));   // after a failure the child's state is not trusted
+      _exit(answer_exception(resFd));  // after a failure the child's state is not trusted
     }
   }
 }
@@ -118,7 +118,7 @@ void PersistentWorker::abandon() {
 }
 
 void PersistentWorker::stop() {
-  close_fd(req_);   // EOF first: a child between cases exits on its own
+  close_fd(req_);  // EOF first: a child between cases exits on its own
   kill_and_reap(pid_);
   abandon();
 }
@@ -128,7 +128,7 @@ void PersistentWorker::start(const WorkerLimits& limits) {
   if (pipe2(req, O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   if (pipe2(res, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  signal(SIGPIPE, SIG_IGN);   // a dead child's pipe is an EPIPE for the parent, not its death
+  signal(SIGPIPE, SIG_IGN);  // a dead child's pipe is an EPIPE for the parent, not its death
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid < 0) {
@@ -157,11 +157,11 @@ void PersistentWorker::start(const WorkerLimits& limits) {
 
 WorkerResult PersistentWorker::run(const Scene& scene, const WorkerLimits& limits) {
   const auto t0 = Clock::now();
-  if (alive() && limits.maxMemoryBytes != limitInChild_) stop();   // the limit is set at start
+  if (alive() && limits.maxMemoryBytes != limitInChild_) stop();  // the limit is set at start
   if (!alive()) start(limits);
   WorkerResult r;
   std::string errText, answer;
-  drain(err_, errText);   // what the child wrote between cases is nobody's
+  drain(err_, errText);  // what the child wrote between cases is nobody's
   errText.clear();
   const std::string request = serialize_scene(scene);
   std::size_t sent = 0;
@@ -170,16 +170,25 @@ WorkerResult PersistentWorker::run(const Scene& scene, const WorkerLimits& limit
   WorkerStatus failed = WorkerStatus::Ok;
   while (!complete && !eof) {
     const int wait = ms_left(deadline);
-    if (wait == 0) { failed = WorkerStatus::Timeout; break; }
-    pollfd fds[3] = {{res_, POLLIN, 0}, {err_, err_ >= 0 ? short(POLLIN) : short(0), 0},
+    if (wait == 0) {
+      failed = WorkerStatus::Timeout;
+      break;
+    }
+    pollfd fds[3] = {{res_, POLLIN, 0},
+                     {err_, err_ >= 0 ? short(POLLIN) : short(0), 0},
                      {sent < request.size() ? req_ : -1, POLLOUT, 0}};
     const int n = poll(fds, 3, wait);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) { failed = WorkerStatus::Timeout; break; }
+    if (n < 0) {
+      failed = WorkerStatus::Timeout;
+      break;
+    }
     if (fds[2].revents & (POLLOUT | POLLERR | POLLHUP)) {
       const ssize_t k = write(req_, request.data() + sent, request.size() - sent);
-      if (k > 0) sent += static_cast<std::size_t>(k);
-      else if (k < 0 && errno != EAGAIN && errno != EINTR) sent = request.size();   // the child is gone: see res_
+      if (k > 0)
+        sent += static_cast<std::size_t>(k);
+      else if (k < 0 && errno != EAGAIN && errno != EINTR)
+        sent = request.size();  // the child is gone: see res_
     }
     if (fds[1].revents & (POLLIN | POLLHUP | POLLERR))
       if (!drain(err_, errText)) close_fd(err_);
@@ -191,7 +200,10 @@ WorkerResult PersistentWorker::run(const Scene& scene, const WorkerLimits& limit
     }
     if (answer.size() >= kFrameHeader) {
       const std::uint64_t len = announced_length(answer);
-      if (limits.maxMemoryBytes > 0 && len > limits.maxMemoryBytes) { failed = WorkerStatus::ResourceLimit; break; }
+      if (limits.maxMemoryBytes > 0 && len > limits.maxMemoryBytes) {
+        failed = WorkerStatus::ResourceLimit;
+        break;
+      }
       complete = answer.size() >= kFrameHeader + len;
     }
   }
@@ -199,15 +211,15 @@ WorkerResult PersistentWorker::run(const Scene& scene, const WorkerLimits& limit
   if (failed != WorkerStatus::Ok) {
     stop();
     r.status = failed;
-    r.message = failed == WorkerStatus::Timeout ? "no answer within " + std::to_string(limits.timeoutSeconds) +
-                                                      " s; child killed"
+    r.message = failed == WorkerStatus::Timeout
+                    ? "no answer within " + std::to_string(limits.timeoutSeconds) + " s; child killed"
                 : failed == WorkerStatus::BadOutput
                     ? "malformed answer: " + std::to_string(answer.size()) + " bytes without the worker frame magic"
                     : "answer larger than the per-case memory limit of " + mib(limits.maxMemoryBytes) +
                           " (--max-memory); child killed";
   } else if (complete && answer[4] == 'O') {
-    classify(0, answer, limits.maxMemoryBytes, r, payload);   // the child lives on for the next case
-    if (r.status != WorkerStatus::Ok) stop();                  // unless its answer was not a clean frame
+    classify(0, answer, limits.maxMemoryBytes, r, payload);  // the child lives on for the next case
+    if (r.status != WorkerStatus::Ok) stop();                // unless its answer was not a clean frame
   } else {
     // The child ended the conversation: an exception's frame, or death with the answer cut short.
     int status = 0;
@@ -241,7 +253,7 @@ WorkerPool& WorkerPool::process_pool() {
 
 void WorkerPool::adopt_if_forked() {
   if (owner_ == getpid()) return;
-  for (auto& [label, slot] : slots_) slot.worker->abandon();   // the parent's children, not ours
+  for (auto& [label, slot] : slots_) slot.worker->abandon();  // the parent's children, not ours
   slots_.clear();
   owner_ = getpid();
 }
@@ -269,7 +281,8 @@ WorkerResult WorkerPool::run(const Scene& scene, const BackendSpec& backend, con
         serialize(used.out) != serialize(fresh.out)) {
       slot.isolate = true;
       w.stop();
-      std::fprintf(stderr, "ffconform: %s: the check scene's answer differs in a reused worker; GL state may "
+      std::fprintf(stderr,
+                   "ffconform: %s: the check scene's answer differs in a reused worker; GL state may "
                    "leak between cases, so every case of this backend now runs in its own process\n",
                    backend.label().c_str());
       return run_in_worker(scene, backend, limits);

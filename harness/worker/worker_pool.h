@@ -29,7 +29,7 @@ Scene check_scene();
 class PersistentWorker {
  public:
   explicit PersistentWorker(BackendSpec backend);
-  ~PersistentWorker();   // ends the child
+  ~PersistentWorker();  // ends the child
   PersistentWorker(const PersistentWorker&) = delete;
   PersistentWorker& operator=(const PersistentWorker&) = delete;
 
@@ -37,11 +37,11 @@ class PersistentWorker {
   WorkerResult run(const Scene& scene, const WorkerLimits& limits);
   bool alive() const { return pid_ > 0; }
   pid_t pid() const { return pid_; }
-  int starts() const { return starts_; }   // how many children this worker has started
+  int starts() const { return starts_; }  // how many children this worker has started
   // Forget the child without signalling it (a forked copy of the parent must not end its
   // parent's workers).
   void abandon();
-  void stop();   // SIGKILL and reap the child, if any
+  void stop();  // SIGKILL and reap the child, if any
 
  private:
   void start(const WorkerLimits& limits);
@@ -59,14 +59,14 @@ class WorkerPool {
   WorkerPool() = default;
   ~WorkerPool();
   WorkerResult run(const Scene& scene, const BackendSpec& backend, const WorkerLimits& limits);
-  void stop_all();   // ends every child this process owns
-  static WorkerPool& process_pool();   // the pool of the calling process
+  void stop_all();                    // ends every child this process owns
+  static WorkerPool& process_pool();  // the pool of the calling process
 
  private:
   struct Slot {
     std::unique_ptr<PersistentWorker> worker;
-    bool checked = false;   // the reset check ran
-    bool isolate = false;   // the reset check failed: one process per case from now on
+    bool checked = false;  // the reset check ran
+    bool isolate = false;  // the reset check failed: one process per case from now on
   };
   void adopt_if_forked();
   std::map<std::string, Slot> slots_;

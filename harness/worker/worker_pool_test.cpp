@@ -26,9 +26,13 @@ Scene point_scene(const std::string& name) {
   Scene s;
   s.name = name;
   s.width = s.height = 64;
-  s.calls = {op(Op::MatrixMode, {gl::PROJECTION}), op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
-             op(Op::MatrixMode, {gl::MODELVIEW}), op(Op::Begin, {gl::POINTS}), op(Op::Color, {}, {1, 0, 0, 1}),
-             op(Op::Vertex, {}, {10.25f, 20.75f}), op(Op::End)};
+  s.calls = {op(Op::MatrixMode, {gl::PROJECTION}),
+             op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
+             op(Op::MatrixMode, {gl::MODELVIEW}),
+             op(Op::Begin, {gl::POINTS}),
+             op(Op::Color, {}, {1, 0, 0, 1}),
+             op(Op::Vertex, {}, {10.25f, 20.75f}),
+             op(Op::End)};
   return s;
 }
 
@@ -38,15 +42,29 @@ Scene state_changing_scene() {
   Scene s;
   s.name = "worker_pool_test/state";
   s.width = s.height = 16;
-  s.calls = {op(Op::Enable, {gl::LIGHTING}), op(Op::Enable, {gl::LIGHT0}),
+  s.calls = {op(Op::Enable, {gl::LIGHTING}),
+             op(Op::Enable, {gl::LIGHT0}),
              op(Op::Light, {gl::LIGHT0, gl::DIFFUSE}, {0.3f, 0.9f, 0.1f, 1}),
-             op(Op::Material, {gl::FRONT_AND_BACK, gl::AMBIENT}, {1, 0, 1, 1}), op(Op::ShadeModel, {gl::FLAT}),
-             op(Op::PointSize, {}, {7}), op(Op::LineWidth, {}, {5}), op(Op::ClearColor, {}, {0.5f, 0.5f, 0.5f, 1}),
-             op(Op::Enable, {gl::CULL_FACE}), op(Op::CullFace, {gl::FRONT}), op(Op::MatrixMode, {gl::PROJECTION}),
-             op(Op::PushMatrix), op(Op::Ortho, {}, {-3, 2, -1, 4, -5, 5}), op(Op::MatrixMode, {gl::MODELVIEW}),
-             op(Op::Translate, {}, {0.25f, 0.5f, 0}), op(Op::Scale, {}, {2, 3, 1}),
-             op(Op::Clear, {gl::COLOR_BUFFER_BIT}), op(Op::Begin, {gl::TRIANGLES}), op(Op::Normal, {}, {0, 0, 1}),
-             op(Op::Vertex, {}, {0, 0}), op(Op::Vertex, {}, {1, 0}), op(Op::Vertex, {}, {0, 1}), op(Op::End)};
+             op(Op::Material, {gl::FRONT_AND_BACK, gl::AMBIENT}, {1, 0, 1, 1}),
+             op(Op::ShadeModel, {gl::FLAT}),
+             op(Op::PointSize, {}, {7}),
+             op(Op::LineWidth, {}, {5}),
+             op(Op::ClearColor, {}, {0.5f, 0.5f, 0.5f, 1}),
+             op(Op::Enable, {gl::CULL_FACE}),
+             op(Op::CullFace, {gl::FRONT}),
+             op(Op::MatrixMode, {gl::PROJECTION}),
+             op(Op::PushMatrix),
+             op(Op::Ortho, {}, {-3, 2, -1, 4, -5, 5}),
+             op(Op::MatrixMode, {gl::MODELVIEW}),
+             op(Op::Translate, {}, {0.25f, 0.5f, 0}),
+             op(Op::Scale, {}, {2, 3, 1}),
+             op(Op::Clear, {gl::COLOR_BUFFER_BIT}),
+             op(Op::Begin, {gl::TRIANGLES}),
+             op(Op::Normal, {}, {0, 0, 1}),
+             op(Op::Vertex, {}, {0, 0}),
+             op(Op::Vertex, {}, {1, 0}),
+             op(Op::Vertex, {}, {0, 1}),
+             op(Op::End)};
   return s;
 }
 
@@ -113,7 +131,10 @@ TEST(PersistentWorker, NoStateSurvivesFromOneCaseToTheNext) {
 
 TEST(PersistentWorker, RestartsAfterEachKindOfFailure) {
   FF_REQUIRE_GL();
-  struct Want { const char* hook; WorkerStatus status; };
+  struct Want {
+    const char* hook;
+    WorkerStatus status;
+  };
   for (const Want& want : {Want{"crash", WorkerStatus::Crash}, Want{"hang", WorkerStatus::Timeout},
                            Want{"garbage", WorkerStatus::BadOutput}, Want{"truncate", WorkerStatus::BadOutput},
                            Want{"kill-mid-write", WorkerStatus::Crash}, Want{"exit", WorkerStatus::Crash}}) {
@@ -186,7 +207,7 @@ TEST(Contained, ALoopPastTheTimeoutIsTimeout) {
   const auto t0 = std::chrono::steady_clock::now();
   const WorkerResult r = run_contained(
       [] {
-        for (;;) pause();   // a reference that never answers
+        for (;;) pause();  // a reference that never answers
         return std::string();
       },
       WorkerLimits{1, 0}, payload);
@@ -198,11 +219,16 @@ TEST(Contained, AnswerAndExceptionComeBack) {
   std::string payload;
   EXPECT_EQ(run_contained([] { return std::string("abc\0def", 7); }, kLimits, payload).status, WorkerStatus::Ok);
   EXPECT_EQ(payload, std::string("abc\0def", 7));
-  const WorkerResult x = run_contained([]() -> std::string { throw std::runtime_error("golden: line 3: bad"); },
-                                       kLimits, payload);
+  const WorkerResult x =
+      run_contained([]() -> std::string { throw std::runtime_error("golden: line 3: bad"); }, kLimits, payload);
   EXPECT_EQ(x.status, WorkerStatus::Crash);
   EXPECT_NE(x.message.find("golden: line 3: bad"), std::string::npos);
-  const WorkerResult crash = run_contained([]() -> std::string { raise(SIGSEGV); return ""; }, kLimits, payload);
+  const WorkerResult crash = run_contained(
+      []() -> std::string {
+        raise(SIGSEGV);
+        return "";
+      },
+      kLimits, payload);
   EXPECT_EQ(crash.status, WorkerStatus::Crash);
   EXPECT_EQ(crash.signal, SIGSEGV);
 }
@@ -216,8 +242,12 @@ TEST(Contained, TheReferenceRoundTripsThroughItsChild) {
   want.bounds.derivation = "hand-made";
   RefRun got;
   std::string note;
-  const WorkerResult r = run_reference_contained([&](std::string& n) { n = "from the test"; return want; }, kLimits,
-                                                 got, note);
+  const WorkerResult r = run_reference_contained(
+      [&](std::string& n) {
+        n = "from the test";
+        return want;
+      },
+      kLimits, got, note);
   ASSERT_EQ(r.status, WorkerStatus::Ok) << r.message;
   EXPECT_EQ(note, "from the test");
   EXPECT_EQ(got.bounds.color, 0x1p-20);

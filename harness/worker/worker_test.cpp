@@ -13,16 +13,22 @@
 namespace ff {
 namespace {
 
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) { return Call{o, std::move(e), std::move(v), 0, 0}; }
+Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
+  return Call{o, std::move(e), std::move(v), 0, 0};
+}
 
 // One point at window (10.25, 20.75) under Ortho 0..64 (hand-calculated as in gl_context_test).
 Scene point_scene(const std::string& name) {
   Scene s;
   s.name = name;
   s.width = s.height = 64;
-  s.calls = {op(Op::MatrixMode, {gl::PROJECTION}), op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
-             op(Op::MatrixMode, {gl::MODELVIEW}), op(Op::Begin, {gl::POINTS}), op(Op::Color, {}, {1, 0, 0, 1}),
-             op(Op::Vertex, {}, {10.25f, 20.75f}), op(Op::End)};
+  s.calls = {op(Op::MatrixMode, {gl::PROJECTION}),
+             op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
+             op(Op::MatrixMode, {gl::MODELVIEW}),
+             op(Op::Begin, {gl::POINTS}),
+             op(Op::Color, {}, {1, 0, 0, 1}),
+             op(Op::Vertex, {}, {10.25f, 20.75f}),
+             op(Op::End)};
   return s;
 }
 
@@ -230,8 +236,10 @@ TEST(PinEnvironment, SetsOnlyWhatTheUserLeftUnset) {
   EXPECT_STREQ(std::getenv("EGL_PLATFORM"), "surfaceless");
   EXPECT_STREQ(std::getenv("LP_PERF"), "no_rast_linear");
   for (const auto& [k, v] : saved) {
-    if (v) setenv(k.c_str(), v->c_str(), 1);
-    else unsetenv(k.c_str());
+    if (v)
+      setenv(k.c_str(), v->c_str(), 1);
+    else
+      unsetenv(k.c_str());
   }
 }
 

@@ -30,16 +30,17 @@ FF_GL_ENUMS(FF_SAME_ENUM, FF_SAME_ENUM_Y)
 namespace {
 
 // ---- The GL entry points the player uses, fetched per context. ----
-#define FF_GL_REQUIRED(X)                                                                          \
-  X(glEnable) X(glDisable) X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv)         \
-  X(glColorMaterial) X(glFrontFace) X(glCullFace) X(glShadeModel) X(glNormal3f) X(glColor4f)       \
-  X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity) X(glLoadMatrixf)             \
-  X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum)               \
-  X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)         \
-  X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)            \
-  X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc)     \
-  X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer) X(glColorPointer)     \
-  X(glArrayElement) X(glDrawArrays) X(glDrawElements) X(glDrawRangeElements)
+#define FF_GL_REQUIRED(X)                                                                                              \
+  X(glEnable)                                                                                                          \
+  X(glDisable) X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace)       \
+      X(glCullFace) X(glShadeModel) X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode)       \
+          X(glLoadIdentity) X(glLoadMatrixf) X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho)      \
+              X(glFrustum) X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)    \
+                  X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)                \
+                      X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) \
+                          X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer)         \
+                              X(glColorPointer) X(glArrayElement) X(glDrawArrays) X(glDrawElements)                    \
+                                  X(glDrawRangeElements)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
 
 struct GLFns {
@@ -51,13 +52,14 @@ struct GLFns {
 GLFns load_gl(GLPlatform& p) {
   GLFns f;
 #define FF_GL_LOAD(name) f.name = reinterpret_cast<decltype(f.name)>(p.proc(#name));
-  FF_GL_REQUIRED(FF_GL_LOAD) FF_GL_OPTIONAL(FF_GL_LOAD)
+  FF_GL_REQUIRED(FF_GL_LOAD)
+  FF_GL_OPTIONAL(FF_GL_LOAD)
 #undef FF_GL_LOAD
 #define FF_GL_CHECK(name) \
   if (!f.name) throw std::runtime_error("GL entry point " #name " not found");
-  FF_GL_REQUIRED(FF_GL_CHECK)
+      FF_GL_REQUIRED(FF_GL_CHECK)
 #undef FF_GL_CHECK
-  return f;
+          return f;
 }
 
 // Real GL as a Sink: each entry point 1:1 onto the context's GL (dispatch() decodes the calls).
@@ -135,8 +137,8 @@ class GLSink final : public Sink {
 };
 
 // Reads every raised error flag (§2.5: several may be set; each glGetError clears one).
-void drain_errors(const GLFns& gl, std::vector<std::uint32_t>* errors, std::vector<std::pair<std::string, std::string>>* info,
-                  std::size_t callIndex, const Call& c) {
+void drain_errors(const GLFns& gl, std::vector<std::uint32_t>* errors,
+                  std::vector<std::pair<std::string, std::string>>* info, std::size_t callIndex, const Call& c) {
   for (int i = 0; i < 8; ++i) {
     const GLenum e = gl.glGetError();
     if (e == GL_NO_ERROR) return;
@@ -177,7 +179,7 @@ void replay(const GLFns& gl, const std::vector<Call>& calls, bool markDraws, Err
   for (std::size_t i = 0; i < calls.size(); ++i) {
     const Call& c = calls[i];
     const bool arrayDraw = c.op == Op::DrawArrays || c.op == Op::DrawElements || c.op == Op::DrawRangeElements;
-    if ((c.op == Op::Begin || arrayDraw) && !inBegin) {   // each is one draw, as the reference counts them
+    if ((c.op == Op::Begin || arrayDraw) && !inBegin) {  // each is one draw, as the reference counts them
       if (markDraws) gl.glPassThrough(static_cast<GLfloat>(draws));
       ++draws;
       inBegin = c.op == Op::Begin;
@@ -215,7 +217,11 @@ class GLContext final : public Context {
     platform_->create_fresh(1, 1);
     load_gl(*platform_);  // fails early if the context lacks an entry point
   }
-  void begin_scene(int width, int height) override { width_ = width; height_ = height; calls_.clear(); }
+  void begin_scene(int width, int height) override {
+    width_ = width;
+    height_ = height;
+    calls_.clear();
+  }
   void call(const Call& c) override { calls_.push_back(c); }
   Outputs finish() override {
     Outputs out;
@@ -293,7 +299,10 @@ constexpr std::size_t kFeedbackVertexFloats = 12;
 
 OutVertex feedback_vertex(const float* f) {
   OutVertex v;
-  v.x = f[0]; v.y = f[1]; v.z = f[2]; v.w = f[3];
+  v.x = f[0];
+  v.y = f[1];
+  v.z = f[2];
+  v.w = f[3];
   for (int i = 0; i < 4; ++i) v.color[i] = f[4 + i];
   return v;  // f[8..11] = s t r q, ignored; secondary colour is not fed back (stays 0)
 }
@@ -302,7 +311,10 @@ class FeedbackReader {
  public:
   FeedbackReader(const float* b, std::size_t n) : b_(b), n_(n) {}
   bool done() const { return pos_ >= n_; }
-  float next() { need(1); return b_[pos_++]; }
+  float next() {
+    need(1);
+    return b_[pos_++];
+  }
   OutVertex vertex() {
     need(kFeedbackVertexFloats);
     OutVertex v = feedback_vertex(b_ + pos_);
@@ -331,13 +343,18 @@ std::vector<OutPrimitive> parse_feedback(const float* buf, std::size_t count) {
   };
   while (!r.done()) {
     const float token = r.next();
-    if (token == GL_PASS_THROUGH_TOKEN) draw = static_cast<int>(r.next());
-    else if (token == GL_POINT_TOKEN) emit(PrimKind::Point, 1);
-    else if (token == GL_LINE_TOKEN) emit(PrimKind::Line, 2);
-    else if (token == GL_LINE_RESET_TOKEN) emit(PrimKind::LineReset, 2);
+    if (token == GL_PASS_THROUGH_TOKEN)
+      draw = static_cast<int>(r.next());
+    else if (token == GL_POINT_TOKEN)
+      emit(PrimKind::Point, 1);
+    else if (token == GL_LINE_TOKEN)
+      emit(PrimKind::Line, 2);
+    else if (token == GL_LINE_RESET_TOKEN)
+      emit(PrimKind::LineReset, 2);
     else if (token == GL_POLYGON_TOKEN) {
       const float n = r.next();
-      if (!(n >= 0 && n <= 1e6f) || n != std::floor(n)) throw std::runtime_error("bad polygon vertex count in feedback");
+      if (!(n >= 0 && n <= 1e6f) || n != std::floor(n))
+        throw std::runtime_error("bad polygon vertex count in feedback");
       emit(PrimKind::Polygon, static_cast<std::size_t>(n));
     } else if (token == GL_BITMAP_TOKEN || token == GL_DRAW_PIXEL_TOKEN || token == GL_COPY_PIXEL_TOKEN) {
       r.vertex();  // raster-position blocks: not produced by the suite's calls; skipped
@@ -373,9 +390,12 @@ std::array<float, 16> look_at_rotation(const std::vector<float>& v) {
 
 std::unique_ptr<Context> make_gl_context(const BackendSpec& spec) {
   std::unique_ptr<GLPlatform> p;
-  if (spec.name == "osmesa") p = make_osmesa_platform(spec);
-  else if (spec.name == "egl") p = make_egl_platform(spec);
-  else throw std::runtime_error("unsupported: no GL backend named '" + spec.name + "'");
+  if (spec.name == "osmesa")
+    p = make_osmesa_platform(spec);
+  else if (spec.name == "egl")
+    p = make_egl_platform(spec);
+  else
+    throw std::runtime_error("unsupported: no GL backend named '" + spec.name + "'");
   return std::make_unique<GLContext>(spec, std::move(p));
 }
 

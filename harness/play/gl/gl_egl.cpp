@@ -67,7 +67,8 @@ FboFns load_fbo_fns() {
   f.status = pick<PFNGLCHECKFRAMEBUFFERSTATUSPROC>("glCheckFramebufferStatus", "glCheckFramebufferStatusEXT");
   f.readPixels = egl_proc<decltype(f.readPixels)>("glReadPixels");
   f.pixelStore = egl_proc<decltype(f.pixelStore)>("glPixelStorei");
-  if (!f.gen || !f.bind || !f.genRb || !f.bindRb || !f.storage || !f.attach || !f.status || !f.readPixels || !f.pixelStore)
+  if (!f.gen || !f.bind || !f.genRb || !f.bindRb || !f.storage || !f.attach || !f.status || !f.readPixels ||
+      !f.pixelStore)
     throw std::runtime_error("unsupported: the EGL context has no framebuffer-object entry points");
   return f;
 }
@@ -97,7 +98,8 @@ class EGLPlatform final : public GLPlatform {
       throw std::runtime_error("unsupported: eglCreateContext (compatibility profile) failed (" +
                                egl_error_name(eglGetError()) + ")");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-      throw std::runtime_error("unsupported: surfaceless eglMakeCurrent failed (" + egl_error_name(eglGetError()) + ")");
+      throw std::runtime_error("unsupported: surfaceless eglMakeCurrent failed (" + egl_error_name(eglGetError()) +
+                               ")");
     width_ = width;
     height_ = height;
     make_fbo();
@@ -173,7 +175,8 @@ class EGLPlatform final : public GLPlatform {
     fbo_.attach(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
     const GLenum st = fbo_.status(GL_FRAMEBUFFER);
     if (st != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("unsupported: RGBA32F + DEPTH24 framebuffer incomplete (" + egl_error_name(EGLint(st)) + ")");
+      throw std::runtime_error("unsupported: RGBA32F + DEPTH24 framebuffer incomplete (" + egl_error_name(EGLint(st)) +
+                               ")");
     auto drawBuffer = egl_proc<decltype(&::glDrawBuffer)>("glDrawBuffer");
     auto readBuffer = egl_proc<decltype(&::glReadBuffer)>("glReadBuffer");
     if (drawBuffer) drawBuffer(GL_COLOR_ATTACHMENT0);
@@ -197,8 +200,6 @@ class EGLPlatform final : public GLPlatform {
 
 }  // namespace
 
-std::unique_ptr<GLPlatform> make_egl_platform(const BackendSpec& spec) {
-  return std::make_unique<EGLPlatform>(spec);
-}
+std::unique_ptr<GLPlatform> make_egl_platform(const BackendSpec& spec) { return std::make_unique<EGLPlatform>(spec); }
 
 }  // namespace ff

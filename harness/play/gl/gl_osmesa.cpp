@@ -20,8 +20,17 @@ class OSMesaPlatform final : public GLPlatform {
 
   void create_fresh(int width, int height) override {
     destroy();
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           0};
     ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx_) throw std::runtime_error("unsupported: OSMesaCreateContextAttribs failed (driver '" + driver() + "')");
     width_ = width;
@@ -34,9 +43,7 @@ class OSMesaPlatform final : public GLPlatform {
 
   Proc proc(const char* name) override { return reinterpret_cast<Proc>(OSMesaGetProcAddress(name)); }
 
-  void read_rgba_float(float* dst) override {
-    std::memcpy(dst, buffer_.data(), buffer_.size() * sizeof(float));
-  }
+  void read_rgba_float(float* dst) override { std::memcpy(dst, buffer_.data(), buffer_.size() * sizeof(float)); }
 
   std::vector<std::pair<std::string, std::string>> info() const override {
     GLint yUp = -1;
@@ -63,8 +70,6 @@ class OSMesaPlatform final : public GLPlatform {
 
 }  // namespace
 
-std::unique_ptr<GLPlatform> make_osmesa_platform(const BackendSpec&) {
-  return std::make_unique<OSMesaPlatform>();
-}
+std::unique_ptr<GLPlatform> make_osmesa_platform(const BackendSpec&) { return std::make_unique<OSMesaPlatform>(); }
 
 }  // namespace ff
