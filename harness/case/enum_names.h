@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "harness/base/suggest.h"  // nearest_name: the one "did you mean" rule
 #include "ref/glenum.h"
 
 namespace ff {
@@ -33,13 +34,5 @@ std::string enum_name(gl::Enum value);
 
 // "GL_LIGHT0" -> "LIGHT0"; other text unchanged.
 std::string_view strip_gl_prefix(std::string_view name);
-
-// Levenshtein distance (insert, delete, substitute each cost 1).
-std::size_t edit_distance(std::string_view a, std::string_view b);
-
-// The candidate closest to `word`, compared case-insensitively; ties go to the earlier candidate.
-// A candidate that starts with `word` (3+ characters: an abbreviation) counts as 1 edit away.
-// Empty when no candidate is within max(2, |word|/2) edits (a suggestion that far off misleads).
-std::string nearest_name(std::string_view word, std::span<const std::string_view> candidates);
 
 }  // namespace ff
