@@ -1,5 +1,6 @@
 // The real-GL side end to end: a hand-built scene through run_in_worker on each backend.
 // Expected values are hand-calculated from the GL 2.1 rules named next to them.
+#include "harness/case/testing.h"
 #include "harness/play/gl/gl_context.h"
 
 #include <gtest/gtest.h>
@@ -12,10 +13,6 @@
 #ifdef FFCONFORM_WITH_GL
 namespace ff {
 namespace {
-
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
-  return Call{o, std::move(e), std::move(v), 0, 0};
-}
 
 // Ortho 0..64 on a 64x64 viewport maps object x,y straight to window x,y (§2.11.1 with §2.12:
 // x_w = (x_ndc + 1) * 32, x_ndc = x / 32 - 1, exact in binary32); z = 0 maps to z_w = 0.5.

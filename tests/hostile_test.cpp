@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 
+#include "harness/case/testing.h"
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
 #include "harness/play/ref_context.h"
@@ -19,10 +20,6 @@
 
 namespace ff {
 namespace {
-
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
-  return Call{o, std::move(e), std::move(v), 0, 0};
-}
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();

@@ -1,3 +1,4 @@
+#include "harness/base/clock.h"
 #include "harness/explore/explore.h"
 
 #include <sys/mman.h>
@@ -27,11 +28,6 @@ using nlohmann::json;
 
 namespace ff::explore {
 namespace {
-
-double now_seconds() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 // One line: no newlines, no '#' (a case-file comment would end there).
 std::string one_line(std::string s, size_t max = 300) {

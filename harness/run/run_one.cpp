@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "harness/base/clock.h"
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
 #include "harness/golden/golden.h"
@@ -22,11 +23,6 @@ namespace fs = std::filesystem;
 
 namespace ff {
 namespace {
-
-double now_seconds() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 // A problem with the inputs (case text, golden), not with the backend: the run exits 2.
 struct InputError : std::runtime_error {

@@ -1,3 +1,4 @@
+#include "harness/base/clock.h"
 #include "harness/run/runner.h"
 
 #include <sys/mman.h>
@@ -28,11 +29,6 @@ namespace fs = std::filesystem;
 
 namespace ff {
 namespace {
-
-double now_seconds() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 // Counters shared by the job processes, for one progress line.
 struct Progress {

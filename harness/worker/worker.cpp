@@ -98,14 +98,6 @@ void write_answer(const std::string& hook, int fd, std::string f) {
 
 namespace {
 
-std::unique_ptr<Context> open_context(const BackendSpec& b) {
-#ifdef FFCONFORM_WITH_GL
-  return make_gl_context(b);
-#else
-  throw std::runtime_error("unsupported: built with FFCONFORM_WITH_GL=OFF (backend " + b.label() + ")");
-#endif
-}
-
 // Reads both pipes until EOF on both or the deadline; Timeout when the deadline passes, ResourceLimit
 // when the answer outgrows `cap` bytes, Ok when both closed in time.
 WorkerStatus collect(int resFd, int errFd, Clock::time_point deadline, std::size_t cap, std::string& answer,
@@ -226,6 +218,14 @@ WorkerResult run_contained(const std::function<std::string()>& produce, const Wo
         }
       },
       limits, payload);
+}
+
+std::unique_ptr<Context> open_context(const BackendSpec& b) {
+#ifdef FFCONFORM_WITH_GL
+  return make_gl_context(b);
+#else
+  throw std::runtime_error("unsupported: built with FFCONFORM_WITH_GL=OFF (backend " + b.label() + ")");
+#endif
 }
 
 }  // namespace ff

@@ -4,9 +4,11 @@
 #pragma once
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "harness/play/backend_spec.h"
+#include "harness/play/context.h"
 #include "harness/case/scene.h"
 #include "ref/outputs.h"
 
@@ -27,6 +29,10 @@ struct WorkerResult {
 
 // What one child may use: wall-clock seconds, and bytes of address space beyond what it had when
 // forked (RLIMIT_AS; 0 = no limit). An answer larger than the memory limit is RESOURCE-LIMIT too.
+// The GL context for `b` (the caller is a worker child), or std::runtime_error "unsupported: ..."
+// when the build has no GL or the platform cannot be had.
+std::unique_ptr<Context> open_context(const BackendSpec& b);
+
 struct WorkerLimits {
   double timeoutSeconds = 60;
   std::size_t maxMemoryBytes = 0;

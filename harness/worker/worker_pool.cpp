@@ -48,14 +48,6 @@ Scene check_scene() {
 
 namespace {
 
-std::unique_ptr<Context> open_context(const BackendSpec& b) {
-#ifdef FFCONFORM_WITH_GL
-  return make_gl_context(b);
-#else
-  throw std::runtime_error("unsupported: built with FFCONFORM_WITH_GL=OFF (backend " + b.label() + ")");
-#endif
-}
-
 // Blocking read of exactly n bytes; false at EOF or on an error.
 bool read_exact(int fd, char* p, std::size_t n) {
   while (n > 0) {

@@ -1,5 +1,6 @@
 // Long-lived workers: reused across cases, reset between them (the check scene), restarted after
 // every way a child can fail; and run_contained's limits (issue 15 item 1, issue 18).
+#include "harness/case/testing.h"
 #include "harness/worker/worker_pool.h"
 
 #include <gtest/gtest.h>
@@ -16,25 +17,6 @@
 
 namespace ff {
 namespace {
-
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
-  return Call{o, std::move(e), std::move(v), 0, 0};
-}
-
-// One point at window (10.25, 20.75) under Ortho 0..64 (as in worker_test).
-Scene point_scene(const std::string& name) {
-  Scene s;
-  s.name = name;
-  s.width = s.height = 64;
-  s.calls = {op(Op::MatrixMode, {gl::PROJECTION}),
-             op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
-             op(Op::MatrixMode, {gl::MODELVIEW}),
-             op(Op::Begin, {gl::POINTS}),
-             op(Op::Color, {}, {1, 0, 0, 1}),
-             op(Op::Vertex, {}, {10.25f, 20.75f}),
-             op(Op::End)};
-  return s;
-}
 
 // A scene that changes much of GL's state and leaves it changed: lighting, a light, a material,
 // flat shading, point size and line width, matrices pushed and not popped, clear colour, culling.

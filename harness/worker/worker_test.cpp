@@ -1,4 +1,5 @@
 // The worker survives every way a child can misbehave, and says which way it was.
+#include "harness/case/testing.h"
 #include "harness/worker/worker.h"
 
 #include <gtest/gtest.h>
@@ -12,25 +13,6 @@
 
 namespace ff {
 namespace {
-
-Call op(Op o, std::vector<gl::Enum> e = {}, std::vector<float> v = {}) {
-  return Call{o, std::move(e), std::move(v), 0, 0};
-}
-
-// One point at window (10.25, 20.75) under Ortho 0..64 (hand-calculated as in gl_context_test).
-Scene point_scene(const std::string& name) {
-  Scene s;
-  s.name = name;
-  s.width = s.height = 64;
-  s.calls = {op(Op::MatrixMode, {gl::PROJECTION}),
-             op(Op::Ortho, {}, {0, 64, 0, 64, -1, 1}),
-             op(Op::MatrixMode, {gl::MODELVIEW}),
-             op(Op::Begin, {gl::POINTS}),
-             op(Op::Color, {}, {1, 0, 0, 1}),
-             op(Op::Vertex, {}, {10.25f, 20.75f}),
-             op(Op::End)};
-  return s;
-}
 
 // Sets FFCONFORM_WORKER_HOOK (and _CASE) for one scope; the child inherits it through fork.
 class HookScope {
