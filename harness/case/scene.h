@@ -33,7 +33,7 @@ struct Call {
   int line = 0, column = 0;  // where it came from in the case file (0 for generated calls)
   // The @array block a pointer or DrawElements call reads (client memory, §2.8), shared by every
   // call that names it; null for all other calls. Byte offsets into it are in v.
-  std::shared_ptr<const std::vector<std::uint8_t>> data;
+  std::shared_ptr<const std::vector<std::uint8_t>> data{};
 };
 
 // WPT-style fuzzy budget: max per-channel difference in [lo,hi] (units of 1/255) and
