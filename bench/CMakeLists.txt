@@ -1,6 +1,6 @@
 # `ffconform bench` (speed and accuracy per tier beside llvmpipe) and the Google Benchmark programs.
 # Numbers live here, never in timed tests.
-add_library(ff_bench STATIC bench.cpp bench_rig.cpp bench_phong.cpp bench_simd.cpp)
+add_library(ff_bench STATIC bench.cpp bench_rig.cpp bench_phong.cpp bench_simd.cpp bench_extremes.cpp)
 if(FFCONFORM_WITH_GL)
   target_sources(ff_bench PRIVATE gl_bench_anchor.cpp)   # the llvmpipe fast-path anchor (real GL)
 endif()

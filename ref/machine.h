@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "ref/blend.h"
 #include "ref/clip.h"
+#include "ref/color_material.h"
 #include "ref/coverage.h"
 #include "ref/error_model.h"
 #include "ref/precision_bound.h"
@@ -307,9 +309,6 @@ class Machine {
 
  private:
   MatrixStack<S>& stack() { return matrixMode_ == gl::PROJECTION ? projection_ : modelview_; }
-  static bool face_selected(gl::Enum face, int f) {
-    return face == gl::FRONT_AND_BACK || (face == gl::FRONT && f == 0) || (face == gl::BACK && f == 1);
-  }
   void record_error(gl::Enum e) {
     if (e != gl::NO_ERROR) out_.glErrors.push_back(e);
   }
@@ -324,22 +323,6 @@ class Machine {
     return k;
   }
 
-  // §2.14.3: while COLOR_MATERIAL is enabled the selected material parameters track the current colour.
-  static void apply_color_material(const ColorMaterialState& cm, const Vec4<S>& color,
-                                   std::array<MaterialState<S>, 2>& mat) {
-    for (int f = 0; f < 2; ++f) {
-      if (!face_selected(cm.face, f)) continue;
-      MaterialState<S>& m = mat[f];
-      switch (cm.mode) {
-        case gl::EMISSION: m.emission = color; break;
-        case gl::AMBIENT: m.ambient = color; break;
-        case gl::DIFFUSE: m.diffuse = color; break;
-        case gl::SPECULAR: m.specular = color; break;
-        case gl::AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = color; break;
-        default: break;
-      }
-    }
-  }
   void track_color_material() { apply_color_material(lighting_.colorMaterial, current_.color, lighting_.material); }
 
   // The Phong variant applies to lit, smooth-shaded polygons: flat ones keep the provoking vertex's
@@ -371,10 +354,6 @@ class Machine {
     auto cl = [](S v) { return v < S(0) ? S(0) : (v > S(1) ? S(1) : v); };
     return Vec4<S>(cl(c.x), cl(c.y), cl(c.z), cl(c.w));
   }
-  static Vec4<S> clamp01(const Vec4<S>& c) {
-    auto cl = [](S v) { return v < S(0) ? S(0) : (v > S(1) ? S(1) : v); };
-    return Vec4<S>(cl(c.x), cl(c.y), cl(c.z), cl(c.w));
-  }
 
   // The largest |x|, |y|, |z| over w among the clip coordinates: the operands of clipping, unclamped.
   void track_clip_magnitude(const Vec4<S>& c) {
@@ -401,17 +380,6 @@ class Machine {
       const double r = (len(px, py, pz) + len(vx, vy, vz)) / d;
       if (d > 0 && std::isfinite(r)) magnitudes_.eye = std::max(magnitudes_.eye, r);
     }
-  }
-
-  using AbsMatrix = std::array<double, 16>;  // |m_ij|, column-major as glm
-  static AbsMatrix abs_matrix(const Mat4<S>& m) {
-    AbsMatrix a{};
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) a[c * 4 + r] = std::fabs(Traits<S>::to_double(m[c][r]));
-    return a;
-  }
-  static void abs_times(const AbsMatrix& a, const double in[4], double out[4]) {
-    for (int r = 0; r < 4; ++r) out[r] = a[r] * in[0] + a[4 + r] * in[1] + a[8 + r] * in[2] + a[12 + r] * in[3];
   }
 
   // The vertex's window bound (ref/vertex_bounds.h) from the magnitudes its two matrix products add
@@ -484,20 +452,6 @@ class Machine {
     return clamp01(Vec4<S>(pri.x + sec.x, pri.y + sec.y, pri.z + sec.z, pri.w));
   }
 
-  static bool is_modelled_factor(gl::Enum f) {
-    return f == gl::ZERO || f == gl::ONE || f == gl::SRC_ALPHA || f == gl::ONE_MINUS_SRC_ALPHA;
-  }
-
-  // §4.1.8 Table 4.2: the weight a factor gives, from the source alpha As (the four modelled factors).
-  static S blend_weight(gl::Enum factor, S srcAlpha) {
-    switch (factor) {
-      case gl::ZERO: return S(0);
-      case gl::SRC_ALPHA: return srcAlpha;
-      case gl::ONE_MINUS_SRC_ALPHA: return S(1) - srcAlpha;
-      default: return S(1);  // ONE
-    }
-  }
-
   // §4.1.8 equation FUNC_ADD: C = Cs·S + Cd·D per channel, alpha included, clamped to [0,1] as GL 2.1
   // does for a fixed-point buffer (§4.1.8 "the result is clamped"). The reference's buffer holds
   // floats, so the destination is read back unrounded; cases keep sums below 1 so a float buffer
@@ -535,13 +489,6 @@ class Machine {
   }
 
   // §2.14.7 flat shading: every vertex takes the provoking vertex's colours.
-  static void apply_flat(PipeVertex<S>& v, const PipeVertex<S>& provoking) {
-    v.front = provoking.front;
-    v.back = provoking.back;
-    v.frontSec = provoking.frontSec;
-    v.backSec = provoking.backSec;
-  }
-
   // §2.6.1 primitive assembly; the provoking vertex per Table 2.2 (last for points/lines/strips/fans,
   // first for POLYGON).
   void assemble_and_draw() {

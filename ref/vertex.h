@@ -36,4 +36,12 @@ struct WindowVertex {
   Vec4<S> secondary{0, 0, 0, 0};
 };
 
+// §2.14.7 FLAT shading: every vertex of a primitive takes the provoking vertex's colours.
+template <class S> void apply_flat(PipeVertex<S>& v, const PipeVertex<S>& provoking) {
+  v.front = provoking.front;
+  v.back = provoking.back;
+  v.frontSec = provoking.frontSec;
+  v.backSec = provoking.backSec;
+}
+
 }  // namespace ff::ref

@@ -9,6 +9,7 @@
 // why), as a decision at an exact threshold is decided exactly rather than widened.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ref/error_model.h"
@@ -18,6 +19,20 @@
 #include "ref/vecmath.h"
 
 namespace ff::ref {
+
+// |m_ij| of a matrix, column-major as glm, and |A|·v: the magnitudes a matrix product adds up, which
+// bound its rounding error (§2.1.1 charges each operation against the size of its operands).
+using AbsMatrix = std::array<double, 16>;
+template <class S>
+AbsMatrix abs_matrix(const Mat4<S>& m) {
+  AbsMatrix a{};
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a[c * 4 + r] = std::fabs(Traits<S>::to_double(m[c][r]));
+  return a;
+}
+inline void abs_times(const AbsMatrix& a, const double in[4], double out[4]) {
+  for (int r = 0; r < 4; ++r) out[r] = a[r] * in[0] + a[4 + r] * in[1] + a[8 + r] * in[2] + a[12 + r] * in[3];
+}
 
 struct VertexColorBound {
   double color = 0;           // per channel, absolute: the lighting terms only (no clip lerp, no ½ LSB)
