@@ -12,6 +12,7 @@
 #include "ref/error_model.h"
 #include "ref/simd_batch.h"
 #include "ref/simd_machine.h"
+#include "ref/vertex_bounds.h"
 #include "ref/window.h"
 
 namespace ff {
@@ -97,9 +98,17 @@ json max_p999(std::vector<double> v, double unit) {
 
 // docs/error-model.md §7: the float tier's bound (every operation within 4·2^-23 relative) holds for
 // the batch, whose operations are IEEE-rounded (≤ 2^-24), fused (one rounding) or SLEEF's pow (≤ 2^-23).
-ref::ErrorBounds rig_bound(const LightRig& rig) {
+// GL's bound is the largest per-vertex bound (ref/vertex_bounds.h) over the vertices measured.
+ref::ErrorBounds rig_bound(const LightRig& rig, const std::vector<RigVertex>& vs) {
   const auto st = rig_state<double>(rig);
-  ref::ErrorBounds gl = ref::lighting_bounds(st, ref::derive_features(st));
+  const ref::Features f = ref::derive_features(st);
+  ref::ErrorBounds gl;
+  for (const ref::LightingInput<double>& in : rig_inputs(vs, st)) {
+    const double mag = std::max({std::fabs(in.eyePos.x), std::fabs(in.eyePos.y), std::fabs(in.eyePos.z)});
+    const ref::VertexColorBound vb =
+        ref::vertex_color_bound(st, f, ref::VertexBoundInput<double>{in.eyePos, mag, in.normal, 1.0});
+    gl.color = std::max(gl.color, ref::errmodel::kOpsClip * ref::errmodel::kEps + ref::errmodel::kHalfLsb + vb.color);
+  }
   gl.merge(ref::position_bounds(1.0, kPx, kPx, ref::Variants{}.subpixelBits));
   return ref::tier_bounds(gl, ref::kTierEpsMultiple * std::ldexp(1.0, -23), ref::Variants{}.subpixelBits);
 }
@@ -136,7 +145,7 @@ json simd_section(bool quick, double minTime) {
       fill_io(std::vector<RigVertex>(vs.begin(), vs.begin() + nErr), small);
       ref::simd::run(st, small, 1);
       const Errs e = errors_vs_mpfr(rig, std::vector<RigVertex>(vs.begin(), vs.begin() + nErr), small);
-      const ref::ErrorBounds b = rig_bound(rig);
+      const ref::ErrorBounds b = rig_bound(rig, std::vector<RigVertex>(vs.begin(), vs.begin() + nErr));
       r["color_err"] = max_p999(e.color, std::ldexp(1.0, -24));
       r["window_xy_err_px"] = max_p999(e.xy, std::ldexp(1.0, -24) * kPx);
       r["color_bound"] = b.color;

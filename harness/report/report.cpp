@@ -19,6 +19,7 @@
 #include <tuple>
 
 #include "harness/base/atomic_file.h"
+#include "harness/base/read_file.h"
 #include "harness/report/json_input.h"
 #include "harness/report/markup.h"
 #include "harness/report/report_assets.h"
