@@ -84,8 +84,8 @@ TEST(Containment, HugeInputsEndWithinTheTimeoutAndTheRunGoesOn) {
   const fs::path d = scratch("huge");
   std::ofstream(d / "a_triangles.case") << huge_triangles();
   std::ofstream(d / "b_lines.case") << wide_lines();
-  const Ran r = ffconform("run --quiet --backend osmesa --timeout 5 --out " + (d / "out").string() + " " +
-                          (d / "a_triangles.case").string() + " " + (d / "b_lines.case").string() + " " + kSrc +
+  const Ran r = ffconform("run --live-reference --quiet --backend osmesa --timeout 5 --out " + (d / "out").string() +
+                          " " + (d / "a_triangles.case").string() + " " + (d / "b_lines.case").string() + " " + kSrc +
                           "/cases/seed/bresenham_line.case");
   EXPECT_EQ(r.rc, 1) << r.err;
   const RunResults res = read_results_json((d / "out" / "results.json").string());
@@ -106,9 +106,9 @@ TEST(Containment, HugeInputsEndWithinTheTimeoutAndTheRunGoesOn) {
 TEST(Containment, TheMemoryLimitGivesResourceLimitForThatCaseOnly) {
   const fs::path d = scratch("memory");
   std::ofstream(d / "wide.case") << wide_lines();
-  const Ran r =
-      ffconform("run --quiet --backend ref:double --max-memory 300M --timeout 60 --out " + (d / "out").string() + " " +
-                (d / "wide.case").string() + " " + kSrc + "/cases/seed/bresenham_line.case");
+  const Ran r = ffconform("run --live-reference --quiet --backend ref:double --max-memory 300M --timeout 60 --out " +
+                          (d / "out").string() + " " + (d / "wide.case").string() + " " + kSrc +
+                          "/cases/seed/bresenham_line.case");
   EXPECT_EQ(r.rc, 1) << r.err;
   const RunResults res = read_results_json((d / "out" / "results.json").string());
   ASSERT_EQ(res.cases.size(), 2u);
@@ -157,9 +157,9 @@ TEST(Containment, UnreadableEntriesAreInputErrorsAndTheRestRuns) {
   fs::create_symlink("gone.case", d / "cases" / "dangling.case");
   fs::create_symlink("/dev/zero", d / "cases" / "zero.case");
   ASSERT_EQ(mkfifo((d / "cases" / "fifo.case").c_str(), 0600), 0);
-  const Ran r =
-      ffconform("run --quiet --backend ref:double --out " + (d / "out").string() + " " + (d / "cases").string());
-  EXPECT_EQ(r.rc, 1) << r.err;
+  const Ran r = ffconform("run --live-reference --quiet --backend ref:double --out " + (d / "out").string() + " " +
+                          (d / "cases").string());
+  EXPECT_EQ(r.rc, 2) << r.err;  // input errors: exit 2 (README, exit status); the good case still ran
   const RunResults res = read_results_json((d / "out" / "results.json").string());
   std::map<std::string, const CaseResult*> by;
   for (const CaseResult& c : res.cases) by[fs::path(c.file).filename().string()] = &c;
@@ -171,11 +171,11 @@ TEST(Containment, UnreadableEntriesAreInputErrorsAndTheRestRuns) {
   EXPECT_NE(by["zero.case"]->message.find("character device"), std::string::npos);
   EXPECT_NE(by["fifo.case"]->message.find("a FIFO, not a regular file"), std::string::npos);
   const Ran check = ffconform("check " + (d / "cases").string());
-  EXPECT_EQ(check.rc, 1);
+  EXPECT_EQ(check.rc, 2);
   EXPECT_NE(check.err.find("loop.case: error: symbolic link loop"), std::string::npos) << check.err;
   EXPECT_NE(check.err.find("5 files, 4 with errors"), std::string::npos) << check.err;
   const Ran list = ffconform("list " + (d / "cases").string());
-  EXPECT_EQ(list.rc, 1);
+  EXPECT_EQ(list.rc, 2);
   EXPECT_NE(list.err.find("good.case"), std::string::npos) << list.err;
 }
 
@@ -202,13 +202,15 @@ TEST(Containment, TheOutputFolderIsCheckedFirstAndCleaned) {
 TEST(Containment, DuplicateResultsAreRefusedOrMerged) {
   const fs::path d = scratch("dups");
   const std::string c = kSrc + "/cases/seed/bresenham_line.case";
-  const Ran twice = ffconform("run --quiet --backend ref:double,ref:double --out " + (d / "a").string() + " " + c);
+  const Ran twice =
+      ffconform("run --live-reference --quiet --backend ref:double,ref:double --out " + (d / "a").string() + " " + c);
   EXPECT_EQ(twice.rc, 2) << twice.err;
   EXPECT_NE(twice.err.find("backend 'ref:double' is given twice"), std::string::npos) << twice.err;
   EXPECT_FALSE(fs::exists(d / "a" / "results.json"));
   fs::create_symlink(c, d / "alias.case");
-  const Ran paths = ffconform("run --quiet --backend ref:double --out " + (d / "b").string() + " " + c + " " + kSrc +
-                              "/cases/seed/../seed/bresenham_line.case " + (d / "alias.case").string());
+  const Ran paths =
+      ffconform("run --live-reference --quiet --backend ref:double --out " + (d / "b").string() + " " + c + " " + kSrc +
+                "/cases/seed/../seed/bresenham_line.case " + (d / "alias.case").string());
   EXPECT_EQ(paths.rc, 0) << paths.err;
   EXPECT_EQ(read_results_json((d / "b" / "results.json").string()).cases.size(), 1u);
   const Ran report = ffconform("report " + (d / "b" / "results.json").string() + " --out " + (d / "r.html").string());

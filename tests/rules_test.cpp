@@ -121,12 +121,12 @@ Judgement judge_against_reference(const Outputs& gl, const RefRun& ref, const Sc
 TEST(Precision, ClippedVertexFromAMillionWOffByAFifthOfAPixelIsAQualityWarning) {
   // cases/clip/line_far_endpoint_1e6: Ortho -1..1 keeps clip = object coordinates, so the far endpoint's
   // |x|/w is 1e6 and the viewport's half extent is 16 px. Loose bound (hand evaluation of
-  // ref/precision_bound.h): 23 ops · 1e-5 · 16 · (1 + 1e6) + 2^-8 = 3680.0 px; tight bound 0.0093 px.
+  // ref/precision_bound.h): (48 + 3 + 6) ops · 1e-5 · 16 · (1 + 1e6) + 2^-8 = 9120.0 px; tight bound 0.0202 px.
   const Scene s = parse_case_file(kSrc + "/cases/clip/line_far_endpoint_1e6.case");
   const RefRun ref = run_reference(s, RefOptions{});
   EXPECT_DOUBLE_EQ(ref.magnitudes.clip, 1e6);
   EXPECT_DOUBLE_EQ(ref.magnitudes.extent, 16);
-  EXPECT_NEAR(ref::loose_bounds(ref.bounds, ref.magnitudes).position, 23e-5 * 16 * (1 + 1e6) + 1.0 / 256, 1e-6);
+  EXPECT_NEAR(ref::loose_bounds(ref.bounds, ref.magnitudes).position, 57e-5 * 16 * (1 + 1e6) + 1.0 / 256, 1e-6);
   Outputs gl = ref.out;
   ASSERT_EQ(gl.primitives.size(), 1u);
   gl.primitives[0].v[1].y += 0.2;  // the clipped vertex, 0.2 px off

@@ -65,7 +65,8 @@ SensitivityTables sensitivity_tables(const std::vector<std::string>& eligible, c
       auto it = c.info.find("sensitivity");
       if (it == c.info.end() || it->second.empty() || !layer_of(c, m).ran) continue;  // nothing it compares
       ++applicable;
-      if (c.verdict == Verdict::Fail) {
+      // Seen: beyond the tight bound, whether or not within §2.1.1's loose one (QUALITY-WARNING).
+      if (c.verdict == Verdict::Fail || c.verdict == Verdict::QualityWarning) {
         ++killed;
         continue;
       }

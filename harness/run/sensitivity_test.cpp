@@ -73,8 +73,12 @@ TEST(Sensitivity, ZeroConstantAttenuationSceneFailsAColourOffByOneHundredth) {
 TEST(Sensitivity, ZeroConstantAttenuationCaseKillsTheColourMutant) {
   CaseContext ctx;
   ctx.root = FF_SOURCE_DIR;
-  EXPECT_EQ(run_one(kCase, parse_any_backend("mutant:sense-vertex-color"), ctx).verdict, Verdict::Fail);
-  EXPECT_EQ(run_one(kCase, parse_any_backend("mutant:sense-pixel-color"), ctx).verdict, Verdict::Fail);
+  // 2/255 is beyond the case's tight bound (0.00298): seen, as FAIL or, within §2.1.1's loose bound
+  // (ref/precision_bound.h), as QUALITY-WARNING; never PASS.
+  for (const char* m : {"mutant:sense-vertex-color", "mutant:sense-pixel-color"}) {
+    const Verdict v = run_one(kCase, parse_any_backend(m), ctx).verdict;
+    EXPECT_TRUE(v == Verdict::Fail || v == Verdict::QualityWarning) << m << ": " << verdict_name(v);
+  }
   EXPECT_EQ(run_one(kCase, parse_any_backend("ref:float"), ctx).verdict, Verdict::Pass);  // the unperturbed float tier
 }
 
