@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `ffconform report --baseline` on two real runs that differ by one planted regression: the second
-# run uses a copy of golden/ without the known-deviation entry of clip/line_far_endpoint_1e6 for
-# osmesa-llvmpipe, so that result goes from KNOWN-DEVIATION to FAIL and nothing else changes. The
+# run uses a copy of golden/ without osmesa-llvmpipe's deviation rule spot-edge-strict, so
+# extreme/spot_cutoff0_aligned goes from KNOWN-DEVIATION to FAIL and nothing else changes. The
 # comparison must name exactly that one regression and exit 1; the other way round it is one fix
 # and exit 0. Then both runs' junit.xml is read as GitLab reads it (tests/report/gitlab_junit.py).
 #
@@ -10,8 +10,9 @@ set -euo pipefail
 bin=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 out=${2:-$(mktemp -d)}
 rm -rf "$out" && mkdir -p "$out"
-cases=(cases/seed cases/clip/line_far_endpoint_1e6.case)
-victim='clip/line_far_endpoint_1e6'
+cases=(cases/seed cases/extreme/spot_cutoff0_aligned.case)
+victim='extreme/spot_cutoff0_aligned'
+rule='spot-edge-strict'
 
 run() {  # run NAME [ARGS...]: exit 1 (some failure) is expected of the planted run
   local name=$1 rc=0
@@ -24,7 +25,7 @@ run() {  # run NAME [ARGS...]: exit 1 (some failure) is expected of the planted 
 run old
 mkdir -p "$out/root"
 cp -r golden "$out/root/golden"
-grep -v "^$victim |" golden/deviations/osmesa-llvmpipe.txt >"$out/root/golden/deviations/osmesa-llvmpipe.txt"
+grep -v "^$rule |" golden/deviations/osmesa-llvmpipe.txt >"$out/root/golden/deviations/osmesa-llvmpipe.txt"
 run new --root "$out/root"
 
 rc=0
@@ -47,8 +48,8 @@ rc=0
 grep -q '^0 regression(s), 1 fix(es), 0 changed' "$out/reverse.txt" || { cat "$out/reverse.txt"; echo "FAIL: reverse"; exit 1; }
 # The same two runs' junit.xml as GitLab reads it: the FAIL's first attachment is its difference
 # image (a file relative to the JUnit folder, no ':'); the KNOWN-DEVIATION is skipped with its reason.
-reason=$(grep "^$victim |" golden/deviations/osmesa-llvmpipe.txt | cut -d'|' -f3- | sed 's/^ *//; s/ *$//')
-python3 "$(dirname "$0")/report/gitlab_junit.py" "$out/new/junit.xml" --failed line_far_endpoint_1e6 osmesa-llvmpipe
+reason=$(grep "^$rule |" golden/deviations/osmesa-llvmpipe.txt | cut -d'|' -f4- | sed 's/^ *//; s/ *$//')
+python3 "$(dirname "$0")/report/gitlab_junit.py" "$out/new/junit.xml" --failed spot_cutoff0_aligned osmesa-llvmpipe
 python3 "$(dirname "$0")/report/gitlab_junit.py" "$out/old/junit.xml" \
-  --skipped line_far_endpoint_1e6 osmesa-llvmpipe "$reason"
+  --skipped spot_cutoff0_aligned osmesa-llvmpipe "$reason"
 echo "PASS: one planted regression found, exit 1; reversed, one fix, exit 0; JUnit read as GitLab does"

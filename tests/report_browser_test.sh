@@ -11,7 +11,8 @@
 #                   URL hash (backend: the last result's); then hostile inputs made from it (a results.json naming an outside
 #                   case file and carrying markup, a bench SVG with handlers and a script) rendered
 #                   by `ffconform report`: nothing planted runs, no outside text reaches the page
-#   --real          a real run instead: `ffconform run` over the seed cases and three more, against
+#   --real          a real run instead: `ffconform run` over the seed cases and three more (one a known
+#                   deviation by rule), against
 #                   OSMesa and a mutant, so the page shows PASS, FAIL and KNOWN-DEVIATION
 #   --main          the main job: `ffconform run cases --backend osmesa,egl -j 2` (or the
 #                   results.json named by $MAIN_RESULTS), then the report's size (<= 1 MB) and its
@@ -83,7 +84,7 @@ if [[ $mode == real ]]; then
   rc=0
   bin=$(cd "$(dirname "$fixture")" && pwd)/$(basename "$fixture")
   (cd "$here/.." && "$bin" run cases/seed cases/raster/line_strip_blend_x_major.case cases/raster/line_loop.case \
-    cases/clip/line_far_endpoint_1e6.case --backend osmesa,mutant:bresenham-x-only \
+    cases/extreme/spot_cutoff0_aligned.case --backend osmesa,mutant:bresenham-x-only \
     --out "$out/run" --quiet -j 2) >"$out/fixture.log" 2>&1 || rc=$?
   ((rc <= 1)) || { cat "$out/fixture.log"; echo "FAIL: ffconform run ended with $rc"; exit 1; }
   grep -q '"verdict": *"FAIL"' "$out/run/results.json" ||
@@ -148,8 +149,11 @@ svg = ("<svg xmlns='http://www.w3.org/2000/svg' onload=\"top.document.body.datas
 json.dump({"rows": [{"x": "<img src=x onerror=\"document.body.dataset.pwned='cell'\">"}], "svg": svg},
           open(bench, "w"))
 PY
+  # Exit 1: the hostile results hold FAILs (report exits 1 on failures); anything else is an error.
+  rc=0
   "$ffconform" report "$h/run/results.json" --bench-json "$h/run/bench.json" --out "$h/run/report.html" \
-    >"$h/report.log" 2>&1 || { cat "$h/report.log"; echo "FAIL: ffconform report on the hostile inputs"; exit 1; }
+    >"$h/report.log" 2>&1 || rc=$?
+  ((rc <= 1)) || { cat "$h/report.log"; echo "FAIL: ffconform report on the hostile inputs (exit $rc)"; exit 1; }
   browse hostile $vt --dump-dom "file://$h/run/report.html#focus=case-0" >"$out/dom_hostile.html" ||
     { echo "FAIL: Chromium on the hostile report"; exit 1; }
   "$python" "$here/report/check_dom.py" hostile "$out/dom_hostile.html" OUTSIDE-SECRET-4471

@@ -42,8 +42,9 @@ struct ReportOptions {
   // directory: "" means the folder of the report being written (results.json's folder, usually).
   std::string baseDir;
   int maxVertexRows = 200;         // per case; the rest is counted, not shown (failing rows come first)
-  int maxPassVertexRows = 3;       // the same for PASS cases (rendered on demand; keeps big runs small)
-  size_t maxCaseTextBytes = 6000;  // per case text (shown once however many results share it)
+  int maxPassVertexRows = 0;       // the same for PASS cases (their worst margins are in the layer lines;
+                                   // every kept row is in results.json): keeps the main job's page under 1 MB
+  size_t maxCaseTextBytes = 2500;  // per case text (shown once however many results share it)
   // Folders the report may read images from (report_data.h FileRules): the results' own folders.
   // Empty: baseDir alone.
   std::vector<std::string> resultRoots;

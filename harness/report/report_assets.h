@@ -176,7 +176,8 @@ inline constexpr const char* kReportScript = R"JS(
   }
   // POSIX sh quoting: a word of safe characters as it is, anything else in single quotes.
   const sh = (w) => /^[A-Za-z0-9_.\/:+,=-]+$/.test(w) ? w : "'" + w.replace(/'/g, "'\\''") + "'";
-  const rerun = (c) => 'ffconform run ' + sh(c.f || c.n) + ' --backend ' + sh(c.b) + ' --out out/rerun';
+  const fileOf = (c) => c.f || 'cases/' + c.n + '.case';  // the catalogue path, left out of the data
+  const rerun = (c) => 'ffconform run ' + sh(fileOf(c)) + ' --backend ' + sh(c.b) + ' --out out/rerun';
   function panel(i) {
     const c = DATA.cases[i];
     const body = el('div', { class: 'body' });
@@ -229,8 +230,8 @@ inline constexpr const char* kReportScript = R"JS(
             ...[[r[3], 9], [r[4], 9], [r[5], 4], [r[6], 4], [r[7], 4]].map(([v, d]) => el('td', { class: 'num',
                 text: fmt(v, d) })))))));
     }
-    right.append(el('h4', {}, 'Case text ', el('span', { class: 'muted', text: c.f })));
-    const t = DATA.texts[c.f];
+    right.append(el('h4', {}, 'Case text ', el('span', { class: 'muted', text: fileOf(c) })));
+    const t = DATA.texts[fileOf(c)];
     if (!t) right.append(el('p', { class: 'muted', text: 'case file not found' }));
     else {
       const pre = el('pre', { class: 'src' });
@@ -239,7 +240,7 @@ inline constexpr const char* kReportScript = R"JS(
           el('span', /^\s*@/.test(line) ? { class: 'dir', text: line } : { text: line }), '\n');
       });
       right.append(pre);
-      if (t[1]) right.append(el('p', { class: 'muted', text: t[1] + ' more line(s) in ' + c.f }));
+      if (t[1]) right.append(el('p', { class: 'muted', text: t[1] + ' more line(s) in ' + fileOf(c) }));
     }
     body.append(el('div', { class: 'cols' }, left, right));
     const d = el('details', { class: 'case-detail', id: 'case-' + i, 'data-verdict': c.v, 'data-case': c.n,

@@ -154,8 +154,9 @@ std::string section_text(const std::string& section) {
 
 json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rules, Strings& strings) {
   json d = {{"n", text(c.caseName)}, {"b", text(c.backend)}, {"v", std::string(verdict_name(c.verdict))},
-            {"t", text(c.title)},    {"f", text(c.file)},    {"m", text(c.message)},
-            {"s", num(c.seconds)}};
+            {"t", text(c.title)},    {"m", text(c.message)}, {"s", num(c.seconds)}};
+  // The file is left out where it is the catalogue's own path for the name (the page derives it).
+  if (c.file != "cases/" + c.caseName + ".case") d["f"] = text(c.file);
   json layers = json::array();
   const std::pair<const char*, const LayerResult*> ls[] = {
       {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"colour", &c.cmp.color}, {"image", &c.cmp.image}};
@@ -167,11 +168,10 @@ json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rul
   if (c.cmp.haveImageStats)
     d["stats"] = json::array({num(c.cmp.maxError), c.cmp.maxX, c.cmp.maxY, num(c.cmp.meanError), num(c.cmp.rmsError),
                               num(c.cmp.psnr), c.cmp.failingPixels, c.cmp.nanPixels});
-  if (!c.cmp.notes.empty()) {
-    json n = json::array();
-    for (const std::string& s : c.cmp.notes) n.push_back(text(s));
-    d["notes"] = n;
-  }
+  json notes = json::array();
+  for (const std::string& s : c.cmp.notes)  // a PASS shows no rows, so the note on how many were kept goes too
+    if (!(c.verdict == Verdict::Pass && s.rfind("vertex rows:", 0) == 0)) notes.push_back(text(s));
+  if (!notes.empty()) d["notes"] = notes;
   if (c.deviation)
     d["dev"] = {{"section", text(section_text(c.deviation->section))},
                 {"reason", text(c.deviation->reason)},
@@ -197,7 +197,7 @@ json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rul
       rs.push_back(json::array({v.prim, v.vert, text(v.field), num(v.ref), num(v.actual), num(v.diff), num(v.bound),
                                 num(v.margin), v.pass}));
     }
-    d["rows"] = rs;
+    if (!rs.empty()) d["rows"] = rs;
     d["nrows"] = rows.size();
   }
   return d;

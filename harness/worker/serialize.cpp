@@ -1,5 +1,8 @@
 #include "harness/worker/serialize.h"
 
+#include <map>
+#include <memory>
+
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -230,6 +233,9 @@ std::string serialize_scene(const Scene& s) {
   w.i32(s.width);
   w.i32(s.height);
   w.u32(static_cast<std::uint32_t>(s.calls.size()));
+  // An array block (Call::data, shared by the calls that point into it) travels once: its number, then
+  // its bytes the first time it is met; 0 for a call without one.
+  std::map<const std::vector<std::uint8_t>*, std::uint32_t> blocks;
   for (const Call& c : s.calls) {
     w.u8(static_cast<std::uint8_t>(c.op));
     w.u32(static_cast<std::uint32_t>(c.e.size()));
@@ -238,6 +244,13 @@ std::string serialize_scene(const Scene& s) {
     for (float f : c.v) w.f32(f);
     w.i32(c.line);
     w.i32(c.column);
+    if (!c.data) {
+      w.u32(0);
+      continue;
+    }
+    const auto [it, fresh] = blocks.emplace(c.data.get(), static_cast<std::uint32_t>(blocks.size() + 1));
+    w.u32(it->second);
+    if (fresh) w.str(std::string(c.data->begin(), c.data->end()));
   }
   return framed(kSceneMagic, w.bytes());
 }
@@ -251,8 +264,9 @@ bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err) {
     s.name = r.str();
     s.width = r.i32();
     s.height = r.i32();
-    const std::uint32_t n = r.count(17, "calls");  // op + two counts + line + column
+    const std::uint32_t n = r.count(21, "calls");  // op + two counts + line + column + block number
     s.calls.reserve(n);
+    std::vector<std::shared_ptr<const std::vector<std::uint8_t>>> blocks;
     for (std::uint32_t i = 0; i < n; ++i) {
       Call c;
       c.op = static_cast<Op>(r.u8());
@@ -262,6 +276,14 @@ bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err) {
       for (std::uint32_t k = 0; k < nv; ++k) c.v.push_back(r.f32());
       c.line = r.i32();
       c.column = r.i32();
+      const std::uint32_t block = r.u32();
+      if (block == blocks.size() + 1) {
+        const std::string bytes = r.str();
+        blocks.push_back(std::make_shared<const std::vector<std::uint8_t>>(bytes.begin(), bytes.end()));
+      } else if (block > blocks.size()) {
+        throw Malformed("array block " + std::to_string(block) + " used before it was sent");
+      }
+      if (block) c.data = blocks[block - 1];
       s.calls.push_back(std::move(c));
     }
     if (r.left() != 0) throw Malformed(std::to_string(r.left()) + " stray bytes after the scene");

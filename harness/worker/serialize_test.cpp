@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <limits>
 #include <random>
 
@@ -169,6 +170,28 @@ TEST(Serialize, SceneRoundTripAndCorruption) {
   flipped[20] ^= 0x40;
   EXPECT_FALSE(deserialize_scene(flipped, back, err));
   EXPECT_NE(err.find("checksum"), std::string::npos) << err;
+}
+
+// Vertex-array data (Call::data) travels with the scene: a block two calls share arrives once and is
+// shared again, byte for byte; a call without one has none.
+TEST(Serialize, SceneArrayBlocksTravelOnceAndStayShared) {
+  auto block = std::make_shared<const std::vector<std::uint8_t>>(std::vector<std::uint8_t>{1, 2, 0, 255, 7});
+  Scene s;
+  s.width = s.height = 4;
+  s.calls.resize(3);
+  s.calls[0].op = Op::VertexPointer;
+  s.calls[0].data = block;
+  s.calls[1].op = Op::ColorPointer;
+  s.calls[1].data = block;
+  s.calls[2].op = Op::End;
+  Scene back;
+  std::string err;
+  ASSERT_TRUE(deserialize_scene(serialize_scene(s), back, err)) << err;
+  ASSERT_EQ(back.calls.size(), 3u);
+  ASSERT_TRUE(back.calls[0].data);
+  EXPECT_EQ(*back.calls[0].data, *block);
+  EXPECT_EQ(back.calls[0].data, back.calls[1].data);
+  EXPECT_FALSE(back.calls[2].data);
 }
 
 }  // namespace
