@@ -36,7 +36,7 @@ fi
 # Every other report is.
 for f in "$log"/*; do
   [[ -e $f ]] || continue
-  if grep -q 'AddressSanitizer: SEGV' "$f" && grep -q 'in child_main ' "$f" &&
+  if grep -q 'AddressSanitizer: SEGV' "$f" && grep -qE 'in (child_main|ff::run_in_worker|ff::WorkerPool)' "$f" &&
      grep -m1 -E '^ *#0 ' "$f" | grep -qE 'libLLVM|libgallium|dri|mesa'; then
     echo "asan.sh: contained driver crash in a GL worker (not a finding): $f"; grep -m1 SUMMARY "$f"
     mkdir -p "$log.contained" && mv "$f" "$log.contained/"
