@@ -24,29 +24,17 @@ using ref::Traits;
 // Growth curves at the extremes (each tier against MPFR on the same float inputs).
 // ---------------------------------------------------------------------------------------------
 
-// Clipped endpoint of the segment (0.25, 0.1) -> (d, 0.3·d) against x = w: y of the new vertex.
+// Clipped endpoint of the segment (0.25, 0.1) -> (d, 0.3·d) against x = w: y of the new vertex. With
+// fromFar, t is measured from the outside point (the mutant ClipFromFarEndpoint's rule, for contrast).
 template <class S>
-double clipped_y(double d) {
+double clipped_y(double d, bool fromFar = false) {
   ref::PipeVertex<S> a, b;
   a.clip = ref::Vec4<S>(S(0.25f), S(0.1f), S(0), S(1));
   b.clip = ref::Vec4<S>(S(float(d)), S(float(0.3 * d)), S(0), S(1));
   a.eye = a.clip;
   b.eye = b.clip;
   ref::ClipPlanes<S> p;
-  if (!ref::clip_line(a, b, p)) return NAN;
-  return Traits<S>::to_double(b.clip.y / b.clip.w);
-}
-// The same endpoint interpolated from the FAR end (what a clipper that measures t from the outside
-// point computes): the mutant ClipFromFarEndpoint's rule, shown for contrast.
-template <class S>
-double clipped_y_far(double d) {
-  ref::PipeVertex<S> a, b;
-  a.clip = ref::Vec4<S>(S(0.25f), S(0.1f), S(0), S(1));
-  b.clip = ref::Vec4<S>(S(float(d)), S(float(0.3 * d)), S(0), S(1));
-  a.eye = a.clip;
-  b.eye = b.clip;
-  ref::ClipPlanes<S> p;
-  if (!ref::clip_line(a, b, p, true)) return NAN;
+  if (!ref::clip_line(a, b, p, fromFar)) return NAN;
   return Traits<S>::to_double(b.clip.y / b.clip.w);
 }
 
@@ -115,7 +103,7 @@ json growth_section() {
     const double o = clipped_y<Mpfr>(d);
     json row = {{"far", d}};
     row["err_ndc"] = per_tier([&](auto s) { return std::fabs(clipped_y<decltype(s)>(d) - o); });
-    row["far_rule_err_ndc"] = per_tier([&](auto s) { return std::fabs(clipped_y_far<decltype(s)>(d) - o); });
+    row["far_rule_err_ndc"] = per_tier([&](auto s) { return std::fabs(clipped_y<decltype(s)>(d, true) - o); });
     clip.push_back(row);
   }
   g["clipped_endpoint_vs_far_distance"] = clip;
