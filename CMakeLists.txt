@@ -8,6 +8,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FFCONFORM_WERROR "Treat warnings as errors (CI)" OFF)
 option(FFCONFORM_WITH_GL "Build the OSMesa and EGL backends" ON)
+# The libFuzzer tree (tools/fuzz.sh configures build/fuzz with Clang, FFCONFORM_WITH_GL=OFF): every
+# library is compiled with coverage instrumentation and ASan+UBSan, so the fuzz targets in fuzz/ link
+# the very libraries the CLI uses. No __float128 or MPFR tier (FF_NO_EXTENDED_TIERS: Clang's libstdc++
+# lacks numeric_limits<__float128>, which Boost.Multiprecision needs) and no SIMD batch tier.
+option(FFCONFORM_FUZZ "Build the libFuzzer targets (Clang only)" OFF)
+if(FFCONFORM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FFCONFORM_FUZZ needs Clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(FF_NO_EXTENDED_TIERS FF_NO_SIMD_TIER)
+endif()
 
 find_package(glm REQUIRED)
 find_package(GTest REQUIRED)

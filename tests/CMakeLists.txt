@@ -52,3 +52,10 @@ if(Python3_FOUND)
   add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(layers PROPERTIES LABELS "unit;tests")
 endif()
+
+# Every ```case example in the case-format page is a case that `ffconform check` accepts.
+if(Python3_FOUND)
+  add_test(NAME doc-examples COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_doc_examples.py
+                                     $<TARGET_FILE:ffconform> ${PROJECT_SOURCE_DIR}/docs/case-format.md)
+  set_tests_properties(doc-examples PROPERTIES LABELS "unit;tests")
+endif()

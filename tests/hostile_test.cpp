@@ -16,6 +16,9 @@
 #include "harness/case/error.h"
 #include "harness/case/parser.h"
 #include "harness/play/ref_context.h"
+#include "harness/judge/deviations.h"
+#include "harness/report/json_input.h"
+#include "harness/report/results.h"
 #include "harness/worker/worker.h"
 
 namespace ff {
@@ -374,23 +377,63 @@ TEST(Hostile, WorkerKilledMidWriteGivesCrashAndACompleteRun) {
   expect_hooked_case_alone_fails("kill-mid-write", "CRASH");
 }
 
-// Every input the fuzzer kept (fuzz/regressions/) parses to a UserError or runs through the reference.
-TEST(Hostile, FuzzRegressionsReplay) {
-  const std::filesystem::path dir = std::filesystem::path(FF_SOURCE_DIR) / "fuzz" / "regressions";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no fuzz/regressions";
-  int n = 0;
+// The files the fuzzer kept for one target (fuzz/regressions/TARGET/), as (name, bytes).
+std::vector<std::pair<std::string, std::string>> fuzz_regressions(const char* target) {
+  const std::filesystem::path dir = std::filesystem::path(FF_SOURCE_DIR) / "fuzz" / "regressions" / target;
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!std::filesystem::is_directory(dir)) return out;  // no input has ever been kept for it
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
+    if (!e.is_regular_file()) continue;
     std::ifstream in(e.path(), std::ios::binary);
     std::stringstream buf;
     buf << in.rdbuf();
+    out.emplace_back(e.path().string(), buf.str());
+  }
+  return out;
+}
+
+// Every case text the parser fuzzer kept parses to a UserError or runs through the reference.
+TEST(Hostile, FuzzRegressionsReplayParser) {
+  int n = 0;
+  for (const auto& [name, text] : fuzz_regressions("parser")) {
+    SCOPED_TRACE(name);
     ++n;
-    SCOPED_TRACE(e.path().string());
     try {
-      const Scene s = parse_case_text(buf.str(), "fuzz/input.case");
+      const Scene s = parse_case_text(text, "fuzz/input.case");
       if (s.width <= 256 && s.height <= 256) run_reference(s, RefOptions{});
     } catch (const UserError&) {
       // a diagnosed mistake: the parser's defined verdict
+    }
+  }
+  RecordProperty("replayed", n);
+}
+
+// Every deviation list the fuzzer kept parses or is a DeviationFileError, never anything else.
+TEST(Hostile, FuzzRegressionsReplayDeviations) {
+  int n = 0;
+  for (const auto& [name, text] : fuzz_regressions("deviations")) {
+    SCOPED_TRACE(name);
+    ++n;
+    try {
+      (void)parse_deviations(text, "fuzz/deviations.txt");
+    } catch (const DeviationFileError&) {
+    }
+  }
+  RecordProperty("replayed", n);
+}
+
+// Every results file the fuzzer kept reads as results or is an InputFileError, and what reads writes
+// back to itself.
+TEST(Hostile, FuzzRegressionsReplayResults) {
+  int n = 0;
+  for (const auto& [name, text] : fuzz_regressions("results")) {
+    SCOPED_TRACE(name);
+    ++n;
+    try {
+      const RunResults r = results_from_json(text, "fuzz/results.json");
+      const std::string once = results_to_json(r);
+      EXPECT_EQ(results_to_json(results_from_json(once, "fuzz/round-trip.json")), once);
+    } catch (const InputFileError&) {
     }
   }
   RecordProperty("replayed", n);

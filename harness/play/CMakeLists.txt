@@ -1,5 +1,8 @@
 add_library(ff_play STATIC backend_spec.cpp tier.cpp dispatch.cpp ref_context.cpp ref_tier_float.cpp ref_tier_double.cpp
-                           ref_tier_long_double.cpp ref_tier_float128.cpp ref_tier_mpfr.cpp ref_tier_simd.cpp)
+                           ref_tier_long_double.cpp)
+if(NOT FFCONFORM_FUZZ)  # the fuzz tree has no extended or batch tier (root CMakeLists.txt)
+  target_sources(ff_play PRIVATE ref_tier_float128.cpp ref_tier_mpfr.cpp ref_tier_simd.cpp)
+endif()
 target_link_libraries(ff_play PUBLIC ff_case PRIVATE ff_warnings)
 if(FFCONFORM_WITH_GL)
   target_compile_definitions(ff_play PUBLIC FFCONFORM_WITH_GL=1)
