@@ -47,15 +47,11 @@ endif()
 # --- end report browser test ---
 
 # The include graph has no arrow that runs from a lower layer to a higher one (tools/check_layers.py).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_FOUND)
-  add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
-  set_tests_properties(layers PROPERTIES LABELS "unit;tests")
-endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # tools/bootstrap.sh installs it
+add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS "unit;tests")
 
 # Every ```case example in the case-format page is a case that `ffconform check` accepts.
-if(Python3_FOUND)
-  add_test(NAME doc-examples COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_doc_examples.py
-                                     $<TARGET_FILE:ffconform> ${PROJECT_SOURCE_DIR}/docs/case-format.md)
-  set_tests_properties(doc-examples PROPERTIES LABELS "unit;tests")
-endif()
+add_test(NAME doc-examples COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_doc_examples.py
+                                   $<TARGET_FILE:ffconform> ${PROJECT_SOURCE_DIR}/docs/case-format.md)
+set_tests_properties(doc-examples PROPERTIES LABELS "unit;tests")

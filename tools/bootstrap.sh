@@ -7,8 +7,9 @@ pkgs=(build-essential cmake ninja-build pkg-config git
       libmpfr-dev libgmp-dev libboost-dev nlohmann-json3-dev libcli11-dev libsleef-dev
       libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
       libopenimageio-dev openimageio-tools
-      clang libclang-rt-14-dev)
-[[ " $* " == *" --with-browser "* ]] && pkgs+=(chromium python3)  # python3: the DOM checks
+      clang libclang-rt-14-dev
+      python3)  # the layer check, the doc-example check
+[[ " $* " == *" --with-browser "* ]] && pkgs+=(chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed' || missing+=("$p")

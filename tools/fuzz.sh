@@ -58,7 +58,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 mkdir -p out/fuzz
 pids=()
 for ((i = 1; i <= jobs; ++i)); do
-  "$build/${target}_fuzz" "${args[@]}" "$corpus" >"out/fuzz/$target-job$i.log" 2>&1 &
+  "$build/fuzz/${target}_fuzz" "${args[@]}" "$corpus" >"out/fuzz/$target-job$i.log" 2>&1 &
   pids+=($!)
 done
 trap 'kill -INT "${pids[@]}" 2>/dev/null || true' INT TERM
@@ -68,8 +68,9 @@ total=0
 for ((i = 1; i <= jobs; ++i)); do
   log=out/fuzz/$target-job$i.log
   n=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -n 1 | cut -d' ' -f2)
-  echo "$target job $i: ${n:-?} executions, coverage ${cov:-?} edges ($(grep -c '^==.*ERROR' "$log" || true) sanitizer reports)"
+  cov=$({ grep -o 'cov: [0-9]*' "$log" || true; } | tail -n 1 | cut -d' ' -f2)
+  reports=$(grep -c '^==.*ERROR' "$log" || true)
+  echo "$target job $i: ${n:-?} executions, coverage ${cov:-?} edges (${reports:-0} sanitizer reports)"
   total=$((total + ${n:-0}))
 done
 echo "$target total: $total executions in $jobs processes (logs: out/fuzz/$target-job*.log); exit $status"

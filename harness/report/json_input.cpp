@@ -33,7 +33,7 @@ nlohmann::json parse_json_bounded(const std::string& text, const std::string& wh
   }
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number out of range (out_of_range.406)
     throw InputFileError(what + ": not valid JSON: " + e.what());
   }
 }

@@ -36,5 +36,16 @@ TEST(JsonInput, MalformedIsAnInputError) {
   EXPECT_THROW(read_input_file("/nonexistent/ffconform/x.json"), InputFileError);
 }
 
+// Found by results_fuzz (fuzz/regressions/results/): a number beyond binary64's range is nlohmann's
+// out_of_range.406, not a parse_error; it must be the same input error, not an escaping exception.
+TEST(JsonInput, NumberOutOfRangeIsAnInputError) {
+  try {
+    parse_json_bounded("{\"depth\": 1.0e37254903}", "shard.json");
+    FAIL() << "no error";
+  } catch (const InputFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("shard.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ff
