@@ -29,21 +29,37 @@ class EachIsa : public ::testing::TestWithParam<std::string> {
   void TearDown() override { force_isa(""); }
 };
 
-// docs/error-model.md §7: |2^(y·log2 x) − x^y| ≤ (1/e)·1.5·2^-23 + 2^-23 < 1.56·2^-23 for x in [0,1].
+// docs/error-model.md §7, the batch's x^y for x in [0, 1]. A non-integer y: 2^(y·log2 x), within
+// (1/e)·1.5·2^-23 + 2^-23 < 1.56·2^-23 absolute. An integer y in [1, 128]: binary powering, within
+// (y−1)·2^-24 relative to first order (the 1.0001 covers the second), plus y·2^-149 where it underflows.
 // Expected values: MPFR (ref/scalar.h's oracle type), correctly rounded.
 TEST_P(EachIsa, PowWithinItsBoundAgainstMpfr) {
   std::vector<float> x;
   for (int i = 0; i <= 20000; ++i) x.push_back(float(i) / 20000.0f);
-  for (float t : {0.999999f, 0.99999994f, 1e-20f, 1e-38f}) x.push_back(t);
-  const double bound = 1.56 * std::ldexp(1.0, -23);
-  for (float y : {0.5f, 1.0f, 8.0f, 24.0f, 40.0f, 128.0f}) {
+  for (float t : {0.999999f, 0.99999994f, 1e-20f, 1e-38f, 0.5f, 0.70710677f, 0.9f}) x.push_back(t);
+  for (float y : {0.5f, 2.5f, 12.75f, 127.5f, 1.0f, 2.0f, 8.0f, 24.0f, 40.0f, 127.0f, 128.0f}) {
+    const bool integer = float(int(y)) == y;
     const std::vector<float> got = pow(x, y);
-    double worst = 0;
+    double worstOver = -1;  // the largest error less its bound: must stay ≤ 0
     for (size_t i = 0; i < x.size(); ++i) {
       const Mpfr want = x[i] == 0.0f ? Mpfr(0) : Traits<Mpfr>::pow(Mpfr(x[i]), Mpfr(y));
-      worst = std::max(worst, std::fabs(double(got[i]) - want.convert_to<double>()));
+      const double w = want.convert_to<double>(), err = std::fabs(double(got[i]) - w);
+      const double bound = integer ? (y - 1) * std::ldexp(1.0, -24) * 1.0001 * w + y * std::ldexp(1.0, -149)
+                                   : 1.56 * std::ldexp(1.0, -23);
+      worstOver = std::max(worstOver, err - bound);
     }
-    EXPECT_LE(worst, bound) << GetParam() << " y=" << y;
+    EXPECT_LE(worstOver, 0.0) << GetParam() << " y=" << y;
+  }
+}
+
+// Binary powering is exact where every product is: 0.5^y = 2^-y for integer y (hand calculation).
+TEST_P(EachIsa, IntegerPowIsExactOnPowersOfTwo) {
+  for (float y : {1.0f, 3.0f, 8.0f, 40.0f, 100.0f, 128.0f}) {
+    const std::vector<float> got = pow(std::vector<float>{0.5f, 1.0f, 0.0f, 0.25f}, y);
+    EXPECT_EQ(got[0], std::ldexp(1.0f, -int(y))) << y;
+    EXPECT_EQ(got[1], 1.0f) << y;
+    EXPECT_EQ(got[2], 0.0f) << y;
+    EXPECT_EQ(got[3], y * 2 <= 149 ? std::ldexp(1.0f, -2 * int(y)) : 0.0f) << y;
   }
 }
 

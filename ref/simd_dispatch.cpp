@@ -1,6 +1,7 @@
 // Run-time choice of the batch kernels' instruction set (the widest the CPU has: __builtin_cpu_supports),
 // and the split of a large draw across threads. Compiled without -m flags: runs on any x86-64.
 #include <algorithm>
+#include <bit>
 #include <thread>
 #include <vector>
 
@@ -88,15 +89,30 @@ void run(const BatchState& st, BatchIO& io, int threads) {
   for (auto& th : pool) th.join();
 }
 
-// The FLOP model (an FMA counts 2, a pow about 25): fixed ≈90 per vertex
-// (transforms, normal, normalise, divide and viewport); a directional diffuse-only light 11, a positional
-// attenuated spot light with specular 113: +12 positional, +8 attenuation, +42 spot, +40 specular.
+namespace {
+// The operations of one x^s as the kernel does it: 0 for s = 0 (x^0 = 1), the multiplies of binary powering
+// for an integer s (⌊log2 s⌋ squarings, popcount(s) − 1 products), about 25 for SLEEF's log2 and exp2.
+double pow_flops(float s) {
+  if (s == 0.0f) return 0;
+  if (s >= 1 && s <= 128 && float(int(s)) == s) {
+    const unsigned u = unsigned(s);
+    return double(std::bit_width(u) - 1 + std::popcount(u) - 1);
+  }
+  return 25;
+}
+}  // namespace
+
+// The FLOP model (an FMA counts 2, a division or square root 1, a pow as pow_flops): fixed ≈90 per
+// vertex (transforms, normal, normalise, divide and viewport); a directional diffuse-only light 11, a
+// positional attenuated spot light with specular 63 + its two pows: +12 positional, +8 attenuation,
+// +17 spot, +15 specular.
 double flops_per_vertex(const BatchState& st) {
   double f = st.lighting ? 90 : 59;
   if (!st.lighting) return f;
   for (int i = 0; i < st.lightCount; ++i) {
     const BatchLight& l = st.light[i];
-    f += 11 + (l.positional ? 12 : 0) + (l.attenuated ? 8 : 0) + (l.spot ? 42 : 0) + (l.specular[0] ? 40 : 0);
+    f += 11 + (l.positional ? 12 : 0) + (l.attenuated ? 8 : 0) + (l.spot ? 17 + pow_flops(l.spotExp) : 0) +
+         (l.specular[0] ? 15 + pow_flops(st.shininess[0]) : 0);
   }
   return f;
 }

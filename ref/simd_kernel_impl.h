@@ -37,26 +37,47 @@ struct V3 {
 inline vf dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline V3 scale(const V3& a, vf s) { return {a.x * s, a.y * s, a.z * s}; }
 
-// v/‖v‖ as the scalar tiers do it (ref/vecmath.h): scaled by the largest component first, so |v| from
+// v/‖v‖ as the scalar tiers do it (ref/vecmath.h): scaled by the largest component m first, so |v| from
 // 1e-30 to 1e30 neither under- nor overflows; a zero vector stays zero, a non-finite one becomes zero.
-// Division by reciprocal-multiply (2 divisions a vector instead of 6); ‖v‖ = m·√(s·s) is returned.
+// The scale is the power of two 2^(127−e) for m's biased exponent e, built from m's bits: exact (no
+// rounding, no division), and it puts m in [1, 4) (e = 254 is clamped to keep the scale normal).
+// One division a vector (1/‖s‖, then ×); ‖v‖ = √(s·s)·2^(e−127) is returned, also exactly rescaled.
 inline V3 normalize(const V3& v, vf* length = nullptr) {
   const vf m = vmax(vabs(v.x), vmax(vabs(v.y), vabs(v.z)));
-  const vf rm = bc(1) / m;
-  const V3 s = scale(v, rm);
+  const vi e = ((vi)m >> 23) & 0xff;  // m ≥ 0: no sign bit; NaN and ∞ give 255 (masked below)
+  vi se = 254 - e;
+  se = se < 1 ? vi{} + 1 : se;
+  const vf sc = (vf)(se << 23);  // 2^(se−127)
+  const V3 s = scale(v, sc);
   const vf l = vsqrt(dot(s, s));
   const vf rl = bc(1) / l;
   const vi zero = m == 0, finite = m <= bc(3.40282347e38f);
   V3 r = scale(s, rl);
   r = {sel(zero, v.x, sel(finite, r.x, vf{})), sel(zero, v.y, sel(finite, r.y, vf{})),
        sel(zero, v.z, sel(finite, r.z, vf{}))};
-  if (length) *length = m * l;
+  // 1/sc = 2^(127−se) = 2^(128−se)·0.5: the first factor's biased exponent 255−se is in [1, 254].
+  if (length) *length = l * (vf)((255 - se) << 23) * bc(0.5f);
   return r;
 }
 
-// §2.1.1's 0^0 = 1 and x^0 = 1 come from the exponent being a uniform 0 (handled by the caller);
-// for s > 0 SLEEF's pow gives 0^s = 0 and is within 1 ULP elsewhere.
-inline vf pow_pos(vf x, float s) { return vpow(x, bc(s)); }
+// §2.1.1's 0^0 = 1 and x^0 = 1 come from the exponent being a uniform 0 (handled by the caller).
+// An integer exponent 1 ≤ s ≤ 128 (GL's range for both shininess and spot exponent, §2.14.1) is binary
+// powering: ⌊log2 s⌋ squarings and popcount(s)−1 products, each one IEEE-rounded multiply, so the
+// relative error is at most (s−1)·2^-24 to first order (by induction: x^a·x^b carries a−1 + b−1 + 1);
+// below 2^-126 the result loses relative accuracy but its absolute error stays under s·2^-149
+// (docs/error-model.md §7). Other exponents: SLEEF's pow, within 1.56·2^-23 absolute. 0^s = 0 for s > 0.
+inline vf pow_int(vf x, unsigned s) {
+  vf r = bc(1), b = x;
+  bool first = true;
+  for (;;) {
+    if (s & 1u) r = first ? b : r * b, first = false;
+    s >>= 1;
+    if (!s) return r;
+    b = b * b;
+  }
+}
+inline bool int_exponent(float s) { return s >= 1 && s <= 128 && float(int(s)) == s; }
+inline vf pow_pos(vf x, float s) { return int_exponent(s) ? pow_int(x, unsigned(s)) : vpow(x, bc(s)); }
 
 // §2.11.2: y = M·x for a column-major 4×4 M.
 inline void transform(const float* m, const vf* x, vf* y) {
@@ -76,7 +97,8 @@ inline void clip_and_window(const BatchState& s, const vf* c, float* const* out,
   const vi finite = (vabs(c[0]) <= big) & (vabs(c[1]) <= big) & (vabs(c[2]) <= big) & (vabs(c[3]) <= big);
   bits |= finite ? vi{} : vi{} + int(kCodeNonFinite);
   for (int k = 0; k < W; ++k) code[i + std::size_t(k)] = std::uint16_t(bits[k]);
-  for (int k = 0; k < 3; ++k) st(out[kWinX + k] + i, bc(s.winScale[k]) * (c[k] / w) + bc(s.winOffset[k]));
+  const vf rw = bc(1) / w;  // one division, three products (two roundings each, docs/error-model.md §7)
+  for (int k = 0; k < 3; ++k) st(out[kWinX + k] + i, bc(s.winScale[k]) * (c[k] * rw) + bc(s.winOffset[k]));
 }
 
 // Lanes [i, i+W) through the transform and, lit, the lighting equation (§2.14.1):
@@ -110,7 +132,8 @@ inline void block(const BatchState& s, const float* const* in, float* const* out
          dot(n0, V3{bc(nc[6]), bc(nc[7]), bc(nc[8])})};
     if (s.rescale != 1.0f) n = scale(n, bc(s.rescale));
     if (s.normalize) n = normalize(n);
-    const V3 v{eye[0] / eye[3], eye[1] / eye[3], eye[2] / eye[3]};
+    const vf rw = bc(1) / eye[3];
+    const V3 v{eye[0] * rw, eye[1] * rw, eye[2] * rw};
     V3 toEye{vf{}, vf{}, bc(1)};  // VP̂_e: (0,0,1) without a local viewer
     if constexpr (kLocal) toEye = normalize(V3{-v.x, -v.y, -v.z});
     V3 pri[2], sec[2];
@@ -190,7 +213,7 @@ constexpr std::array<KernelFn, sizeof...(K)> make_table(std::index_sequence<K...
 
 // The batch's pow on whole lane groups (n a multiple of W), for the tests of its bound.
 void pow_array(const float* x, float y, float* out, std::size_t n) {
-  for (std::size_t i = 0; i < n; i += W) st(out + i, vpow(ld(x + i), bc(y)));
+  for (std::size_t i = 0; i < n; i += W) st(out + i, pow_pos(ld(x + i), y));
 }
 
 // The kernel for a draw: unlit, or the specialisation for its Features kernel key.
