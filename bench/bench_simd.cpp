@@ -8,6 +8,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <sys/resource.h>
+
 #include "bench/bench_anchor.h"
 #include "ref/error_model.h"
 #include "ref/simd_batch.h"
@@ -45,19 +47,36 @@ void fill_io(const std::vector<RigVertex>& vs, ref::simd::BatchIO& io) {
   }
 }
 
-// Best seconds of one run(st, io, threads) over repetitions lasting at least minTime (after a warm-up).
-double best_run(const ref::simd::BatchState& st, ref::simd::BatchIO& io, int threads, double minTime) {
+double cpu_seconds() {  // this process's user + system CPU time, all threads
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Timing {
+  double best = 1e30;  // seconds of the fastest run
+  double cores = 0;    // CPU seconds over wall seconds across the repetitions: the cores the runs got
+};
+
+// Best seconds of one run(st, io, threads) over repetitions lasting at least minTime (after a warm-up,
+// which also faults the output pages in).
+Timing timed_runs(const ref::simd::BatchState& st, ref::simd::BatchIO& io, int threads, double minTime) {
   ref::simd::run(st, io, threads);
-  double best = 1e30;
+  Timing r;
   const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
   int reps = 0;
   do {
     const auto t = Clock::now();
     ref::simd::run(st, io, threads);
-    best = std::min(best, since(t));
+    r.best = std::min(r.best, since(t));
     ++reps;
   } while (since(t0) < minTime || reps < 3);
-  return best;
+  r.cores = (cpu_seconds() - c0) / since(t0);
+  return r;
+}
+double best_run(const ref::simd::BatchState& st, ref::simd::BatchIO& io, int threads, double minTime) {
+  return timed_runs(st, io, threads, minTime).best;
 }
 
 struct Errs {
@@ -170,20 +189,26 @@ json simd_section(bool quick, double minTime) {
   }
   ref::simd::force_isa("");
   j["ns_per_vertex_by_isa"] = isas;
-  // Threads: one draw of 10^6 vertices on 1 and 2 threads.
-  const int big = 1000000;
-  const auto bigVs = rig_vertices(big);
+  // Threads, 1 and 2, at two sizes: kThreadMinVertices (the smallest draw that is split; ≈ 3.3 MB of
+  // inputs and outputs, each thread's half within its core's L2) and 10^6 vertices (≈ 100 MB: the
+  // planes stream through memory). "cores" is the CPU time over the wall time of the 2-thread runs:
+  // below 2 the machine gave the run less than two cores (other work), whatever the code does.
   json th = json::array();
-  for (const LightRig& rig : {LightRig{LightScenario::SpotAttenuated, 8}, LightRig{LightScenario::FullSpecular, 1}}) {
-    const auto st = rig_batch_state(rig);
-    ref::simd::BatchIO io;
-    fill_io(bigVs, io);
-    const double t1 = best_run(st, io, 1, minTime), t2 = best_run(st, io, 2, minTime);
-    th.push_back({{"rig", rig_label(rig)},
-                  {"vertices", big},
-                  {"one_thread_s", t1},
-                  {"two_threads_s", t2},
-                  {"speedup_1_to_2", t1 / t2}});
+  for (const int size : {int(ref::simd::kThreadMinVertices), 1000000}) {
+    const auto tVs = rig_vertices(size);
+    for (const LightRig& rig : {LightRig{LightScenario::SpotAttenuated, 8}, LightRig{LightScenario::FullSpecular, 1}}) {
+      const auto st = rig_batch_state(rig);
+      ref::simd::BatchIO io;
+      fill_io(tVs, io);
+      const Timing t1 = timed_runs(st, io, 1, minTime), t2 = timed_runs(st, io, 2, minTime);
+      th.push_back({{"rig", rig_label(rig)},
+                    {"vertices", size},
+                    {"one_thread_s", t1.best},
+                    {"two_threads_s", t2.best},
+                    {"two_threads_cores_used", t2.cores},
+                    {"one_thread_ns_per_vertex", t1.best / size * 1e9},
+                    {"speedup_1_to_2", t1.best / t2.best}});
+    }
   }
   j["threads"] = th;
   // The thread figures need idle cores: the 1-minute load average when they were taken, for context.
@@ -279,7 +304,8 @@ json simd_targets(const json& j) {
   for (const auto& r : j["simd"]["rigs"]) within = within && r["within_bound"].get<bool>();
   t["simd_error_within_bound_all_rigs"] = within;
   for (const auto& r : j["simd"]["threads"])
-    t["simd_speedup_1_to_2_threads " + r["rig"].get<std::string>()] = r["speedup_1_to_2"];
+    t["simd_speedup_1_to_2_threads " + r["rig"].get<std::string>() + " " + std::to_string(r["vertices"].get<int>()) +
+      " vertices"] = r["speedup_1_to_2"];
   double worst = INFINITY;  // specialised over generic, every rig and hardware tier
   for (const auto& r : j["lighting"])
     for (const char* tier : {"float", "double", "long-double"})
@@ -322,9 +348,12 @@ void print_simd_tables(const json& j) {
   }
   if (s.contains("load_average_1min")) std::printf("load average (1 min) %.1f\n", s["load_average_1min"].get<double>());
   for (const auto& r : s["threads"])
-    std::printf("threads: %s, %d vertices: 1 thread %.2f ms, 2 threads %.2f ms, speedup %.2f\n",
-                r["rig"].get<std::string>().c_str(), r["vertices"].get<int>(), r["one_thread_s"].get<double>() * 1e3,
-                r["two_threads_s"].get<double>() * 1e3, r["speedup_1_to_2"].get<double>());
+    std::printf(
+        "threads: %-20s %7d vertices: 1 thread %8.3f ms (%.2f ns/vertex), 2 threads %8.3f ms, speedup %.2f "
+        "(the 2-thread runs got %.2f cores)\n",
+        r["rig"].get<std::string>().c_str(), r["vertices"].get<int>(), r["one_thread_s"].get<double>() * 1e3,
+        r["one_thread_ns_per_vertex"].get<double>(), r["two_threads_s"].get<double>() * 1e3,
+        r["speedup_1_to_2"].get<double>(), r["two_threads_cores_used"].get<double>());
 }
 
 }  // namespace ff

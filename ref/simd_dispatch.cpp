@@ -1,6 +1,7 @@
 // Run-time choice of the batch kernels' instruction set (the widest the CPU has: __builtin_cpu_supports),
 // and the split of a large draw across threads. Compiled without -m flags: runs on any x86-64.
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <thread>
 #include <vector>
@@ -78,14 +79,16 @@ void run(const BatchState& st, BatchIO& io, int threads) {
     part(0, n);
     return;
   }
-  // Equal shares of whole kMaxLanes groups; the calling thread takes the last one.
-  const std::size_t groups = n / kMaxLanes, per = (groups + t - 1) / t;
+  // Chunks claimed from a shared counter, not equal shares: on a machine whose cores are also busy with
+  // other work a fixed half waits for its slowest thread; each chunk's inputs and outputs (≈ 100 B a
+  // vertex) fit in a core's L2.
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t b; (b = next.fetch_add(kThreadChunk)) < n;) part(b, std::min(n, b + kThreadChunk));
+  };
   std::vector<std::thread> pool;
-  for (std::size_t j = 0; j + 1 < t; ++j) {
-    const std::size_t b = std::min(n, j * per * kMaxLanes), e = std::min(n, (j + 1) * per * kMaxLanes);
-    if (b < e) pool.emplace_back(part, b, e);
-  }
-  part(std::min(n, (t - 1) * per * kMaxLanes), n);
+  for (std::size_t j = 0; j + 1 < t; ++j) pool.emplace_back(worker);
+  worker();
   for (auto& th : pool) th.join();
 }
 
