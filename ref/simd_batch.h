@@ -131,7 +131,6 @@ std::vector<float> pow(const std::vector<float>& x, float y);
 // Runs the batch on `threads` threads (1: the calling thread only). Draws below kThreadMinVertices
 // stay on one thread whatever `threads` says: a thread start costs more than they take.
 inline constexpr std::size_t kThreadMinVertices = 1u << 15;
-inline constexpr std::size_t kThreadChunk = 4096;  // vertices a thread claims at a time (a multiple of kMaxLanes)
 void run(const BatchState& st, BatchIO& io, int threads = 1);
 
 // Floating-point operations of one lit vertex as the bench counts them (transform, normal and the

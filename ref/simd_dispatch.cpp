@@ -12,6 +12,8 @@
 namespace ff::ref::simd {
 namespace {
 
+constexpr std::size_t kThreadChunk = 4096;  // vertices a thread claims at a time (a multiple of kMaxLanes)
+
 struct Isa {
   std::string_view name;
   int lanes;
