@@ -8,7 +8,7 @@
 #include <cmath>
 #include <fstream>
 
-#include <sys/resource.h>
+#include <ctime>
 
 #include "bench/bench_anchor.h"
 #include "ref/error_model.h"
@@ -47,10 +47,10 @@ void fill_io(const std::vector<RigVertex>& vs, ref::simd::BatchIO& io) {
   }
 }
 
-double cpu_seconds() {  // this process's user + system CPU time, all threads
-  rusage u{};
-  ::getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+double cpu_seconds() {  // this process's CPU time, all threads (the scheduler's count, in ns; not ticks)
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 struct Timing {
