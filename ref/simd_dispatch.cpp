@@ -1,6 +1,8 @@
 // Run-time choice of the batch kernels' instruction set (the widest the CPU has: __builtin_cpu_supports),
 // and the split of a large draw across threads. Compiled without -m flags: runs on any x86-64.
 #include <algorithm>
+#include <atomic>
+#include <bit>
 #include <thread>
 #include <vector>
 
@@ -9,6 +11,8 @@
 
 namespace ff::ref::simd {
 namespace {
+
+constexpr std::size_t kThreadChunk = 4096;  // vertices a thread claims at a time (a multiple of kMaxLanes)
 
 struct Isa {
   std::string_view name;
@@ -77,26 +81,43 @@ void run(const BatchState& st, BatchIO& io, int threads) {
     part(0, n);
     return;
   }
-  // Equal shares of whole kMaxLanes groups; the calling thread takes the last one.
-  const std::size_t groups = n / kMaxLanes, per = (groups + t - 1) / t;
+  // Chunks claimed from a shared counter, not equal shares: on a machine whose cores are also busy with
+  // other work a fixed half waits for its slowest thread; each chunk's inputs and outputs (≈ 100 B a
+  // vertex) fit in a core's L2.
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t b; (b = next.fetch_add(kThreadChunk)) < n;) part(b, std::min(n, b + kThreadChunk));
+  };
   std::vector<std::thread> pool;
-  for (std::size_t j = 0; j + 1 < t; ++j) {
-    const std::size_t b = std::min(n, j * per * kMaxLanes), e = std::min(n, (j + 1) * per * kMaxLanes);
-    if (b < e) pool.emplace_back(part, b, e);
-  }
-  part(std::min(n, (t - 1) * per * kMaxLanes), n);
+  for (std::size_t j = 0; j + 1 < t; ++j) pool.emplace_back(worker);
+  worker();
   for (auto& th : pool) th.join();
 }
 
-// The FLOP model (an FMA counts 2, a pow about 25): fixed ≈90 per vertex
-// (transforms, normal, normalise, divide and viewport); a directional diffuse-only light 11, a positional
-// attenuated spot light with specular 113: +12 positional, +8 attenuation, +42 spot, +40 specular.
+namespace {
+// The operations of one x^s as the kernel does it: 0 for s = 0 (x^0 = 1), the multiplies of binary powering
+// for an integer s (⌊log2 s⌋ squarings, popcount(s) − 1 products), about 25 for SLEEF's log2 and exp2.
+double pow_flops(float s) {
+  if (s == 0.0f) return 0;
+  if (s >= 1 && s <= 128 && float(int(s)) == s) {
+    const unsigned u = unsigned(s);
+    return double(std::bit_width(u) - 1 + std::popcount(u) - 1);
+  }
+  return 25;
+}
+}  // namespace
+
+// The FLOP model (an FMA counts 2, a division or square root 1, a pow as pow_flops): fixed ≈90 per
+// vertex (transforms, normal, normalise, divide and viewport); a directional diffuse-only light 11, a
+// positional attenuated spot light with specular 63 + its two pows: +12 positional, +8 attenuation,
+// +17 spot, +15 specular.
 double flops_per_vertex(const BatchState& st) {
   double f = st.lighting ? 90 : 59;
   if (!st.lighting) return f;
   for (int i = 0; i < st.lightCount; ++i) {
     const BatchLight& l = st.light[i];
-    f += 11 + (l.positional ? 12 : 0) + (l.attenuated ? 8 : 0) + (l.spot ? 42 : 0) + (l.specular[0] ? 40 : 0);
+    f += 11 + (l.positional ? 12 : 0) + (l.attenuated ? 8 : 0) + (l.spot ? 17 + pow_flops(l.spotExp) : 0) +
+         (l.specular[0] ? 15 + pow_flops(st.shininess[0]) : 0);
   }
   return f;
 }
