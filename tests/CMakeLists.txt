@@ -37,6 +37,12 @@ if(FFCONFORM_WITH_GL)
                    ${PROJECT_BINARY_DIR}/report-baseline
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(report/baseline PROPERTIES LABELS "report" TIMEOUT 300)
+  # Each case explore reduces reproduces its signature when judged again as a case file.
+  add_test(NAME explore/reproduce
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/explore_reproduce_test.sh $<TARGET_FILE:ffconform>
+                   ${PROJECT_BINARY_DIR}/explore-reproduce
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(explore/reproduce PROPERTIES LABELS "explore" TIMEOUT 900)
   # The main job's report: size and time to interactive measured (runs the whole catalogue, minutes).
   add_test(NAME report/browser-main
            COMMAND ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh --main $<TARGET_FILE:ffconform>

@@ -1,5 +1,6 @@
 #include "harness/explore/generator.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "harness/explore/rng.h"
+#include "harness/explore/ties.h"
 
 namespace ff::explore {
 
@@ -37,7 +39,12 @@ struct Gen {
   Rng r;
   int W = 32, H = 32;
   Space space = Space::Pixel;
-  bool lighting = false, twoSide = false, flat = false;
+  bool lighting = false, twoSide = false, flat = false, normalize = false, frontCW = false;
+  // A face-tie scene: one directional light and polygons whose normal makes n.h or n.l exactly 0
+  // (ties.h), both faces, shininess drawn per face. Its transforms keep the tie exact.
+  bool faceTie = false;
+  V3 tieLight{};
+  bool negW = false;          // this draw's vertices all have w < 0 (§2.12: mixed signs are left open)
   std::vector<V3> anchors;    // exact points: on a spot axis, on a 90-degree cone edge, at a light
   std::vector<V3> lightDirs;  // directions to directional lights, for n.l = 0 and n.h = 0 normals
   std::vector<std::string> out;
@@ -92,7 +99,7 @@ struct Gen {
   }
 
   void projection() {
-    int pick = r.range(0, 99);
+    int pick = faceTie ? r.range(0, 79) : r.range(0, 99);  // a face tie: no free w, no singular matrix
     space = pick < 45   ? Space::Pixel
             : pick < 65 ? Space::Unit
             : pick < 80 ? Space::Frustum
@@ -112,8 +119,8 @@ struct Gen {
 
   void light_model() {
     if (r.chance(0.5)) line("LightModel LIGHT_MODEL_AMBIENT " + color4());
-    if (r.chance(0.25)) line("LightModel LIGHT_MODEL_LOCAL_VIEWER 1");
-    twoSide = r.chance(0.35);
+    if (!faceTie && r.chance(0.25)) line("LightModel LIGHT_MODEL_LOCAL_VIEWER 1");  // ties.h: infinite viewer
+    twoSide = r.chance(faceTie ? 0.6 : 0.35);
     if (twoSide) line("LightModel LIGHT_MODEL_TWO_SIDE 1");
     if (r.chance(0.2)) line("LightModel LIGHT_MODEL_COLOR_CONTROL SEPARATE_SPECULAR_COLOR");
   }
@@ -143,12 +150,31 @@ struct Gen {
       line("Material FRONT_AND_BACK AMBIENT 0.5 0.5 0.5 1");
       line("LightModel LIGHT_MODEL_AMBIENT 1 1 1 1");
     }
-    if (r.chance(0.25)) {
+    if (faceTie) {  // a highlight to see, and each face's exponent drawn on its own, 0 likely
+      line("Material FRONT_AND_BACK SPECULAR " + (r.chance(0.7) ? std::string("1 1 1 1") : color4()));
+      static const double tieShin[] = {0, 0, 1, 128, 100, 0.5};
+      line("Material FRONT SHININESS " + n(tieShin[r.range(0, 5)]));
+      line("Material BACK SHININESS " + n(tieShin[r.range(0, 5)]));
+    }
+    if (r.chance(faceTie ? 0.1 : 0.25)) {
       std::string face = r.pick({"FRONT", "BACK", "FRONT_AND_BACK"});
       line("ColorMaterial " + face + " " +
            r.pick({"EMISSION", "AMBIENT", "DIFFUSE", "SPECULAR", "AMBIENT_AND_DIFFUSE"}));
       line("Enable COLOR_MATERIAL");
     }
+  }
+
+  // The face tie's light: directional along x or y (ties.h), with a specular part.
+  void tie_light(int i) {
+    const std::string L = "Light LIGHT" + std::to_string(i) + " ";
+    line("Enable LIGHT" + std::to_string(i));
+    line(L + "SPECULAR " + (r.chance(0.8) ? std::string("1 1 1 1") : color4()));
+    for (const char* p : {"AMBIENT", "DIFFUSE"})
+      if (r.chance(0.5)) line(L + p + " " + color4());
+    tieLight = half_tie_light(r);
+    lightDirs.push_back(tieLight);
+    line("# tie light");
+    line(L + "POSITION " + n(tieLight[0]) + " " + n(tieLight[1]) + " " + n(tieLight[2]) + " 0");
   }
 
   V3 random_dir() {
@@ -222,7 +248,11 @@ struct Gen {
     }
     if (v[0] == 0 && v[1] == 0 && v[2] == 0) v[2] = 1;
     if (r.chance(0.12)) {
-      double s = r.pick(std::vector<double>{0x1p32, 0x1p-32, 1e6, 1e-6, 3, 0.1});
+      // Longer than 1 only under NORMALIZE: unnormalized, (n.h)^128 leaves binary32's range (and
+      // §2.1.1's 2^32) long before n does, and 0·inf = NaN against the reference's 0 is not the spec's
+      // to decide.
+      double s = normalize ? r.pick(std::vector<double>{0x1p32, 0x1p-32, 1e6, 1e-6, 3, 0.1})
+                           : r.pick(std::vector<double>{0x1p-32, 1e-6, 0.1});
       for (double& c : v) c *= s;
     }
     return "Normal " + n(v[0]) + " " + n(v[1]) + " " + n(v[2]);
@@ -232,8 +262,8 @@ struct Gen {
     V3 p = at ? *at : position();
     double w = 1;
     bool needW = false;
-    if ((space == Space::Clip || space == Space::Unit) && r.chance(0.25)) {
-      w = r.pick(std::vector<double>{0.5, 2, 1e-3, 1e-6, -1, -0.5, 0x1p-20});
+    if ((space == Space::Clip || space == Space::Unit) && (negW || r.chance(0.25))) {
+      w = negW ? r.pick(std::vector<double>{-1, -0.5, -2}) : r.pick(std::vector<double>{0.5, 2, 1e-3, 1e-6, 0x1p-20});
       if (w < 0 && p[0] == 0 && p[1] == 0 && p[2] == 0) p[0] = 0.25;  // keep off the clip origin (see below)
       p = {p[0] * w, p[1] * w, p[2] * w};                             // the same point, unless w < 0 puts it behind
       needW = true;
@@ -276,7 +306,33 @@ struct Gen {
     return v;
   }
 
+  // A face-tie draw: a convex polygon (counter-clockwise in object x/y, which the face-tie scene's
+  // transforms keep), reversed for a back face, with one normal that makes the tie for the face shown.
+  void tie_draw() {
+    static const char* modes[] = {"TRIANGLES", "QUADS", "POLYGON", "TRIANGLE_FAN"};
+    const int m = r.range(0, 3);
+    const int count = m == 0 ? 3 : m == 1 ? 4 : r.range(3, 6);
+    std::vector<V3> shape = convex_polygon(count);
+    const bool back = r.chance(twoSide ? 0.6 : 0.25);
+    if (back != frontCW) std::reverse(shape.begin(), shape.end());
+    V3 nrm = r.chance(0.75) ? half_tie_normal(tieLight, !back, r) : light_tie_normal(tieLight, r);
+    line(std::string("# tie ") + (back ? "back" : "front"));  // generator_test checks the tie from here
+    line(std::string("Begin ") + modes[m]);
+    line("  Normal " + n(nrm[0]) + " " + n(nrm[1]) + " " + n(nrm[2]));
+    bool perVertexColor = flat || r.chance(0.3);
+    for (int i = 0; i < count; ++i) {
+      if (perVertexColor && (i == 0 || r.chance(0.7))) line("  Color " + color4(r.chance(0.85) ? 1 : 0.5));
+      line("  " + vertex(false, &shape[i]));
+    }
+    line("End");
+  }
+
   void draw() {
+    negW = (space == Space::Clip || space == Space::Unit) && r.chance(0.08);
+    if (faceTie && r.chance(0.8)) {
+      negW = false;  // w < 0 on every vertex: outside the clip volume, nothing to see
+      return tie_draw();
+    }
     static const char* modes[] = {"POINTS",         "LINES",        "LINE_STRIP", "LINE_LOOP",  "TRIANGLES",
                                   "TRIANGLE_STRIP", "TRIANGLE_FAN", "QUADS",      "QUAD_STRIP", "POLYGON"};
     static const int weight[] = {20, 20, 8, 6, 20, 6, 6, 5, 4, 5};
@@ -317,17 +373,21 @@ struct Gen {
     line("# explore seed " + std::to_string(seed) + " scene " + std::to_string(index));
     line("@title explore " + std::to_string(seed) + "/" + std::to_string(index));
     line("@size " + std::to_string(W) + " " + std::to_string(H));
+    faceTie = r.chance(0.25);
     projection();
-    lighting = r.chance(0.6);
+    lighting = faceTie || r.chance(0.6);
     if (lighting) {
       line("Enable LIGHTING");
       light_model();
       materials();
       int lights = r.chance(0.6) ? 1 : r.chance(0.75) ? 2 : 3;
-      for (int i = 0, first = r.chance(0.7) ? 0 : r.range(1, 7); i < lights; ++i) light((first + i) % 8);
-      if (r.chance(0.3))
+      for (int i = 0, first = r.chance(0.7) ? 0 : r.range(1, 7); i < lights; ++i)
+        faceTie&& i == 0 ? tie_light(first) : light((first + i) % 8);
+      // Not in a face tie: the normalised normal's components are no longer powers of two (ties.h).
+      normalize = !faceTie && r.chance(0.3);
+      if (normalize)
         line("Enable NORMALIZE");
-      else if (r.chance(0.1))
+      else if (!faceTie && r.chance(0.1))
         line("Enable RESCALE_NORMAL");
     }
     // Transforms after the lights, so the lights stay where the anchors say (eye coordinates).
@@ -336,11 +396,15 @@ struct Gen {
         line("LookAt 0 0 3  0 0 0  0 1 0");
       else
         line("Translate 0 0 -3");
-    } else if (r.chance(0.15)) {
+    } else if (!faceTie && r.chance(0.15)) {
       int t = r.range(0, 3);
       if (t == 0) line("Rotate " + n(r.pick(std::vector<double>{90, 180, 45, 30})) + " 0 0 1");
+      // Scale 0.5 and the 1e-6 z scale lengthen normals (the inverse transpose): only under NORMALIZE
+      // or without lighting, as in normal().
+      const bool lengthens = normalize || !lighting;
+      if (t == 2 && !lengthens) t = 3;
       if (t == 1) {
-        double sx = r.pick(std::vector<double>{2, 0.5, -1});
+        double sx = lengthens ? r.pick(std::vector<double>{2, 0.5, -1}) : r.pick(std::vector<double>{2, -1});
         line("Scale " + n(sx) + " " + n(r.pick(std::vector<double>{1, 2, -1})) + " 1");
       }
       if (t == 2) line("MultMatrix 1 0 0 0  0 1 0 0  0 0 0.000001 0  0 0 0 1");  // normals: inverse transpose 1e6
@@ -368,7 +432,8 @@ struct Gen {
       line("Enable CULL_FACE");
       line(std::string("CullFace ") + r.pick({"BACK", "FRONT"}));
     }
-    if (r.chance(0.1)) line("FrontFace CW");
+    frontCW = r.chance(0.1);
+    if (frontCW) line("FrontFace CW");
     if (r.chance(0.05)) {
       int x = r.range(0, W / 4), y = r.range(0, H / 4);
       line("Viewport " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(W / 2) + " " +

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "harness/case/parser.h"
 
@@ -71,6 +74,79 @@ TEST(ExploreGenerator, GrammarReachesEveryConstruct) {
                         "Enable CULL_FACE",
                         "Viewport"})
     EXPECT_NE(all.find(s), std::string::npos) << s;
+}
+
+std::vector<float> numbers_after(const std::string& line, int skip) {
+  std::istringstream in(line);
+  std::string w;
+  for (int i = 0; i < skip && in >> w; ++i) {}
+  std::vector<float> v;
+  while (in >> w) v.push_back(std::strtof(w.c_str(), nullptr));
+  return v;
+}
+
+// Face-tie scenes (marked "# tie" by the generator): the polygon's normal gives n·ĥ = 0 or n·VP̂ = 0
+// exactly in binary32 for the scene's tie light (infinite viewer, §2.14.1), computed here in float
+// independently of ties.cpp; the expected 0 is the tie's definition. They must also be common enough,
+// and reach back faces with two-sided lighting and back shininess 0.
+TEST(ExploreGenerator, FaceTieScenesHoldExactTies) {
+  int ties = 0, halfTies = 0, backZeroShin = 0;
+  for (std::uint64_t i = 0; i < 1500; ++i) {
+    const std::string text = generate_scene(11, i);
+    std::istringstream in(text);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::vector<float> l;
+    for (size_t k = 0; k + 1 < lines.size(); ++k)
+      if (lines[k] == "# tie light") l = numbers_after(lines[k + 1], 3);
+    for (size_t k = 0; k + 2 < lines.size(); ++k) {
+      if (lines[k].rfind("# tie ", 0) != 0 || lines[k] == "# tie light") continue;
+      ASSERT_EQ(l.size(), 4u) << text;
+      EXPECT_EQ(l[3], 0.0f);
+      const std::vector<float> n = numbers_after(lines[k + 2], 1);
+      ASSERT_EQ(n.size(), 3u) << lines[k + 2];
+      const float len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+      const float vp[3] = {l[0] / len, l[1] / len, l[2] / len};
+      const float hs[3] = {vp[0], vp[1], vp[2] + 1}, hl = std::sqrt(hs[0] * hs[0] + hs[1] * hs[1] + hs[2] * hs[2]);
+      const float nh = n[0] * (hs[0] / hl) + n[1] * (hs[1] / hl) + n[2] * (hs[2] / hl);
+      const float nl = n[0] * vp[0] + n[1] * vp[1] + n[2] * vp[2];
+      EXPECT_TRUE(nh == 0 || nl == 0) << "scene " << i << ": n.h " << nh << ", n.l " << nl;
+      ++ties;
+      if (nh == 0 && nl != 0) {
+        ++halfTies;
+        // The face shown is lit: n·VP̂ > 0 on a front face, < 0 on a back face (it lights with −n).
+        EXPECT_EQ(nl > 0, lines[k] == "# tie front") << "scene " << i;
+        if (lines[k] == "# tie back" && text.find("LIGHT_MODEL_TWO_SIDE 1") != std::string::npos &&
+            text.find("Material BACK SHININESS 0\n") != std::string::npos)
+          ++backZeroShin;
+      }
+    }
+  }
+  EXPECT_GT(ties, 300);
+  EXPECT_GT(halfTies, 200);
+  EXPECT_GT(backZeroShin, 30);
+}
+
+// §2.12 leaves the w < 0 part of a mixed-sign line or polygon open, so no draw mixes signs of w.
+TEST(ExploreGenerator, NoDrawMixesSignsOfW) {
+  int negative = 0;
+  for (std::uint64_t i = 0; i < 1500; ++i) {
+    std::istringstream in(generate_scene(5, i));
+    bool points = false, pos = false, neg = false;
+    for (std::string l; std::getline(in, l);) {
+      if (l.rfind("Begin ", 0) == 0) {
+        points = l == "Begin POINTS";  // each point is its own primitive
+        pos = neg = false;
+      }
+      if (l.find("Vertex ") == std::string::npos) continue;
+      const std::vector<float> v = numbers_after(l, 1);
+      const bool isNeg = v.size() == 4 && v[3] < 0;
+      (isNeg ? neg : pos) = true;
+      negative += isNeg;
+      EXPECT_FALSE(!points && pos && neg) << "seed 5 scene " << i << ": " << l;
+    }
+  }
+  EXPECT_GT(negative, 20);  // w < 0 is still drawn, a whole draw at a time
 }
 
 // Expected strings by hand: the shortest decimal that reads back as the same binary32.

@@ -40,12 +40,23 @@ bool convex(const std::vector<P>& v) {
   return std::fabs(std::fabs(turn) - 2 * std::numbers::pi) < 1e-6;
 }
 
+// Clip w of both signs (§2.12: only the w > 0 part need be produced; the rest is the GL's choice).
+bool mixed_w(const std::vector<P>& v) {
+  bool pos = false, neg = false;
+  for (const P& p : v) (p[3] > 0 ? pos : neg) = true;
+  return pos && neg;
+}
+
 int count_block(const std::string& mode, const std::vector<P>& v) {
   auto bad = [](const std::vector<P>& poly, bool needConvex) {
-    return static_cast<int>(degenerate(poly) || (needConvex && !convex(poly)));
+    return static_cast<int>(degenerate(poly) || (needConvex && !convex(poly)) || mixed_w(poly));
   };
   int n = 0;
   const size_t k = v.size();
+  if (mode == "LINES")
+    for (size_t i = 0; i + 2 <= k; i += 2) n += mixed_w({v[i], v[i + 1]});
+  if (mode == "LINE_STRIP" || mode == "LINE_LOOP")
+    for (size_t i = 1; i < k + (mode == "LINE_LOOP" && k > 2 ? 1 : 0); ++i) n += mixed_w({v[i - 1], v[i % k]});
   if (mode == "TRIANGLES")
     for (size_t i = 0; i + 3 <= k; i += 3) n += bad({v[i], v[i + 1], v[i + 2]}, false);
   if (mode == "TRIANGLE_STRIP" || mode == "TRIANGLE_FAN")
@@ -65,6 +76,7 @@ int undefined_primitives(const std::string& text) {
   int n = 0;
   std::string mode;
   std::vector<P> verts;
+  const bool normalizes = text.find("Enable NORMALIZE") != std::string::npos;
   for (std::string line; std::getline(in, line);) {
     std::istringstream words(line.substr(0, line.find('#')));
     std::string op;
@@ -92,6 +104,11 @@ int undefined_primitives(const std::string& text) {
       if (pname.rfind("GL_", 0) == 0) pname = pname.substr(3);
       if (pname == "POSITION" && k == 4 && v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 0) ++n;
       if (pname == "SPOT_DIRECTION" && k == 3 && v[0] == 0 && v[1] == 0 && v[2] == 0) ++n;
+    } else if (op == "Normal" && !normalizes) {  // longer than 2 unnormalized: see the header
+      double v[3] = {0, 0, 0};
+      int k = 0;
+      for (std::string w; k < 3 && words >> w; ++k) v[k] = std::strtod(w.c_str(), nullptr);
+      if (!(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= 2)) ++n;
     } else if (op == "Vertex") {
       P p{0, 0, 0, 1};
       int k = 0;

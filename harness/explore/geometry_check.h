@@ -14,7 +14,12 @@ namespace ff::explore {
 //     clear colour (0,0,0,0), and a pixel drawn in the clear colour cannot be told from an empty one;
 //   - a light POSITION (0,0,0,0) or SPOT_DIRECTION (0,0,0): §2.14.1 uses their unit vectors;
 //   - a polygon of any mode with zero area in object x/y: a degenerate polygon's clipped vertex list
-//     (duplicates, feedback triangles) is the clipper's choice.
+//     (duplicates, feedback triangles) is the clipper's choice;
+//   - a line or polygon whose vertices have clip w of both signs: §2.12 requires only the part with
+//     w > 0 ("GL implementations are not required to handle this situation");
+//   - a Normal longer than 2 in a scene without NORMALIZE: (n·ĥ)^128 then passes 2^128, beyond binary32
+//     and §2.1.1's required 2^32, and a specular product 0 times that infinity is NaN, which the spec
+//     does not fix (its x·0 = 0 is for finite x).
 // Object x/y is what the scene says; under the affine transforms and w > 0 the generator uses,
 // convexity and degeneracy carry over to window coordinates.
 int undefined_primitives(const std::string& caseText);

@@ -40,5 +40,23 @@ TEST(ExploreGeometryCheck, UndefinedShapesAreCounted) {
   EXPECT_EQ(undefined_primitives("Begin POINTS\nVertex 1 2 3 0\nVertex 0 0 0 -1\nVertex 0 0 0 1\nEnd\n"), 2);
 }
 
+// §2.12 leaves the w < 0 part of a mixed-sign primitive to the GL: a line strip (0.5,0,0,1) ->
+// (0.5,0,0,-1) -> (0.5,0,0,-2) has one mixed segment, the loop closes with a second; a triangle with
+// one negative w is one; points and an all-negative triangle are defined (nothing is drawn).
+TEST(ExploreGeometryCheck, MixedSignWCounts) {
+  EXPECT_EQ(undefined_primitives("Begin LINE_STRIP\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nVertex 0.5 0 0 -2\nEnd\n"), 1);
+  EXPECT_EQ(undefined_primitives("Begin LINE_LOOP\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nVertex 0.5 0 0 -2\nEnd\n"), 2);
+  EXPECT_EQ(undefined_primitives("Begin LINES\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nEnd\n"), 1);
+  EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0 0 1\nVertex 1 0 0 -1\nVertex 0 1 0 1\nEnd\n"), 1);
+  EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0 0 -1\nVertex 1 0 0 -1\nVertex 0 1 0 -1\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin POINTS\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nEnd\n"), 0);
+}
+
+// Length by hand: (2,0,0) is 2 (kept), (3,0,0) 3 and (2,1,0) sqrt 5 are counted; NORMALIZE lifts it.
+TEST(ExploreGeometryCheck, LongUnnormalizedNormalsCount) {
+  EXPECT_EQ(undefined_primitives("Normal 2 0 0\nNormal 3 0 0\nNormal 2 1 0\nNormal 0.1 0 0\n"), 2);
+  EXPECT_EQ(undefined_primitives("Enable NORMALIZE\nNormal 4294967296 0 0\n"), 0);
+}
+
 }  // namespace
 }  // namespace ff::explore

@@ -145,8 +145,39 @@ bool splits_into_triangles(const OutPrimitive& r, const OutPrimitive& a) {
   return r.kind == PrimKind::Polygon && a.kind == PrimKind::Polygon && r.v.size() > 3 && a.v.size() == 3;
 }
 
+// A GL triangle with two vertices at one window position (zero area).
+bool clip_sliver(const OutPrimitive& p) {
+  if (p.kind != PrimKind::Polygon || p.v.size() != 3) return false;
+  auto same = [](const OutVertex& a, const OutVertex& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+  return same(p.v[0], p.v[1]) || same(p.v[1], p.v[2]) || same(p.v[2], p.v[0]);
+}
+
+// §2.12 leaves open whether clipping a polygon at a vertex exactly on a clip plane adds a second,
+// coincident vertex there (the clipped edge has length 0; the point set is the same). A clipper that
+// does returns one more feedback triangle, of zero area (Mesa's fan splits the repeated vertex). When
+// GL has more primitives than the reference's fans need, that many such triangles are left out.
+PrimList without_clip_slivers(VertexLayerState& st, const PrimList& R, const PrimList& A) {
+  size_t need = 0;
+  for (const OutPrimitive* p : R) need += p->kind == PrimKind::Polygon && p->v.size() > 3 ? p->v.size() - 2 : 1;
+  if (A.size() <= need) return A;
+  size_t extra = A.size() - need, dropped = 0;
+  PrimList out;
+  for (const OutPrimitive* p : A) {
+    if (dropped < extra && clip_sliver(*p)) {
+      ++dropped;
+      continue;
+    }
+    out.push_back(p);
+  }
+  if (dropped)
+    st.out.notes.push_back(std::to_string(dropped) +
+                           " zero-area GL feedback triangle(s) from a vertex on a clip plane left out (§2.12)");
+  return out;
+}
+
 // Primitives of one draw, matched in order.
-void compare_draw(VertexLayerState& st, int draw, const PrimList& R, const PrimList& A) {
+void compare_draw(VertexLayerState& st, int draw, const PrimList& R, const PrimList& Ain) {
+  const PrimList A = without_clip_slivers(st, R, Ain);
   size_t i = 0, j = 0;
   bool split = false;
   while (i < R.size() && j < A.size()) {

@@ -232,6 +232,35 @@ TEST(VertexLayer, PolygonSplitWithATriangleMissingFailsAsCount) {
   EXPECT_NE(c.vertices.summary.find("GL has 1"), std::string::npos) << c.vertices.summary;
 }
 
+// A clipper that repeats the vertex lying on a clip plane (v1 here) returns the quad as the fan of
+// (v0, v1, v1, v2, v3): triangles (v0,v1,v1), (v0,v1,v2), (v0,v2,v3). §2.12 leaves the repeat open, so
+// the zero-area triangle is left out and the rest is the quad's fan (by hand: 2 triangles x 21 values).
+TEST(VertexLayer, ZeroAreaClipTriangleFromARepeatedVertexIsLeftOut) {
+  auto q = quad();
+  Outputs r, a;
+  r.primitives = {P(PrimKind::Polygon, q)};
+  a.primitives = {P(PrimKind::Polygon, {q[0], q[1], q[1]}), P(PrimKind::Polygon, {q[0], q[1], q[2]}),
+                  P(PrimKind::Polygon, {q[0], q[2], q[3]})};
+  CompareResult c = compare_outputs(scene_expecting(true), r, a, bounds());
+  EXPECT_TRUE(c.vertices.pass) << c.vertices.summary;
+  EXPECT_EQ(c.rows.size(), 42u);
+  ASSERT_FALSE(c.notes.empty());
+}
+
+// An extra triangle with area is still an extra primitive; so is a zero-area one the count does not need.
+TEST(VertexLayer, ExtraTriangleWithAreaStillFails) {
+  auto q = quad();
+  Outputs r, a;
+  r.primitives = {P(PrimKind::Polygon, q)};
+  a.primitives = {P(PrimKind::Polygon, {q[0], q[1], q[3]}), P(PrimKind::Polygon, {q[0], q[1], q[2]}),
+                  P(PrimKind::Polygon, {q[0], q[2], q[3]})};
+  EXPECT_FALSE(compare_outputs(scene_expecting(true), r, a, bounds()).vertices.pass);
+  Outputs r1, a1;
+  r1.primitives = {P(PrimKind::Polygon, {q[0], q[1], q[1]})};  // the reference's own degenerate triangle
+  a1.primitives = {P(PrimKind::Polygon, {q[0], q[1], q[1]})};
+  EXPECT_TRUE(compare_outputs(scene_expecting(true), r1, a1, bounds()).vertices.pass);
+}
+
 TEST(VertexLayer, TriangleRotationAcceptedReflectionNot) {
   auto q = quad();
   Outputs r, rot, refl;
