@@ -381,8 +381,12 @@ struct Gen {
       light_model();
       materials();
       int lights = r.chance(0.6) ? 1 : r.chance(0.75) ? 2 : 3;
-      for (int i = 0, first = r.chance(0.7) ? 0 : r.range(1, 7); i < lights; ++i)
-        faceTie&& i == 0 ? tie_light(first) : light((first + i) % 8);
+      for (int i = 0, first = r.chance(0.7) ? 0 : r.range(1, 7); i < lights; ++i) {
+        if (faceTie && i == 0)
+          tie_light(first);
+        else
+          light((first + i) % 8);
+      }
       // Not in a face tie: the normalised normal's components are no longer powers of two (ties.h).
       normalize = !faceTie && r.chance(0.3);
       if (normalize)
