@@ -177,6 +177,12 @@ struct Gen {
     line(L + "POSITION " + n(tieLight[0]) + " " + n(tieLight[1]) + " " + n(tieLight[2]) + " 0");
   }
 
+  // Halving is exact, so a tie survives it; components within [-1, 1] keep |n| <= sqrt 3 (see normal()).
+  static void halve_to_unit_box(V3& v) {
+    while (std::fabs(v[0]) > 1 || std::fabs(v[1]) > 1 || std::fabs(v[2]) > 1)
+      for (double& c : v) c *= 0.5;
+  }
+
   V3 random_dir() {
     V3 v;
     for (double& c : v) c = r.range(-4, 4) / 4.0;
@@ -247,6 +253,7 @@ struct Gen {
       v = random_dir();
     }
     if (v[0] == 0 && v[1] == 0 && v[2] == 0) v[2] = 1;
+    halve_to_unit_box(v);
     if (r.chance(0.12)) {
       // Longer than 1 only under NORMALIZE: unnormalized, (n.h)^128 leaves binary32's range (and
       // §2.1.1's 2^32) long before n does, and 0·inf = NaN against the reference's 0 is not the spec's
@@ -316,6 +323,7 @@ struct Gen {
     const bool back = r.chance(twoSide ? 0.6 : 0.25);
     if (back != frontCW) std::reverse(shape.begin(), shape.end());
     V3 nrm = r.chance(0.75) ? half_tie_normal(tieLight, !back, r) : light_tie_normal(tieLight, r);
+    halve_to_unit_box(nrm);
     line(std::string("# tie ") + (back ? "back" : "front"));  // generator_test checks the tie from here
     line(std::string("Begin ") + modes[m]);
     line("  Normal " + n(nrm[0]) + " " + n(nrm[1]) + " " + n(nrm[2]));

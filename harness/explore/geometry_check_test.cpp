@@ -48,7 +48,7 @@ TEST(ExploreGeometryCheck, MixedSignWCounts) {
   EXPECT_EQ(undefined_primitives("Begin LINE_LOOP\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nVertex 0.5 0 0 -2\nEnd\n"), 2);
   EXPECT_EQ(undefined_primitives("Begin LINES\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nEnd\n"), 1);
   EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0 0 1\nVertex 1 0 0 -1\nVertex 0 1 0 1\nEnd\n"), 1);
-  EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0 0 0 -1\nVertex 1 0 0 -1\nVertex 0 1 0 -1\nEnd\n"), 0);
+  EXPECT_EQ(undefined_primitives("Begin TRIANGLES\nVertex 0.5 0 0 -1\nVertex 1 0 0 -1\nVertex 0 1 0 -1\nEnd\n"), 0);
   EXPECT_EQ(undefined_primitives("Begin POINTS\nVertex 0.5 0 0 1\nVertex 0.5 0 0 -1\nEnd\n"), 0);
 }
 

@@ -167,6 +167,21 @@ PartSet pred_LineGrazeFragment(const RuleInput& in) {
   return kRasterParts;
 }
 
+PartSet pred_ColorSumUnclamped(const RuleInput& in) {
+  // GL 2.1 §3.10: primary + secondary is clamped to [0, 1] (with ARB_color_buffer_float, while
+  // CLAMP_FRAGMENT_COLOR is TRUE, which the harness sets). A component above 1 in GL's colour buffer can
+  // come only from a sum left unclamped; the primary alone is clamped at the vertex (§2.14.6).
+  const Scene& s = in.scene;
+  const bool separate = enabled(s, gl::LIGHTING) && any_call(s, [](const Call& c) {
+                          return c.op == Op::LightModel && c.e.size() >= 2 && c.e[0] == gl::LIGHT_MODEL_COLOR_CONTROL &&
+                                 c.e[1] == gl::SEPARATE_SPECULAR_COLOR;
+                        });
+  if (!separate && !enabled(s, gl::COLOR_SUM)) return 0;
+  bool above = false;
+  for (float v : in.gl.image.rgba) above |= v > 1;
+  return above ? part_bit(FailurePart::PixelColor) | part_bit(FailurePart::Image) : 0;
+}
+
 struct PredicateRow {
   std::string_view name;
   PartSet (*fn)(const RuleInput&);

@@ -15,25 +15,27 @@
 namespace ff {
 
 // id, name in the files, what it checks.
-#define FF_DEVIATION_PREDICATES(X)                                                                      \
-  X(FeedbackNotFlat, "feedback-not-flat",                                                               \
-    "ShadeModel FLAT and the failures are vertex colours only (feedback reports per-vertex colours)")   \
-  X(SpotEdgeUnlit, "spot-edge-unlit",                                                                   \
-    "a spot light whose cos(cutoff) is exactly 0 or 1 in binary32, and every failing colour is darker") \
-  X(PowZeroZero, "pow-zero-zero",                                                                       \
-    "a lit scene with a material of shininess 0, and every failing colour is darker (0^0 taken as 0)")  \
-  X(BackMaterialStale, "back-material-stale",                                                           \
-    "two-sided lighting with back material changed per vertex; only green/blue colours fail")           \
-  X(FarClipDiscarded, "far-clip-discarded",                                                             \
-    "a clip coordinate beyond 2^24 w and GL returns fewer primitives than the reference")               \
-  X(PointSizeUnrounded, "point-size-unrounded",                                                         \
-    "points of an even or fractional size, and only coverage, pixel colours or the image fail")         \
-  X(LineWidthUnrounded, "line-width-unrounded",                                                         \
-    "lines of a fractional width, and only coverage, pixel colours or the image fail")                  \
-  X(LineGrazeFragment, "line-graze-fragment",                                                           \
-    "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")            \
-  X(IntegerNormalConversion, "integer-normal-conversion",                                               \
-    "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)")
+#define FF_DEVIATION_PREDICATES(X)                                                                        \
+  X(FeedbackNotFlat, "feedback-not-flat",                                                                 \
+    "ShadeModel FLAT and the failures are vertex colours only (feedback reports per-vertex colours)")     \
+  X(SpotEdgeUnlit, "spot-edge-unlit",                                                                     \
+    "a spot light whose cos(cutoff) is exactly 0 or 1 in binary32, and every failing colour is darker")   \
+  X(PowZeroZero, "pow-zero-zero",                                                                         \
+    "a lit scene with a material of shininess 0, and every failing colour is darker (0^0 taken as 0)")    \
+  X(BackMaterialStale, "back-material-stale",                                                             \
+    "two-sided lighting with back material changed per vertex; only green/blue colours fail")             \
+  X(FarClipDiscarded, "far-clip-discarded",                                                               \
+    "a clip coordinate beyond 2^24 w and GL returns fewer primitives than the reference")                 \
+  X(PointSizeUnrounded, "point-size-unrounded",                                                           \
+    "points of an even or fractional size, and only coverage, pixel colours or the image fail")           \
+  X(LineWidthUnrounded, "line-width-unrounded",                                                           \
+    "lines of a fractional width, and only coverage, pixel colours or the image fail")                    \
+  X(LineGrazeFragment, "line-graze-fragment",                                                             \
+    "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")              \
+  X(IntegerNormalConversion, "integer-normal-conversion",                                                 \
+    "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)") \
+  X(ColorSumUnclamped, "color-sum-unclamped",                                                             \
+    "COLOR_SUM or separate specular, GL's image holds a value above 1, and only pixel colours fail")
 
 enum class DeviationPredicate {
 #define FF_X(id, name, what) id,
