@@ -281,7 +281,9 @@ int classify_files(const std::vector<std::string>& files, const ExploreOptions& 
     }
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (const std::string& b : opt.backends) {
-      CaseResult c = runner.run_file(f, b);
+      // The live reference, as the search judged the scene: a found case has no golden until it is
+      // promoted into the catalogue (`ffconform run --live-reference FILE` judges it the same way).
+      CaseResult c = runner.run_text(text, b);
       Signature s = signature_of(c, text);
       std::printf("%s %s %s\n", f.c_str(), std::string(verdict_name(c.verdict)).c_str(),
                   s.empty() ? "-" : s.name().c_str());

@@ -96,10 +96,26 @@ PartSet pred_PowZeroZero(const RuleInput& in) {
   // specular material and a specular light (LIGHT0's is (1,1,1,1) unless set) can show it.
   const Scene& s = in.scene;
   auto rgb_nonzero = [](const Call& c) { return c.v.size() >= 3 && (c.v[0] != 0 || c.v[1] != 0 || c.v[2] != 0); };
+  // Shininess 0 set, or left at its initial 0 (§6.2, Table 6.11) on a face no call sets.
+  bool frontSet = false, backSet = false;
+  for (const Call& c : s.calls)
+    if (c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SHININESS) {
+      frontSet |= c.e[0] != gl::BACK;
+      backSet |= c.e[0] != gl::FRONT;
+    }
   const bool zero =
-      enabled(s, gl::LIGHTING) && any_call(s, [](const Call& c) {
+      enabled(s, gl::LIGHTING) && (!frontSet || !backSet || any_call(s, [](const Call& c) {
         return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SHININESS && !c.v.empty() && c.v[0] == 0;
-      });
+      }));
+  // Under SEPARATE_SPECULAR_COLOR the specular term is the secondary colour, which feedback lacks: only
+  // the pixels can show it, and then no pixel of GL's image may be brighter than the reference's.
+  const bool separate = any_call(s, [](const Call& c) {
+    return c.op == Op::LightModel && c.e.size() >= 2 && c.e[0] == gl::LIGHT_MODEL_COLOR_CONTROL &&
+           c.e[1] == gl::SEPARATE_SPECULAR_COLOR;
+  });
+  bool pixelsDarker = separate && in.gl.image.rgba.size() == in.ref.image.rgba.size();
+  for (size_t i = 0; pixelsDarker && i < in.gl.image.rgba.size(); ++i)
+    pixelsDarker = !(in.gl.image.rgba[i] > in.ref.image.rgba[i] + 1.0f / 255);
   const bool specMaterial = any_call(s, [&](const Call& c) {
     return c.op == Op::Material && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
   });
@@ -108,7 +124,9 @@ PartSet pred_PowZeroZero(const RuleInput& in) {
   const bool specLight = !lightSpecSet || any_call(s, [&](const Call& c) {
     return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
   });
-  return zero && specMaterial && specLight && failing_colours_darker(in.cmp) ? kColourParts : 0;
+  if (!(zero && specMaterial && specLight)) return 0;
+  if (failing_colours_darker(in.cmp)) return kColourParts;
+  return pixelsDarker ? part_bit(FailurePart::PixelColor) | part_bit(FailurePart::Image) : 0;
 }
 
 PartSet pred_BackMaterialStale(const RuleInput& in) {
