@@ -228,7 +228,10 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
     }
     last = runner.run_text(reducedText, backend);
     Signature rs = signature_of(last, reducedText);
-    if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind) f.sig = rs;  // else: flaky; keep the first
+    if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind)
+      f.sig = rs;
+    else  // flaky: the first scene's kind, with the features the reduced text has (its file's name)
+      f.sig.features = scan_features(reducedText);
     f.message = one_line(last.message);
     auto same = std::find_if(sum.found.begin(), sum.found.end(), [&](const Found& g) { return g.sig == f.sig; });
     if (same != sum.found.end()) {
