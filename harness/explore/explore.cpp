@@ -228,7 +228,10 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
     }
     last = runner.run_text(reducedText, backend);
     Signature rs = signature_of(last, reducedText);
-    if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind) f.sig = rs;  // else: flaky; keep the first
+    if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind)
+      f.sig = rs;
+    else  // flaky: the first scene's kind, with the features the reduced text has (its file's name)
+      f.sig.features = scan_features(reducedText);
     f.message = one_line(last.message);
     auto same = std::find_if(sum.found.begin(), sum.found.end(), [&](const Found& g) { return g.sig == f.sig; });
     if (same != sum.found.end()) {
@@ -281,7 +284,9 @@ int classify_files(const std::vector<std::string>& files, const ExploreOptions& 
     }
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (const std::string& b : opt.backends) {
-      CaseResult c = runner.run_file(f, b);
+      // The live reference, as the search judged the scene: a found case has no golden until it is
+      // promoted into the catalogue (`ffconform run --live-reference FILE` judges it the same way).
+      CaseResult c = runner.run_text(text, b);
       Signature s = signature_of(c, text);
       std::printf("%s %s %s\n", f.c_str(), std::string(verdict_name(c.verdict)).c_str(),
                   s.empty() ? "-" : s.name().c_str());
