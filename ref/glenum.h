@@ -16,7 +16,8 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                        ClipPlane = 1ull << 12, ClearBit = 1ull << 13, BlendFactor = 1ull << 14,
                        ClientArray = 1ull << 15, ArrayType = 1ull << 16, IndexType = 1ull << 17,
                        BufferTarget = 1ull << 18, BufferUsage = 1ull << 19, DepthFunc = 1ull << 20,
-                       Provoking = 1ull << 21;
+                       Provoking = 1ull << 21, ListMode = 1ull << 22, AttribBit = 1ull << 23,
+                       ClientAttribBit = 1ull << 24;
 }  // namespace arg
 
 // The one list of the suite's enums: X(NAME, VALUE, KINDS) for GL_NAME; Y(IDENT, NAME, VALUE, KINDS)
@@ -86,12 +87,29 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                       X(COPY_PIXEL_TOKEN, 0x0706, arg::None)                                                            \
                           X(LINE_RESET_TOKEN, 0x0707, arg::None) /* Clear mask bits (§4.2.3): a bitfield, not an       \
                                                                     enumerant (COLOR_BUFFER_BIT shares 0x4000) */       \
-      X(DEPTH_BUFFER_BIT, 0x0100, arg::ClearBit) X(                                                                     \
+      X(DEPTH_BUFFER_BIT, 0x0100, arg::ClearBit | arg::AttribBit) X(                                                    \
           COLOR_BUFFER_BIT, 0x4000,                                                                                     \
-          arg::ClearBit) /* Blending (§4.1.8): the modelled factors, and GL 2.1's one equation without ARB_imaging */  \
+          arg::ClearBit | arg::AttribBit) /* Blending (§4.1.8): the modelled factors, and GL 2.1's one equation    \
+                                             without ARB_imaging */                                                  \
       X(ZERO, 0, arg::BlendFactor) X(ONE, 1, arg::BlendFactor) X(SRC_ALPHA, 0x0302, arg::BlendFactor)                   \
           X(ONE_MINUS_SRC_ALPHA, 0x0303, arg::BlendFactor) X(FUNC_ADD, 0x8006, arg::None) /* Queries */                 \
-      X(SUBPIXEL_BITS, 0x0D50, arg::None) X(MAX_LIGHTS, 0x0D31, arg::None) X(CLAMP_VERTEX_COLOR, 0x891A, arg::None)
+      X(SUBPIXEL_BITS, 0x0D50, arg::None) X(MAX_LIGHTS, 0x0D31, arg::None) X(CLAMP_VERTEX_COLOR, 0x891A, arg::None) \
+      /* Display lists (§5.4) */                                                                                        \
+      X(COMPILE, 0x1300, arg::ListMode) X(COMPILE_AND_EXECUTE, 0x1301, arg::ListMode)                                   \
+      /* Attribute groups (§6.1.14): the PushAttrib mask bits whose state the reference models */                       \
+      X(CURRENT_BIT, 0x00000001, arg::AttribBit) X(POINT_BIT, 0x00000002, arg::AttribBit)                               \
+      X(LINE_BIT, 0x00000004, arg::AttribBit) X(POLYGON_BIT, 0x00000008, arg::AttribBit)                                \
+      X(LIGHTING_BIT, 0x00000040, arg::AttribBit) X(FOG_BIT, 0x00000080, arg::AttribBit)                                \
+      X(VIEWPORT_BIT, 0x00000800, arg::AttribBit) X(TRANSFORM_BIT, 0x00001000, arg::AttribBit)                          \
+      X(ENABLE_BIT, 0x00002000, arg::AttribBit) X(SCISSOR_BIT, 0x00080000, arg::AttribBit)                              \
+      X(ALL_ATTRIB_BITS, 0xFFFFFFFF, arg::AttribBit)                                                                    \
+      X(CLIENT_VERTEX_ARRAY_BIT, 0x00000002, arg::ClientAttribBit)                                                      \
+      X(CLIENT_ALL_ATTRIB_BITS, 0xFFFFFFFF, arg::ClientAttribBit)                                                       \
+      /* Buffer objects (§2.9) */                                                                                       \
+      X(ARRAY_BUFFER, 0x8892, arg::BufferTarget) X(ELEMENT_ARRAY_BUFFER, 0x8893, arg::BufferTarget)                     \
+      X(STREAM_DRAW, 0x88E0, arg::BufferUsage) X(STATIC_DRAW, 0x88E4, arg::BufferUsage)                                 \
+      X(DYNAMIC_DRAW, 0x88E8, arg::BufferUsage)                                                                         \
+      X(MAX_ATTRIB_STACK_DEPTH, 0x0D35, arg::None) X(MAX_CLIENT_ATTRIB_STACK_DEPTH, 0x0D3B, arg::None)
 
 #define FF_GL_ENUM_CONST(name, value, kinds) inline constexpr Enum name = value;
 #define FF_GL_ENUM_CONST_Y(ident, name, value, kinds) inline constexpr Enum ident = value;
@@ -104,4 +122,6 @@ inline constexpr int kMaxLights = 8;      // LIGHT0 + i, i < 8
 
 // Stack depths the reference models (§6.2, Table 6.x minimums).
 inline constexpr int kModelviewStackDepth = 32, kProjectionStackDepth = 2;
+inline constexpr int kAttribStackDepth = 16, kClientAttribStackDepth = 16;  // Table 6.47's minimums
+inline constexpr int kMaxListNesting = 64;                                  // MAX_LIST_NESTING, Table 6.47
 }  // namespace ff::gl

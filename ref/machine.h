@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ref/attrib_stack.h"
 #include "ref/blend.h"
 #include "ref/clip.h"
 #include "ref/color_material.h"
@@ -41,6 +42,7 @@ struct MachineOptions {
 template <class S>
 class Machine {
  public:
+  using Scalar = S;
   Machine(int width, int height, MachineOptions opt = {})
       : opt_(opt), modelview_(gl::kModelviewStackDepth), projection_(gl::kProjectionStackDepth) {
     out_.image.width = width;
@@ -135,30 +137,14 @@ class Machine {
   void shade_model(gl::Enum mode) { flat_ = mode == gl::FLAT; }
   // §3.3 / §3.4.2: a size or width <= 0 is INVALID_VALUE and leaves the state as it was (NaN is
   // not <= 0: it is stored, and rasterizes as size 1).
-  void point_size(float s) {
-    if (s <= 0.0f)
-      record_error(gl::INVALID_VALUE);
-    else
-      pointSize_ = S(s);
-  }
-  void line_width(float w) {
-    if (w <= 0.0f)
-      record_error(gl::INVALID_VALUE);
-    else
-      lineWidth_ = S(w);
-  }
+  void point_size(float s) { s <= 0.0f ? record_error(gl::INVALID_VALUE) : void(pointSize_ = S(s)); }
+  void line_width(float w) { w <= 0.0f ? record_error(gl::INVALID_VALUE) : void(lineWidth_ = S(w)); }
   // §2.11.1 / §4.1.2: a negative width or height is INVALID_VALUE; the call is then ignored.
   void viewport(int x, int y, int w, int h) {
-    if (w < 0 || h < 0)
-      record_error(gl::INVALID_VALUE);
-    else
-      viewport_ = {x, y, w, h};
+    w < 0 || h < 0 ? record_error(gl::INVALID_VALUE) : set(viewport_, x, y, w, h);
   }
   void scissor(int x, int y, int w, int h) {
-    if (w < 0 || h < 0)
-      record_error(gl::INVALID_VALUE);
-    else
-      scissorBox_ = {x, y, w, h};
+    w < 0 || h < 0 ? record_error(gl::INVALID_VALUE) : set(scissorBox_, x, y, w, h);
   }
   void depth_range(float n, float f) { depthRange_ = {S(n), S(f)}; }
   void clear_color(const float* c) { std::copy(c, c + 4, clearColor_); }
@@ -204,6 +190,11 @@ class Machine {
   }
   void push_matrix() { record_error(stack().push()); }
   void pop_matrix() { record_error(stack().pop()); }
+
+  // ---- attribute stack (§6.1.14, ref/attrib_stack.h); an error the caller detects (display lists) ----
+  void push_attrib(gl::Enum mask) { record_error(AttribOps::push(*this, mask)); }
+  void pop_attrib() { record_error(AttribOps::pop(*this)); }
+  void gl_error(gl::Enum e) { record_error(e); }
 
   // ---- vertices (§2.7) ----
   void normal(float x, float y, float z) { current_.normal = Vec3<S>(S(x), S(y), S(z)); }
@@ -309,6 +300,7 @@ class Machine {
 
  private:
   MatrixStack<S>& stack() { return matrixMode_ == gl::PROJECTION ? projection_ : modelview_; }
+  static void set(ViewportBox& b, int x, int y, int w, int h) { b = {x, y, w, h}; }
   void record_error(gl::Enum e) {
     if (e != gl::NO_ERROR) out_.glErrors.push_back(e);
   }
@@ -690,6 +682,8 @@ class Machine {
   Magnitudes magnitudes_;
   AbsMatrix absModelview_{}, absProjection_{};  // at the current draw's Begin (constant inside it)
   bool anyClipPlane_ = false;
+  friend struct AttribOps;
+  std::vector<AttribEntry<S>> attribs_;
 };
 
 }  // namespace ff::ref

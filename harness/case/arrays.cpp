@@ -33,8 +33,17 @@ long whole(Parser& p, Args& a, const char* what) {
   return static_cast<long>(f);
 }
 
-// NAME or NAME+OFFSET: an @array block defined on an earlier line, and a byte offset into it.
-std::pair<std::string, long> block_ref(Parser& p, Args& a) {
+// NAME or NAME+OFFSET: an @array block defined on an earlier line, and a byte offset into it; with a
+// buffer bound to `target` (0 ARRAY_BUFFER, 1 ELEMENT_ARRAY_BUFFER) a byte offset into its data (§2.9.1).
+std::pair<std::string, long> block_ref(Parser& p, Args& a, int target) {
+  if (const long buffer = p.boundBuffer[target]) {
+    const long offset = whole(p, a, "the byte offset into the bound buffer");
+    if (!p.arrays.count(buffer_block(buffer)))
+      p.fail(a.line().number, a.last(), "buffer " + std::to_string(buffer) + " has no data",
+             "give it some with `BufferData " + std::string(target == 0 ? "ARRAY_BUFFER" : "ELEMENT_ARRAY_BUFFER") +
+                 " NAME STATIC_DRAW` first");
+    return {buffer_block(buffer), offset};
+  }
   const Token& t = a.raw();
   const std::size_t plus = t.text.find('+');
   const std::string name = t.text.substr(0, plus);
@@ -138,10 +147,10 @@ void parse_pointer(Parser& p, Args& a, Call& c) {
                               : true;
   if (!ok) p.fail(a.line().number, a.last(), cmd + " does not take " + enum_name(type), "§2.8, Table 2.4");
   const long stride = whole(p, a, "STRIDE");
-  const auto [block, offset] = block_ref(p, a);
+  const auto [block, offset] = block_ref(p, a, 0);
   c.e = {type};
   c.v = {float(size), float(stride), float(offset)};
-  c.data = p.arrays.at(block);
+  if (p.boundBuffer[0] == 0) c.data = p.arrays.at(block);  // else the offset is into the bound buffer
   p.pointers[slot] = {p.pointers[slot].enabled, int(size), int(stride), type, block, offset};
 }
 
@@ -181,12 +190,12 @@ void parse_draw_elements(Parser& p, Args& a, Call& c) {
   }
   const long count = whole(p, a, "count");
   c.e.push_back(a.enum_arg(kIndexType));
-  const auto [block, offset] = block_ref(p, a);
+  const auto [block, offset] = block_ref(p, a, 1);
   if (offset % ref::component_bytes(c.e[1]) != 0)
     p.fail(a.line().number, a.last(), "the index offset is not a multiple of the index size", "align it");
   c.v = range ? std::vector<float>{float(start), float(end), float(count), float(offset)}
               : std::vector<float>{float(count), float(offset)};
-  c.data = p.arrays.at(block);
+  if (p.boundBuffer[1] == 0) c.data = p.arrays.at(block);
   if (!p.pointers[0].enabled)
     p.fail(a.line().number, a.command(), a.command().text + " without `EnableClientState VERTEX_ARRAY`",
            "§2.8: without the vertex array no vertex is specified; enable it and set VertexPointer");

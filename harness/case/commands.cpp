@@ -289,6 +289,7 @@ void parse_look_at(Parser& p, Args& a, Call& c) {
 // §2.10.2: stack overflow / underflow are GL errors; the suite rejects them outside @robustness.
 void parse_push(Parser& p, Args& a, Call&) {
   a.usage("PushMatrix");
+  if (p.deferred()) return;  // compiled into a list: checked when it runs
   int& depth = p.matrixMode == gl::MODELVIEW ? p.modelviewDepth : p.projectionDepth;
   const int max = p.matrixMode == gl::MODELVIEW ? gl::kModelviewStackDepth : gl::kProjectionStackDepth;
   p.require(depth < max, a.line().number, a.command(), "matrix stack overflow",
@@ -298,6 +299,7 @@ void parse_push(Parser& p, Args& a, Call&) {
 
 void parse_pop(Parser& p, Args& a, Call&) {
   a.usage("PopMatrix");
+  if (p.deferred()) return;
   int& depth = p.matrixMode == gl::MODELVIEW ? p.modelviewDepth : p.projectionDepth;
   p.require(depth > 1, a.line().number, a.command(), "matrix stack underflow",
             "no PushMatrix on the " + enum_name(p.matrixMode) + " stack to pop");
@@ -448,7 +450,18 @@ void Parser::command(const Line& L) {
   def->parse(*this, a, c);
   a.done();
   complete_call(c);
+  // A list body keeps the lines whose checks depend on the stacks at the time it runs (lists.cpp).
+  const bool stackLine = c.op == Op::PushMatrix || c.op == Op::PopMatrix || c.op == Op::MatrixMode ||
+                         c.op == Op::PushAttrib || c.op == Op::PopAttrib || c.op == Op::CallList;
+  if (list.name != 0 && stackLine) list.body.push_back(L);
   s_.calls.push_back(std::move(c));
+}
+
+void Parser::reparse(const Line& L) {
+  const CommandDef* def = find_command(L.tokens[0].text);
+  Call c;
+  Args a(*this, L);
+  def->parse(*this, a, c);
 }
 
 }  // namespace parse

@@ -57,7 +57,16 @@
   X(ArrayElement, true, parse_array_element, 1, 1)          \
   X(DrawArrays, false, parse_draw_arrays, 2, 2)             \
   X(DrawElements, false, parse_draw_elements, 2, 2)         \
-  X(DrawRangeElements, false, parse_draw_elements, 4, 4)
+  X(DrawRangeElements, false, parse_draw_elements, 4, 4)   \
+  X(NewList, false, parse_new_list, 1, 1)                   \
+  X(EndList, false, parse_end_list, 0, 0)                   \
+  X(CallList, false, parse_call_list, 1, 1)                 \
+  X(PushAttrib, false, parse_push_attrib, 0, 0)             \
+  X(PopAttrib, false, parse_pop_attrib, 0, 0)               \
+  X(PushClientAttrib, false, parse_push_attrib, 0, 0)       \
+  X(PopClientAttrib, false, parse_pop_attrib, 0, 0)         \
+  X(BindBuffer, false, parse_bind_buffer, 1, 1)             \
+  X(BufferData, false, parse_buffer_data, 0, 0)
 
 namespace ff {
 

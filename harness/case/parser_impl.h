@@ -118,6 +118,37 @@ class Parser {
   gl::Enum matrixMode = gl::MODELVIEW;
   int modelviewDepth = 1, projectionDepth = 1;
 
+  // Display lists and attribute stacks (lists.cpp). `stacks` mirrors the depths GL would have; a
+  // COMPILE body leaves them as they were, and its stack-changing lines run again at each CallList.
+  struct Stacks {
+    std::vector<gl::Enum> attrib;  // per PushAttrib: the matrix mode it saved (TRANSFORM_BIT), else 0
+    int clientAttribDepth = 0;
+  } stacks;
+  struct OpenList {
+    long name = 0;  // 0: no list is being defined
+    bool execute = false;
+    int line = 0;
+    Stacks saved;
+    std::vector<Line> body;  // its PushMatrix, PopMatrix, MatrixMode, Push/PopAttrib and CallList lines
+    gl::Enum savedMode = gl::MODELVIEW;
+    int savedModelview = 1, savedProjection = 1;
+  } list;
+  std::map<long, std::vector<Line>> listBodies;
+  bool deferred() const { return list.name != 0 && !list.execute; }  // compiled, not executed
+  void run_list(long n, int depth);
+  void reparse(const Line& L);  // commands.cpp: a kept line's checks and state changes once more
+
+  // Buffer objects (buffers.cpp): the names bound to ARRAY_BUFFER and ELEMENT_ARRAY_BUFFER; a
+  // buffer's data is the @array block "buffer:N" (a copy taken at BufferData).
+  long boundBuffer[2] = {0, 0};
+  struct ClientState {
+    Pointer pointers[4];
+    long boundBuffer[2] = {0, 0};
+  };
+  std::vector<ClientState> clientStack;  // PushClientAttrib's saved array state
+  void save_client_state(ClientState& s) const;
+  void restore_client_state(const ClientState& s);
+
  private:
   void command(const Line& L);  // commands.cpp
   void unknown_command(const Line& L) const;
@@ -147,5 +178,14 @@ void parse_pointer(Parser& p, Args& a, Call& c);
 void parse_array_element(Parser& p, Args& a, Call& c);
 void parse_draw_arrays(Parser& p, Args& a, Call& c);
 void parse_draw_elements(Parser& p, Args& a, Call& c);
+// Display lists and attribute stacks (lists.cpp), buffer objects (buffers.cpp).
+void parse_new_list(Parser& p, Args& a, Call& c);
+void parse_end_list(Parser& p, Args& a, Call& c);
+void parse_call_list(Parser& p, Args& a, Call& c);
+void parse_push_attrib(Parser& p, Args& a, Call& c);
+void parse_pop_attrib(Parser& p, Args& a, Call& c);
+void parse_bind_buffer(Parser& p, Args& a, Call& c);
+std::string buffer_block(long name);  // the @array key of buffer `name`'s data
+void parse_buffer_data(Parser& p, Args& a, Call& c);
 
 }  // namespace ff::parse

@@ -36,15 +36,6 @@
   X(ClearDepth, "§4.2.3 clearing the depth buffer")                      \
   X(PointParameter, "§3.3 point parameters")                             \
   X(RasterPos, "§2.13 the current raster position")                      \
-  X(NewList, "§5.4 display lists")                                       \
-  X(EndList, "§5.4 display lists")                                       \
-  X(CallList, "§5.4 display lists")                                      \
-  X(PushAttrib, "§6.1.14 attribute stacks")                              \
-  X(PopAttrib, "§6.1.14 attribute stacks")                               \
-  X(PushClientAttrib, "§6.1.14 attribute stacks")                        \
-  X(BindBuffer, "§2.9 buffer objects")                                   \
-  X(BufferData, "§2.9 buffer objects")                                   \
-  X(PopClientAttrib, "§6.1.14 attribute stacks")                         \
   X(TexCoord, "§3.8 texturing")                                          \
   X(MultiTexCoord, "§3.8 texturing")                                     \
   X(Fog, "§3.10 fog")                                                    \

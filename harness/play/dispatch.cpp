@@ -11,10 +11,12 @@ int to_gl_int(float v) {
 
 namespace {
 
-// The client-memory address a call names: its @array block plus a byte offset (null without one).
+// The address a call names: its @array block plus a byte offset; without a block (a buffer object is
+// bound, §2.9.1) the offset itself, as GL takes it.
 const void* at(const Call& c, float offset) {
-  if (!c.data) return nullptr;
-  return c.data->data() + static_cast<std::size_t>(to_gl_int(offset));
+  const auto bytes = static_cast<std::size_t>(to_gl_int(offset));
+  if (!c.data) return reinterpret_cast<const void*>(bytes);
+  return c.data->data() + bytes;
 }
 
 }  // namespace
@@ -87,6 +89,17 @@ void dispatch(const Call& in, Sink& s) {
     case Op::DrawElements: s.draw_elements(e[0], to_gl_int(v[0]), e[1], at(in, v[1])); break;
     case Op::DrawRangeElements:
       s.draw_range_elements(e[0], to_gl_int(v[0]), to_gl_int(v[1]), to_gl_int(v[2]), e[1], at(in, v[3]));
+      break;
+    case Op::NewList: s.new_list(static_cast<unsigned>(to_gl_int(v[0])), e[0]); break;
+    case Op::EndList: s.end_list(); break;
+    case Op::CallList: s.call_list(static_cast<unsigned>(to_gl_int(v[0]))); break;
+    case Op::PushAttrib: s.push_attrib(e[0]); break;
+    case Op::PopAttrib: s.pop_attrib(); break;
+    case Op::PushClientAttrib: s.push_client_attrib(e[0]); break;
+    case Op::PopClientAttrib: s.pop_client_attrib(); break;
+    case Op::BindBuffer: s.bind_buffer(e[0], static_cast<unsigned>(to_gl_int(v[0]))); break;
+    case Op::BufferData:
+      s.buffer_data(e[0], in.data ? static_cast<long>(in.data->size()) : 0, in.data ? in.data->data() : nullptr, e[1]);
       break;
   }
 }

@@ -2,7 +2,11 @@
 // Included by the per-tier .cpp files only.
 #pragma once
 #include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "harness/play/ref_context.h"
 #include "harness/play/sink.h"
@@ -19,10 +23,33 @@ class RefContextT final : public RefContext, private Sink {
 
   void begin_scene(int w, int h) override {
     machine_.emplace(w, h, ref::MachineOptions{opt_.variants, opt_.specialised, batch_, threads_});
-    for (ref::ClientArray& a : arrays_) a = {};
+    client_ = {};
+    clientStack_.clear();
+    buffers_.clear();
+    lists_.clear();
+    compiling_ = {};
+    listDepth_ = 0;
   }
 
+  // §5.4: between NewList and EndList a command is compiled into the list (and, for
+  // COMPILE_AND_EXECUTE, executed as well), except those executed at once (client state, buffer
+  // objects, list definition itself); an array draw is compiled as the vertices it reads now.
   void call(const Call& c) override {
+    if (compiling_.name != 0 && compiled(c.op)) {
+      if (c.op == Op::ArrayElement || c.op == Op::DrawArrays || c.op == Op::DrawElements ||
+          c.op == Op::DrawRangeElements) {
+        record_ = &compiling_.body;
+        dispatch(c, *this);
+        record_ = nullptr;
+      } else {
+        compiling_.body.push_back(c);
+      }
+      if (!compiling_.execute) return;
+    }
+    execute(c);
+  }
+
+  void execute(const Call& c) {
     // The batch tier's pending vertices are lit with the state they were given under: flush before
     // anything but a vertex attribute (a colour too, while colour material makes it a material change).
     if (batch_ && !(c.op == Op::Vertex || c.op == Op::Normal || c.op == Op::SecondaryColor ||
@@ -89,8 +116,8 @@ class RefContextT final : public RefContext, private Sink {
 
   // ---- vertex arrays (§2.8): ArrayElement as the per-vertex calls it stands for; DrawArrays and
   // DrawElements as Begin, one ArrayElement per element, End (their definition in §2.8) ----
-  void enable_client_state(gl::Enum a) override { slot(a).enabled = true; }
-  void disable_client_state(gl::Enum a) override { slot(a).enabled = false; }
+  void enable_client_state(gl::Enum a) override { client_.arrays[slot_index(a)].enabled = true; }
+  void disable_client_state(gl::Enum a) override { client_.arrays[slot_index(a)].enabled = false; }
   void vertex_pointer(int size, gl::Enum type, int stride, const void* p) override {
     set_pointer(gl::VERTEX_ARRAY, size, type, stride, p);
   }
@@ -106,31 +133,81 @@ class RefContextT final : public RefContext, private Sink {
   // §2.8: the normal, colours and then the vertex of element i, each converted as its immediate
   // command converts it (ref/arrays.h); a colour of size 3 gets alpha 1, a vertex of size 2 z = 0.
   void array_element(int i) override {
+    resolve_buffers();
+    const ref::ClientArray* arrays = client_.arrays;
     auto get = [&](const ref::ClientArray& a, int k, bool normalized) {
       return static_cast<float>(ref::component(a.type, a.element(i) + k * ref::component_bytes(a.type), normalized));
     };
-    const ref::ClientArray &n = arrays_[1], &c = arrays_[2], &sc = arrays_[3], &v = arrays_[0];
-    if (n.enabled) m().normal(get(n, 0, true), get(n, 1, true), get(n, 2, true));
-    if (c.enabled) m().color(get(c, 0, true), get(c, 1, true), get(c, 2, true), c.size == 4 ? get(c, 3, true) : 1.0f);
-    if (sc.enabled) m().secondary_color(get(sc, 0, true), get(sc, 1, true), get(sc, 2, true));
+    const ref::ClientArray &n = arrays[1], &c = arrays[2], &sc = arrays[3], &v = arrays[0];
+    if (n.enabled) put(Op::Normal, get(n, 0, true), get(n, 1, true), get(n, 2, true), 0);
+    if (c.enabled) put(Op::Color, get(c, 0, true), get(c, 1, true), get(c, 2, true), c.size == 4 ? get(c, 3, true) : 1);
+    if (sc.enabled) put(Op::SecondaryColor, get(sc, 0, true), get(sc, 1, true), get(sc, 2, true), 0);
     if (v.enabled)
-      m().vertex(get(v, 0, false), get(v, 1, false), v.size >= 3 ? get(v, 2, false) : 0.0f,
-                 v.size == 4 ? get(v, 3, false) : 1.0f);
+      put(Op::Vertex, get(v, 0, false), get(v, 1, false), v.size >= 3 ? get(v, 2, false) : 0.0f,
+          v.size == 4 ? get(v, 3, false) : 1.0f);
   }
   void draw_arrays(gl::Enum mode, int first, int count) override {
-    m().begin(mode);
+    put_begin(mode);
     for (int i = 0; i < count; ++i) array_element(first + i);
-    m().end();
+    put_end();
   }
+  // §2.9.1: with a buffer bound to ELEMENT_ARRAY_BUFFER, `indices` is a byte offset into it.
   void draw_elements(gl::Enum mode, int count, gl::Enum type, const void* indices) override {
     const auto* p = static_cast<const std::uint8_t*>(indices);
-    m().begin(mode);
+    if (client_.bound[1] != 0) p = buffer_data_of(client_.bound[1]) + reinterpret_cast<std::uintptr_t>(indices);
+    put_begin(mode);
     for (int k = 0; k < count; ++k)
       array_element(static_cast<int>(ref::component(type, p + k * ref::component_bytes(type), false)));
-    m().end();
+    put_end();
   }
   void draw_range_elements(gl::Enum mode, int, int, int count, gl::Enum type, const void* indices) override {
     draw_elements(mode, count, type, indices);  // §2.8: DrawElements with a promise about the indices
+  }
+
+  // ---- display lists (§5.4): recorded calls, replayed by CallList ----
+  void new_list(unsigned n, gl::Enum mode) override {
+    if (n == 0) return m().gl_error(gl::INVALID_VALUE);
+    if (compiling_.name != 0) return m().gl_error(gl::INVALID_OPERATION);
+    compiling_ = {n, mode == gl::COMPILE_AND_EXECUTE, {}};
+  }
+  void end_list() override {
+    if (compiling_.name == 0) return m().gl_error(gl::INVALID_OPERATION);
+    lists_[compiling_.name] = std::move(compiling_.body);  // replaces a list of that name
+    compiling_ = {};
+  }
+  // An undefined list does nothing; calls nested deeper than MAX_LIST_NESTING are ignored.
+  void call_list(unsigned n) override {
+    const auto it = lists_.find(n);
+    if (it == lists_.end() || listDepth_ >= gl::kMaxListNesting) return;
+    const std::vector<Call> body = it->second;
+    ++listDepth_;
+    for (const Call& c : body) execute(c);
+    --listDepth_;
+  }
+
+  // ---- attribute stacks (§6.1.14): the server's in ref/attrib_stack.h; the client's here ----
+  void push_attrib(gl::Enum mask) override { m().push_attrib(mask); }
+  void pop_attrib() override { m().pop_attrib(); }
+  // CLIENT_VERTEX_ARRAY_BIT (the only client group the suite models) saves the arrays' enables and
+  // pointers, their buffer bindings and both buffer targets' bindings (Table 6.8).
+  void push_client_attrib(gl::Enum) override {
+    if (clientStack_.size() >= static_cast<std::size_t>(gl::kClientAttribStackDepth))
+      return m().gl_error(gl::STACK_OVERFLOW);
+    clientStack_.push_back(client_);
+  }
+  void pop_client_attrib() override {
+    if (clientStack_.empty()) return m().gl_error(gl::STACK_UNDERFLOW);
+    client_ = clientStack_.back();
+    clientStack_.pop_back();
+  }
+
+  // ---- buffer objects (§2.9): BindBuffer of an unused name creates the buffer ----
+  void bind_buffer(gl::Enum target, unsigned b) override { client_.bound[target == gl::ARRAY_BUFFER ? 0 : 1] = b; }
+  void buffer_data(gl::Enum target, long size, const void* data, gl::Enum) override {
+    const unsigned b = client_.bound[target == gl::ARRAY_BUFFER ? 0 : 1];
+    if (b == 0) return m().gl_error(gl::INVALID_OPERATION);
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    buffers_[b] = std::make_shared<std::vector<std::uint8_t>>(p, p + size);
   }
 
   Outputs finish() override {
@@ -145,17 +222,91 @@ class RefContextT final : public RefContext, private Sink {
 
  private:
   ref::Machine<S>& m() { return *machine_; }
-  ref::ClientArray& slot(gl::Enum a) {
-    return arrays_[a == gl::VERTEX_ARRAY ? 0 : a == gl::NORMAL_ARRAY ? 1 : a == gl::COLOR_ARRAY ? 2 : 3];
+  static int slot_index(gl::Enum a) {
+    return a == gl::VERTEX_ARRAY ? 0 : a == gl::NORMAL_ARRAY ? 1 : a == gl::COLOR_ARRAY ? 2 : 3;
   }
+  // §2.9.1: a pointer given while a buffer is bound to ARRAY_BUFFER is an offset into that buffer,
+  // which the array keeps (its ARRAY_BUFFER_BINDING) whatever is bound later.
   void set_pointer(gl::Enum a, int size, gl::Enum type, int stride, const void* p) {
-    ref::ClientArray& c = slot(a);
+    const int k = slot_index(a);
+    ref::ClientArray& c = client_.arrays[k];
     c.size = size, c.type = type, c.stride = stride, c.pointer = static_cast<const std::uint8_t*>(p);
+    client_.buffer[k] = client_.bound[0];
+    client_.offset[k] = reinterpret_cast<std::uintptr_t>(p);
+  }
+  const std::uint8_t* buffer_data_of(unsigned b) const {
+    const auto it = buffers_.find(b);
+    static const std::vector<std::uint8_t> none(64, 0);  // a buffer without data (the parser refuses reads)
+    return it == buffers_.end() ? none.data() : it->second->data();
+  }
+  // Buffer-backed pointers point into the buffer's current data store (BufferData may replace it).
+  void resolve_buffers() {
+    for (int k = 0; k < 4; ++k)
+      if (client_.buffer[k] != 0) client_.arrays[k].pointer = buffer_data_of(client_.buffer[k]) + client_.offset[k];
+  }
+  // The per-vertex calls an array draw stands for: to the machine, or into the list being compiled.
+  void put(Op op, float a, float b, float c, float d) {
+    if (record_) {
+      Call k;
+      k.op = op;
+      k.v = op == Op::Normal || op == Op::SecondaryColor ? std::vector<float>{a, b, c} : std::vector<float>{a, b, c, d};
+      return record_->push_back(std::move(k));
+    }
+    if (op == Op::Normal) m().normal(a, b, c);
+    if (op == Op::Color) m().color(a, b, c, d);
+    if (op == Op::SecondaryColor) m().secondary_color(a, b, c);
+    if (op == Op::Vertex) m().vertex(a, b, c, d);
+  }
+  void put_begin(gl::Enum mode) {
+    if (!record_) return m().begin(mode);
+    Call k;
+    k.op = Op::Begin;
+    k.e = {mode};
+    record_->push_back(std::move(k));
+  }
+  void put_end() {
+    if (!record_) return m().end();
+    Call k;
+    k.op = Op::End;
+    record_->push_back(std::move(k));
+  }
+  // §5.4's commands that are executed at once even while a list is being defined.
+  static bool compiled(Op op) {
+    switch (op) {
+      case Op::NewList:
+      case Op::EndList:
+      case Op::EnableClientState:
+      case Op::DisableClientState:
+      case Op::VertexPointer:
+      case Op::NormalPointer:
+      case Op::ColorPointer:
+      case Op::SecondaryColorPointer:
+      case Op::PushClientAttrib:
+      case Op::PopClientAttrib:
+      case Op::BindBuffer:
+      case Op::BufferData: return false;
+      default: return true;
+    }
   }
   static std::array<float, 6> floats(double a, double b, double c, double d, double e, double f) {
     return {float(a), float(b), float(c), float(d), float(e), float(f)};
   }
-  ref::ClientArray arrays_[4];  // VERTEX, NORMAL, COLOR, SECONDARY_COLOR (§2.8, Table 6.6)
+  struct ClientState {             // what CLIENT_VERTEX_ARRAY_BIT saves (Tables 6.6–6.8)
+    ref::ClientArray arrays[4];     // VERTEX, NORMAL, COLOR, SECONDARY_COLOR (§2.8)
+    unsigned buffer[4] = {};        // each array's buffer binding (0: client memory)
+    std::uintptr_t offset[4] = {};  // its byte offset into that buffer
+    unsigned bound[2] = {};         // ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER bindings
+  } client_;
+  std::vector<ClientState> clientStack_;
+  std::map<unsigned, std::shared_ptr<const std::vector<std::uint8_t>>> buffers_;
+  std::map<unsigned, std::vector<Call>> lists_;
+  struct Compiling {
+    unsigned name = 0;  // 0: no list is being defined
+    bool execute = false;
+    std::vector<Call> body;
+  } compiling_;
+  std::vector<Call>* record_ = nullptr;  // set while an array draw is compiled into a list
+  int listDepth_ = 0;
   RefOptions opt_;
   ref::simd::RunFn batch_ = nullptr;
   int threads_ = 1;

@@ -58,6 +58,17 @@ class Sink {
   virtual void draw_elements(gl::Enum mode, int count, gl::Enum type, const void* indices) = 0;
   virtual void draw_range_elements(gl::Enum mode, int start, int end, int count, gl::Enum type,
                                    const void* indices) = 0;
+  // Display lists (§5.4), attribute stacks (§6.1.14), buffer objects (§2.9). With a buffer bound, a
+  // pointer's or DrawElements' address is a byte offset into it (§2.9.1).
+  virtual void new_list(unsigned n, gl::Enum mode) = 0;
+  virtual void end_list() = 0;
+  virtual void call_list(unsigned n) = 0;
+  virtual void push_attrib(gl::Enum mask) = 0;
+  virtual void pop_attrib() = 0;
+  virtual void push_client_attrib(gl::Enum mask) = 0;
+  virtual void pop_client_attrib() = 0;
+  virtual void bind_buffer(gl::Enum target, unsigned buffer) = 0;
+  virtual void buffer_data(gl::Enum target, long size, const void* data, gl::Enum usage) = 0;
 };
 
 // A GLint argument held as float: truncated toward zero, saturated to the int range, NaN -> 0

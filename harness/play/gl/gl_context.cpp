@@ -40,7 +40,10 @@ namespace {
                       X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) \
                           X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer)         \
                               X(glColorPointer) X(glArrayElement) X(glDrawArrays) X(glDrawElements)                    \
-                                  X(glDrawRangeElements)
+                                  X(glDrawRangeElements)                                                       \
+                                      X(glNewList) X(glEndList) X(glCallList) X(glPushAttrib) X(glPopAttrib)   \
+                                          X(glPushClientAttrib) X(glPopClientAttrib) X(glBindBuffer)           \
+                                              X(glBufferData)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
 
 struct GLFns {
@@ -131,6 +134,19 @@ class GLSink final : public Sink {
   void draw_range_elements(gl::Enum mode, int start, int end, int count, gl::Enum type, const void* indices) override {
     gl_.glDrawRangeElements(mode, start, end, count, type, indices);
   }
+  // Display lists, attribute stacks and buffer objects: the driver's own (a list is compiled and
+  // called by the driver, never expanded here).
+  void new_list(unsigned n, gl::Enum mode) override { gl_.glNewList(n, mode); }
+  void end_list() override { gl_.glEndList(); }
+  void call_list(unsigned n) override { gl_.glCallList(n); }
+  void push_attrib(gl::Enum mask) override { gl_.glPushAttrib(mask); }
+  void pop_attrib() override { gl_.glPopAttrib(); }
+  void push_client_attrib(gl::Enum mask) override { gl_.glPushClientAttrib(mask); }
+  void pop_client_attrib() override { gl_.glPopClientAttrib(); }
+  void bind_buffer(gl::Enum target, unsigned buffer) override { gl_.glBindBuffer(target, buffer); }
+  void buffer_data(gl::Enum target, long size, const void* data, gl::Enum usage) override {
+    gl_.glBufferData(target, size, data, usage);
+  }
 
  private:
   const GLFns& gl_;
@@ -170,18 +186,18 @@ struct ErrorSink {
   std::vector<std::pair<std::string, std::string>>* info = nullptr;
 };
 
-// Plays the calls; with markDraws, a glPassThrough(k) precedes the k-th Begin so feedback tells
-// which draw produced which primitive. glGetError after every call outside Begin/End.
+// Plays the calls; with markDraws, a glPassThrough(-1) ("the next draw") precedes each Begin and
+// array draw so feedback tells which draw produced which primitive. Inside NewList the marker is
+// compiled into the list with the draw, so a list's draws are counted each time it runs, as the
+// reference counts them. glGetError after every call outside Begin/End.
 void replay(const GLFns& gl, const std::vector<Call>& calls, bool markDraws, ErrorSink sink) {
   GLSink glSink(gl);
   bool inBegin = false;
-  int draws = 0;
   for (std::size_t i = 0; i < calls.size(); ++i) {
     const Call& c = calls[i];
     const bool arrayDraw = c.op == Op::DrawArrays || c.op == Op::DrawElements || c.op == Op::DrawRangeElements;
     if ((c.op == Op::Begin || arrayDraw) && !inBegin) {  // each is one draw, as the reference counts them
-      if (markDraws) gl.glPassThrough(static_cast<GLfloat>(draws));
-      ++draws;
+      if (markDraws) gl.glPassThrough(-1.0f);
       inBegin = c.op == Op::Begin;
     }
     dispatch(c, glSink);
@@ -335,7 +351,7 @@ class FeedbackReader {
 std::vector<OutPrimitive> parse_feedback(const float* buf, std::size_t count) {
   std::vector<OutPrimitive> prims;
   FeedbackReader r(buf, count);
-  int draw = 0;
+  int draw = 0, next = 0;  // a marker k >= 0 names draw k; a negative one the draw after the last
   auto emit = [&](PrimKind k, std::size_t nv) {
     OutPrimitive p{k, {}, draw};
     for (std::size_t i = 0; i < nv; ++i) p.v.push_back(r.vertex());
@@ -343,9 +359,11 @@ std::vector<OutPrimitive> parse_feedback(const float* buf, std::size_t count) {
   };
   while (!r.done()) {
     const float token = r.next();
-    if (token == GL_PASS_THROUGH_TOKEN)
-      draw = static_cast<int>(r.next());
-    else if (token == GL_POINT_TOKEN)
+    if (token == GL_PASS_THROUGH_TOKEN) {
+      const float k = r.next();
+      draw = k >= 0 ? static_cast<int>(k) : next;
+      next = draw + 1;
+    } else if (token == GL_POINT_TOKEN)
       emit(PrimKind::Point, 1);
     else if (token == GL_LINE_TOKEN)
       emit(PrimKind::Line, 2);
