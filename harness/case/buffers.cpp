@@ -1,6 +1,8 @@
 // Buffer objects in a case (§2.9): BindBuffer, BufferData, and the client array state that
 // PushClientAttrib saves (§6.1.14, Table 6.8: the pointers, their enables and buffer bindings, and
 // both ARRAY_BUFFER and ELEMENT_ARRAY_BUFFER bindings).
+#include <algorithm>
+#include <iterator>
 #include <string>
 
 #include "harness/case/parser_impl.h"

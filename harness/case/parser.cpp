@@ -20,6 +20,9 @@ void Parser::finish() {
   if (openBegin)
     fail(beginLine, *openBegin, "`Begin` without `End`: the file ends inside Begin/End",
          "add `End` after the last vertex of this primitive");
+  if (list.name != 0)
+    fail(list.line, 1, "`NewList " + std::to_string(list.name) + "` without `EndList`: the file ends inside the list",
+         "NewList", "add `EndList` after the list's last command");
   check_draws();
   if (!sawExpect_) {
     if (robust_)
