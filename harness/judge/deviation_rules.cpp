@@ -1,5 +1,6 @@
 #include "harness/judge/deviation_rules.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -165,6 +166,32 @@ PartSet pred_LineGrazeFragment(const RuleInput& in) {
   for (std::uint8_t m : in.cmp.coverageMask)
     if (m == kMissing || m == kMoved) return 0;
   return kRasterParts;
+}
+
+PartSet pred_PopAttribCurrentLost(const RuleInput& in) {
+  // GL 2.1 §6.1.14: PopAttrib restores every group its PushAttrib saved, CURRENT_BIT's current colour
+  // included, whatever came between. The shape that loses it: inside PushAttrib(CURRENT_BIT) ...
+  // PopAttrib, a state command (PointSize, LineWidth, another PushAttrib) and then a Color outside
+  // Begin/End; only colours can show it.
+  int open = 0;
+  bool stateSeen = false, inBegin = false;
+  for (const Call& c : in.scene.calls) {
+    if (c.op == Op::Begin) inBegin = true;
+    if (c.op == Op::End) inBegin = false;
+    if (c.op == Op::PushAttrib && !c.e.empty() && (c.e[0] & gl::CURRENT_BIT)) {
+      if (open > 0) stateSeen = true;
+      ++open;
+      continue;
+    }
+    if (c.op == Op::PopAttrib) {
+      open = std::max(open - 1, 0);
+      continue;
+    }
+    if (open == 0 || inBegin) continue;
+    if (c.op == Op::Color && stateSeen) return kColourParts;
+    if (c.op != Op::Color && c.op != Op::Begin) stateSeen = true;
+  }
+  return 0;
 }
 
 struct PredicateRow {

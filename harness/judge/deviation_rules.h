@@ -30,6 +30,8 @@ namespace ff {
     "points of an even or fractional size, and only coverage, pixel colours or the image fail")         \
   X(LineWidthUnrounded, "line-width-unrounded",                                                         \
     "lines of a fractional width, and only coverage, pixel colours or the image fail")                  \
+  X(PopAttribCurrentLost, "popattrib-current-lost",                                                     \
+    "a Color after another state command inside PushAttrib CURRENT_BIT ... PopAttrib; colours fail")    \
   X(LineGrazeFragment, "line-graze-fragment",                                                           \
     "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")            \
   X(IntegerNormalConversion, "integer-normal-conversion",                                               \
