@@ -57,7 +57,7 @@
   X(ArrayElement, true, parse_array_element, 1, 1)          \
   X(DrawArrays, false, parse_draw_arrays, 2, 2)             \
   X(DrawElements, false, parse_draw_elements, 2, 2)         \
-  X(DrawRangeElements, false, parse_draw_elements, 4, 4)   \
+  X(DrawRangeElements, false, parse_draw_elements, 4, 4)    \
   X(NewList, false, parse_new_list, 1, 1)                   \
   X(EndList, false, parse_end_list, 0, 0)                   \
   X(CallList, false, parse_call_list, 1, 1)                 \

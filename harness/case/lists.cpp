@@ -52,18 +52,24 @@ void parse_new_list(Parser& p, Args& a, Call& c) {
   c.v = {float(n)};
   c.e = {a.enum_arg(kListMode)};
   p.require(n != 0, a.line().number, a.last(), "NewList 0", "list names start at 1; GL gives INVALID_VALUE");
-  p.require(p.list.name == 0, a.line().number, a.command(), "NewList inside the list begun at line " +
-            std::to_string(p.list.line), "end that list first; GL gives INVALID_OPERATION");
+  p.require(p.list.name == 0, a.line().number, a.command(),
+            "NewList inside the list begun at line " + std::to_string(p.list.line),
+            "end that list first; GL gives INVALID_OPERATION");
   if (n == 0 || p.list.name != 0) return;  // GL ignores it (an @robustness case)
-  p.list = {n, c.e[0] == gl::COMPILE_AND_EXECUTE, a.line().number, p.stacks, {}, p.matrixMode, p.modelviewDepth,
+  p.list = {n,
+            c.e[0] == gl::COMPILE_AND_EXECUTE,
+            a.line().number,
+            p.stacks,
+            {},
+            p.matrixMode,
+            p.modelviewDepth,
             p.projectionDepth};
 }
 
 // EndList: the list's body replaces any list of that name (§5.4). Without NewList INVALID_OPERATION.
 void parse_end_list(Parser& p, Args& a, Call&) {
   a.usage("EndList");
-  p.require(p.list.name != 0, a.line().number, a.command(), "EndList without NewList",
-            "GL gives INVALID_OPERATION");
+  p.require(p.list.name != 0, a.line().number, a.command(), "EndList without NewList", "GL gives INVALID_OPERATION");
   if (p.list.name == 0) return;
   if (!p.list.execute) {  // COMPILE: the body has not run
     p.stacks = p.list.saved;

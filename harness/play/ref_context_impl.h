@@ -291,7 +291,7 @@ class RefContextT final : public RefContext, private Sink {
   static std::array<float, 6> floats(double a, double b, double c, double d, double e, double f) {
     return {float(a), float(b), float(c), float(d), float(e), float(f)};
   }
-  struct ClientState {             // what CLIENT_VERTEX_ARRAY_BIT saves (Tables 6.6–6.8)
+  struct ClientState {              // what CLIENT_VERTEX_ARRAY_BIT saves (Tables 6.6–6.8)
     ref::ClientArray arrays[4];     // VERTEX, NORMAL, COLOR, SECONDARY_COLOR (§2.8)
     unsigned buffer[4] = {};        // each array's buffer binding (0: client memory)
     std::uintptr_t offset[4] = {};  // its byte offset into that buffer

@@ -73,8 +73,8 @@ TEST(DisplayLists, ErrorsOfListDefinition) {
   // INVALID_VALUE; a CallList of no list does nothing and raises nothing.
   const RefRun r = run_text(std::string(kHead) +
                             "EndList\nNewList 0 COMPILE\nNewList 1 COMPILE\nNewList 2 COMPILE\nEndList\nCallList 7\n");
-  EXPECT_EQ(r.out.glErrors, (std::vector<std::uint32_t>{gl::INVALID_OPERATION, gl::INVALID_VALUE,
-                                                         gl::INVALID_OPERATION}));
+  EXPECT_EQ(r.out.glErrors,
+            (std::vector<std::uint32_t>{gl::INVALID_OPERATION, gl::INVALID_VALUE, gl::INVALID_OPERATION}));
 }
 
 TEST(DisplayLists, CompileExecutesNothingAndErrorsComeAtCallList) {
@@ -86,8 +86,8 @@ TEST(DisplayLists, CompileExecutesNothingAndErrorsComeAtCallList) {
 TEST(DisplayLists, NestingStopsAtMaxListNesting) {
   // A list that calls itself: CallList runs at most MAX_LIST_NESTING (64) levels deep (§5.4), so the
   // point inside is drawn 64 times (hand count: the top-level call is level 1).
-  const RefRun r = run_text(
-      "@size 8 8\nNewList 1 COMPILE\nCallList 1\nBegin POINTS\nVertex 0 0\nEnd\nEndList\nCallList 1\n");
+  const RefRun r =
+      run_text("@size 8 8\nNewList 1 COMPILE\nCallList 1\nBegin POINTS\nVertex 0 0\nEnd\nEndList\nCallList 1\n");
   EXPECT_EQ(r.out.primitives.size(), 64u);
 }
 
