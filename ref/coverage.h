@@ -45,6 +45,11 @@ struct CoverageMap {
   void raise(int x, int y, Coverage c) {
     if (!inside(x, y)) return;
     const size_t i = static_cast<size_t>(y) * width + x;
+    if (holding_) {  // a depth-tested primitive: its class per pixel, decided at commit
+      auto [it, fresh] = held_.emplace(i, c);
+      if (!fresh && c > it->second) it->second = c;
+      return;
+    }
     if (c > cls[i]) cls[i] = c;
     if (c == Coverage::MustNot || last_[i] == prim_) return;  // MUST-NOT: this primitive never writes here
     // Merge only with the directly previous segment, and only once: in a chain A, B, C the pair
@@ -55,11 +60,29 @@ struct CoverageMap {
     lastMerged_[i] = merge;
   }
 
+  // Holds the raises that follow (one primitive's) until commit(cap): cap(x, y, class) returns the
+  // class the depth test leaves (ref/depth_stage.h) and whether the fragment surely replaces the
+  // pixel's earlier writers (then it is the only one left).
+  void hold() { holding_ = true; }
+  template <class F>
+  void commit(F&& cap) {
+    holding_ = false;
+    for (const auto& [i, c] : held_) {
+      const int x = static_cast<int>(i % width), y = static_cast<int>(i / width);
+      const auto r = cap(x, y, c);
+      raise(x, y, r.cls);
+      if (r.sole) writers[i] = 1;
+    }
+    held_.clear();
+  }
+
  private:
   std::vector<std::int32_t> last_;  // the last primitive that raised each pixel
   std::vector<std::uint8_t> lastMerged_;
   std::int32_t prim_ = 0;
   bool rule4_ = false;
+  bool holding_ = false;
+  std::map<size_t, Coverage> held_;
 };
 
 // Extra bits of the reference's grid over the implementation's, and the resulting margins in

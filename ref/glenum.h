@@ -17,6 +17,7 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                        ClientArray = 1ull << 15, ArrayType = 1ull << 16, IndexType = 1ull << 17,
                        BufferTarget = 1ull << 18, BufferUsage = 1ull << 19, DepthFunc = 1ull << 20,
                        Provoking = 1ull << 21;
+inline constexpr Kinds PointParam = 1ull << 40;  // PointParameter pnames (§3.3)
 }  // namespace arg
 
 // The one list of the suite's enums: X(NAME, VALUE, KINDS) for GL_NAME; Y(IDENT, NAME, VALUE, KINDS)
@@ -49,7 +50,7 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                               COLOR_SUM, 0x8458,                                                                        \
                               arg::Cap) /* Pinned off by the harness and refused in cases (harness/case/refused.h) */   \
       X(DITHER, 0x0BD0, arg::None) X(LINE_SMOOTH, 0x0B20, arg::None) X(POINT_SMOOTH, 0x0B10, arg::None)                 \
-          X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None) X(DEPTH_TEST, 0x0B71, arg::None) X(    \
+          X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None) X(DEPTH_TEST, 0x0B71, arg::Cap)  X(    \
               LINE_STIPPLE, 0x0B24, arg::None) /* Vertex arrays (§2.8): client arrays, component types, index types */ \
       X(VERTEX_ARRAY, 0x8074, arg::ClientArray) X(NORMAL_ARRAY, 0x8075, arg::ClientArray)                               \
           X(COLOR_ARRAY, 0x8076, arg::ClientArray) X(SECONDARY_COLOR_ARRAY, 0x845E, arg::ClientArray)                   \
@@ -90,7 +91,14 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
           COLOR_BUFFER_BIT, 0x4000,                                                                                     \
           arg::ClearBit) /* Blending (§4.1.8): the modelled factors, and GL 2.1's one equation without ARB_imaging */  \
       X(ZERO, 0, arg::BlendFactor) X(ONE, 1, arg::BlendFactor) X(SRC_ALPHA, 0x0302, arg::BlendFactor)                   \
-          X(ONE_MINUS_SRC_ALPHA, 0x0303, arg::BlendFactor) X(FUNC_ADD, 0x8006, arg::None) /* Queries */                 \
+          X(ONE_MINUS_SRC_ALPHA, 0x0303, arg::BlendFactor) X(FUNC_ADD, 0x8006, arg::None)                               \
+      /* Depth test (§4.1.6) */                                                                                         \
+      X(NEVER, 0x0200, arg::DepthFunc) X(LESS, 0x0201, arg::DepthFunc) X(EQUAL, 0x0202, arg::DepthFunc)                 \
+      X(LEQUAL, 0x0203, arg::DepthFunc) X(GREATER, 0x0204, arg::DepthFunc) X(NOTEQUAL, 0x0205, arg::DepthFunc)          \
+      X(GEQUAL, 0x0206, arg::DepthFunc) X(ALWAYS, 0x0207, arg::DepthFunc) /* Point parameters (§3.3) */                 \
+      X(POINT_SIZE_MIN, 0x8126, arg::PointParam) X(POINT_SIZE_MAX, 0x8127, arg::PointParam)                             \
+      X(POINT_FADE_THRESHOLD_SIZE, 0x8128, arg::PointParam) X(POINT_DISTANCE_ATTENUATION, 0x8129, arg::PointParam)      \
+      /* Queries */                                                                                                     \
       X(SUBPIXEL_BITS, 0x0D50, arg::None) X(MAX_LIGHTS, 0x0D31, arg::None) X(CLAMP_VERTEX_COLOR, 0x891A, arg::None)
 
 #define FF_GL_ENUM_CONST(name, value, kinds) inline constexpr Enum name = value;

@@ -2,7 +2,7 @@
 // runs through — vertex stage and lighting at Vertex time (§2.11–§2.14), primitive assembly (§2.6.1),
 // clamping (§2.14.6), flat shading (§2.14.7), clipping (§2.12, §2.14.8), window coordinates (§2.11.1),
 // facing and culling (§2.14.1, §3.5.1), rasterization (§3.3–§3.5), colour sum (§3.10), scissor (§4.1.2),
-// blending (§4.1.8: FUNC_ADD with ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
+// depth test (§4.1.6, ref/depth_stage.h), blending (§4.1.8: FUNC_ADD with ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA).
 // It records what feedback would report (§5.3), the image, and the coverage classes.
 #pragma once
 #include <algorithm>
@@ -14,15 +14,18 @@
 #include "ref/clip.h"
 #include "ref/color_material.h"
 #include "ref/coverage.h"
+#include "ref/depth_stage.h"
 #include "ref/error_model.h"
 #include "ref/precision_bound.h"
 #include "ref/features.h"
 #include "ref/lighting.h"
 #include "ref/outputs.h"
 #include "ref/phong.h"
+#include "ref/point_params.h"
 #include "ref/raster_line.h"
 #include "ref/raster_point.h"
 #include "ref/raster_polygon.h"
+#include "ref/rule4.h"
 #include "ref/simd_machine.h"
 #include "ref/state.h"
 #include "ref/vertex_bounds.h"
@@ -47,6 +50,7 @@ class Machine {
     out_.image.height = height;
     out_.image.rgba.assign(static_cast<size_t>(width) * height * 4, 0.0f);
     coverage_ = CoverageMap(width, height);
+    depth_ = DepthStage(width, height);
     viewport_ = {0, 0, width, height};  // GL's initial viewport is the window (§2.11.1)
     scissorBox_ = {0, 0, width, height};
   }
@@ -73,6 +77,7 @@ class Machine {
       case gl::SCISSOR_TEST: scissorEnabled_ = on; break;
       case gl::COLOR_SUM: colorSum_ = on; break;
       case gl::BLEND: blendEnabled_ = on; break;
+      case gl::DEPTH_TEST: depth_.state.test = on; break;
       default: break;  // DITHER, smoothing, etc.: not modelled, pinned off by the harness
     }
   }
@@ -173,12 +178,19 @@ class Machine {
     blendDst_ = dfactor;
   }
 
-  // §4.2.3: Clear honours the scissor test.
-  void clear() {
-    for (int y = 0; y < out_.image.height; ++y)
-      for (int x = 0; x < out_.image.width; ++x)
+  // §4.2.3: Clear clears the buffers its mask names, honouring the scissor test.
+  void clear(gl::Enum mask = gl::COLOR_BUFFER_BIT) {
+    const int w = out_.image.width, h = out_.image.height;
+    for (int y = 0; y < h && (mask & gl::COLOR_BUFFER_BIT); ++y)
+      for (int x = 0; x < w; ++x)
         if (scissor_passes(x, y)) std::copy(clearColor_, clearColor_ + 4, out_.image.at(x, y));
+    if (mask & gl::DEPTH_BUFFER_BIT) depth_.clear(w, h, [&](int x, int y) { return scissor_passes(x, y); });
   }
+  void depth_func(gl::Enum f) { depth_.state.func = f; }
+  void depth_mask(bool on) { depth_.state.mask = on; }
+  void clear_depth(double d) { depth_.state.clear = std::clamp(d, 0.0, 1.0); }  // §4.2.3: clamped to [0,1]
+  // §3.3 PointParameter; a negative size or threshold is INVALID_VALUE (the parser rejects it).
+  void point_parameter(gl::Enum pname, const float* v) { set_point_parameter(pointParams_, pname, v); }
 
   // §2.12: the plane equation is transformed by the inverse of the modelview current when it is given.
   void clip_plane(gl::Enum which, const float* eq) {
@@ -216,6 +228,8 @@ class Machine {
   void begin(gl::Enum mode) {
     mode_ = mode;
     verts_.clear();
+    vertKeys_.clear();
+    drawKey_ = draw_geometry_key(modelview_.top().m, projection_.top().m, viewport_, depthRange_, mode);
     batch_.reset();
     features_ = derive_features(lighting_);
     drawFeatures_.push_back(features_);
@@ -228,6 +242,8 @@ class Machine {
 
   void vertex(float x, float y, float z, float w) {
     const Vec4<S> obj = Vec4<S>(S(x), S(y), S(z), S(w));
+    const float in[4] = {x, y, z, w};
+    vertKeys_.push_back(fnv1a(in, sizeof in, drawKey_));
     if (batch_.active(opt_.batch)) {
       batch_.add(obj, current_);
       verts_.emplace_back();
@@ -462,10 +478,10 @@ class Machine {
     return clamp01(Vec4<S>(src.x * sw + d.x * dw, src.y * sw + d.y * dw, src.z * sw + d.z * dw, src.w * sw + d.w * dw));
   }
 
-  // §4.1: scissor (§4.1.2), then blending (§4.1.8) when enabled, then the write.
+  // §4.1: scissor (§4.1.2), the depth test (§4.1.6), then blending (§4.1.8) when enabled, then the write.
   void write_fragment(int x, int y, const Vec4<S>& fragment) {
     if (x < 0 || y < 0 || x >= out_.image.width || y >= out_.image.height) return;
-    if (!scissor_passes(x, y)) return;
+    if (!scissor_passes(x, y) || !depth_.fragment(x, y)) return;
     float* p = out_.image.at(x, y);
     const Vec4<S> c = blendEnabled_ ? blend(fragment, p) : fragment;
     p[0] = static_cast<float>(Traits<S>::to_double(c.x));
@@ -494,13 +510,15 @@ class Machine {
   void assemble_and_draw() {
     const auto& v = verts_;
     const size_t n = v.size();
-    auto line = [&](size_t a, size_t b) { draw_line(v[a], v[b]); };
+    auto line = [&](size_t a, size_t b) { primKey_ = primitive_key(vertKeys_, {a, b}), draw_line(v[a], v[b]); };
     auto tri = [&](size_t a, size_t b, size_t c, size_t prov) {
-      draw_polygon({v[a], v[b], v[c]}, prov == a ? 0 : prov == b ? 1 : 2);
+      primKey_ = primitive_key(vertKeys_, {a, b, c}), draw_polygon({v[a], v[b], v[c]}, prov == a   ? 0
+                                                                                       : prov == b ? 1
+                                                                                                   : 2);
     };
     switch (mode_) {
       case gl::POINTS:
-        for (size_t i = 0; i < n; ++i) draw_point(v[i], i);
+        for (size_t i = 0; i < n; ++i) primKey_ = primitive_key(vertKeys_, {i}), draw_point(v[i], i);
         break;
       case gl::LINES:
         for (size_t i = 0; i + 1 < n; i += 2) line(i, i + 1);
@@ -527,13 +545,19 @@ class Machine {
         for (size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1, i + 1);
         break;
       case gl::QUADS:
-        for (size_t i = 0; i + 3 < n; i += 4) draw_polygon({v[i], v[i + 1], v[i + 2], v[i + 3]}, 3);
+        for (size_t i = 0; i + 3 < n; i += 4)
+          primKey_ = primitive_key(vertKeys_, {i, i + 1, i + 2, i + 3}),
+          draw_polygon({v[i], v[i + 1], v[i + 2], v[i + 3]}, 3);
         break;
       case gl::QUAD_STRIP:
-        for (size_t i = 0; i + 3 < n; i += 2) draw_polygon({v[i], v[i + 1], v[i + 3], v[i + 2]}, 2);
+        for (size_t i = 0; i + 3 < n; i += 2)
+          primKey_ = primitive_key(vertKeys_, {i, i + 1, i + 3, i + 2}),
+          draw_polygon({v[i], v[i + 1], v[i + 3], v[i + 2]}, 2);
         break;
       case gl::POLYGON:
-        if (n >= 3) draw_polygon(std::vector<PipeVertex<S>>(v.begin(), v.end()), 0);
+        if (n < 3) break;
+        primKey_ = fnv1a(vertKeys_.data(), n * sizeof(std::uint64_t));
+        draw_polygon(std::vector<PipeVertex<S>>(v.begin(), v.end()), 0);
         break;
       default: break;
     }
@@ -551,10 +575,14 @@ class Machine {
     WindowVertex<S> w = pre ? *pre : window(p, false);
     out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
+    const S size = point_size_at(pointSize_, p.eye, pointParams_);
     const PixelBox fb{0, 0, out_.image.width, out_.image.height};  // loops clamped to the framebuffer
-    for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
+    depth_.set_primitive(point_depth(w, bounds_, primKey_));
+    for (const Pixel& px : rasterize_point(w.win, size, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
     coverage_.begin_primitive();
-    classify_point(w.win, pointSize_, coverage_);
+    depth_.hold(coverage_);
+    classify_point(w.win, size, coverage_);
+    depth_.commit(coverage_, blendEnabled_);
   }
 
   int line_width_int() const {
@@ -570,6 +598,7 @@ class Machine {
     WindowVertex<S> wa = window(a, false), wb = window(b, false);
     out_.primitives.push_back({PrimKind::Line, {to_out(wa), to_out(wb)}, drawIndex_});
     track_gradient(wa, wb);
+    depth_.set_primitive(line_depth(wa, wb, bounds_, primKey_));
     const Mutant m = opt_.variants.mutant;
     const bool slide = m == Mutant::BresenhamTruncated || m == Mutant::BresenhamXOnly;
     const LineAlgo algo = slide ? LineAlgo::Bresenham : opt_.variants.line;
@@ -584,36 +613,10 @@ class Machine {
       Vec4<S> sec = wa.secondary * (S(1) - f.t) + wb.secondary * f.t;
       write_fragment(f.x, f.y, fragment_color(pri, sec));
     }
-    coverage_.begin_primitive(rule4_pair(wa, wb));
+    coverage_.begin_primitive(rule4_.pair(wa, wb, drawIndex_, line_width_int(), opt_.variants.subpixelBits));
+    depth_.hold(coverage_);
     classify_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, coverage_);
-  }
-
-  // §3.4.1 rule 4: this segment starts exactly where the previous segment of the same Begin/End
-  // ended (window coordinates after clipping) and both are x-major in the same x direction or
-  // y-major in the same y direction. Width 1 only, and not where the implementation's snapping could
-  // make either segment's major axis go the other way (then it need not apply the rule). Rule 4 does
-  // not say which of the two segments produces a shared pixel, so the pair counts as one writer only
-  // when both carry one and the same colour at both ends: then the pixel's colour is determined.
-  // The closing segment of a LINE_LOOP is not paired with the first one (only consecutive segments
-  // are): its vertex has two writers and is not compared, which is conservative.
-  bool rule4_pair(const WindowVertex<S>& a, const WindowVertex<S>& b) {
-    Segment now{true, drawIndex_, b.win.x, b.win.y, grid_is_x_major(a, b), 0, a.color, a.secondary};
-    const S major = now.xMajor ? S(b.win.x - a.win.x) : S(b.win.y - a.win.y);
-    now.sign = major > S(0) ? 1 : (major < S(0) ? -1 : 0);
-    const bool uniform = same_colour(a.color, b.color) && same_colour(a.secondary, b.secondary);
-    const bool clearAxis = !major_axis_ambiguous(a, b, opt_.variants.subpixelBits) && now.sign != 0 && uniform;
-    const bool pair = clearAxis && lastSegment_.valid && lastSegment_.draw == drawIndex_ && line_width_int() == 1 &&
-                      a.win.x == lastSegment_.endX && a.win.y == lastSegment_.endY &&
-                      now.xMajor == lastSegment_.xMajor && now.sign == lastSegment_.sign &&
-                      same_colour(a.color, lastSegment_.color) && same_colour(a.secondary, lastSegment_.secondary);
-    now.valid = clearAxis;
-    lastSegment_ = now;
-    return pair;
-  }
-  static bool same_colour(const Vec4<S>& p, const Vec4<S>& q) {
-    for (int i = 0; i < 4; ++i)
-      if (!(p[i] == q[i])) return false;  // NaN never matches
-    return true;
+    depth_.commit(coverage_, blendEnabled_);
   }
 
   void draw_polygon(std::vector<PipeVertex<S>> poly, size_t provoking) {
@@ -638,6 +641,8 @@ class Machine {
     for (const auto& w : win) prim.v.push_back(to_out(w));
     out_.primitives.push_back(std::move(prim));
     coverage_.begin_primitive();  // one polygon writes each pixel at most once, however it is split
+    depth_.set_primitive(polygon_depth(win, bounds_, opt_.variants.subpixelBits, primKey_));
+    depth_.hold(coverage_);
     const bool phong = phong_shaded();
     for (size_t i = 1; i + 1 < win.size(); ++i) {  // convex after clipping: a fan
       const WindowVertex<S>& a = win[0];
@@ -654,6 +659,7 @@ class Machine {
       }
       classify_triangle(a, b, c, opt_.variants.subpixelBits, coverage_);
     }
+    depth_.commit(coverage_, blendEnabled_);
   }
 
   MachineOptions opt_;
@@ -671,6 +677,10 @@ class Machine {
   gl::Enum blendSrc_ = gl::ONE, blendDst_ = gl::ZERO;  // GL's initial BLEND_SRC / BLEND_DST (Table 6.21)
   gl::Enum cullMode_ = gl::BACK;
   S pointSize_ = S(1), lineWidth_ = S(1);
+  PointParams pointParams_;
+  DepthStage depth_;
+  std::uint64_t drawKey_ = 0, primKey_ = 0;  // identity of the draw's and the primitive's geometry (ref/depth.h)
+  std::vector<std::uint64_t> vertKeys_;      // per vertex of verts_
   float clearColor_[4] = {0, 0, 0, 0};
   gl::Enum mode_ = gl::POINTS;
   std::vector<PipeVertex<S>> verts_;
@@ -678,14 +688,7 @@ class Machine {
   int drawIndex_ = 0;
   Outputs out_;
   CoverageMap coverage_;
-  struct Segment {  // the last line segment drawn, for rule4_pair
-    bool valid = false;
-    int draw = -1;
-    S endX{}, endY{};
-    bool xMajor = false;
-    int sign = 0;
-    Vec4<S> color{}, secondary{};  // its one colour (valid only when uniform)
-  } lastSegment_;
+  Rule4Tracker<S> rule4_;
   ErrorBounds bounds_;
   Magnitudes magnitudes_;
   AbsMatrix absModelview_{}, absProjection_{};  // at the current draw's Begin (constant inside it)

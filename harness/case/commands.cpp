@@ -31,6 +31,8 @@ const EnumClass kMatrixMode{"matrix mode", gl::arg::MatrixMode};
 const EnumClass kClipPlane{"clip plane", gl::arg::ClipPlane};
 const EnumClass kClearBit{"Clear mask bit", gl::arg::ClearBit};
 const EnumClass kBlendFactor{"blend factor", gl::arg::BlendFactor};
+const EnumClass kDepthFunc{"depth function", gl::arg::DepthFunc};
+const EnumClass kPointParam{"PointParameter parameter", gl::arg::PointParam};
 
 }  // namespace
 
@@ -360,6 +362,42 @@ void parse_clear(Parser& p, Args& a, Call& c) {
 void parse_blend_func(Parser&, Args& a, Call& c) {
   a.usage("BlendFunc SFACTOR DFACTOR   (ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA)");
   c.e = {a.enum_arg(kBlendFactor), a.enum_arg(kBlendFactor)};
+}
+
+// DepthFunc FUNC (§4.1.6): NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS.
+void parse_depth_func(Parser&, Args& a, Call& c) {
+  a.usage("DepthFunc NEVER|LESS|EQUAL|LEQUAL|GREATER|NOTEQUAL|GEQUAL|ALWAYS");
+  c.e = {a.enum_arg(kDepthFunc)};
+}
+
+// DepthMask TRUE|FALSE (§4.2.2): a GLboolean, held as 1 or 0 in v.
+void parse_depth_mask(Parser& p, Args& a, Call& c) {
+  a.usage("DepthMask TRUE|FALSE");
+  const Token t = a.raw();
+  const std::string_view name = strip_gl_prefix(t.text);
+  if (name != "TRUE" && name != "FALSE")
+    p.fail(a.line().number, t, "`" + t.text + "` is not a GLboolean", "write `DepthMask TRUE` or `DepthMask FALSE`");
+  c.v = {name == "TRUE" ? 1.0f : 0.0f};
+}
+
+// ClearDepth depth (§4.2.3): any value; GL clamps it to [0, 1].
+void parse_clear_depth(Parser&, Args& a, Call& c) { a.usage("ClearDepth depth"), c.v = a.numbers(1); }
+
+// PointParameter PNAME values (§3.3): one value, or a b c for POINT_DISTANCE_ATTENUATION; a negative
+// size bound or fade threshold is INVALID_VALUE.
+void parse_point_param(Parser& p, Args& a, Call& c) {
+  a.usage("PointParameter PNAME values...");
+  c.e = {a.enum_arg(kPointParam)};
+  const std::string pn = a.last().text;
+  if (c.e[0] == gl::POINT_DISTANCE_ATTENUATION) {
+    a.usage("PointParameter POINT_DISTANCE_ATTENUATION a b c");
+    c.v = a.numbers(3);
+    return;
+  }
+  a.usage("PointParameter " + pn + " value");
+  c.v = a.numbers(1);
+  p.require(c.v[0] >= 0, a.line().number, a.last(), pn + " must not be negative",
+            "GL gives INVALID_VALUE for a negative " + pn);
 }
 
 struct CommandDef {

@@ -48,6 +48,10 @@
   X(ClearColor, false, parse_clear_color, 4, 4)             \
   X(Clear, false, parse_clear, 0, 0)                        \
   X(BlendFunc, false, parse_blend_func, 0, 0)               \
+  X(DepthFunc, false, parse_depth_func, 0, 0)               \
+  X(DepthMask, false, parse_depth_mask, 1, 1)               \
+  X(ClearDepth, false, parse_clear_depth, 1, 1)             \
+  X(PointParameter, false, parse_point_param, 1, 3, 0, 0)   \
   X(EnableClientState, false, parse_client_state, 0, 0)     \
   X(DisableClientState, false, parse_client_state, 0, 0)    \
   X(VertexPointer, false, parse_pointer, 3, 3)              \

@@ -1,6 +1,7 @@
 // The @ lines of a case file (docs/case-format.md, "Directives").
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <iterator>
 #include <map>
@@ -12,7 +13,8 @@
 namespace ff::parse {
 
 constexpr std::string_view kDirectiveNames[] = {"@title",    "@tags",       "@size", "@expect", "@tolerance",
-                                                "@requires", "@robustness", "@mesh", "@array"};
+                                                "@requires", "@robustness", "@mesh", "@array",
+                                                "@probe"};
 
 void Parser::directive(const Line& L) {
   const std::string& d = L.tokens[0].text;
@@ -25,6 +27,7 @@ void Parser::directive(const Line& L) {
   if (d == "@robustness") return dir_robustness(L);
   if (d == "@mesh") return dir_mesh(L);
   if (d == "@array") return dir_array(L);
+  if (d == "@probe") return dir_probe(L);
   const std::string near = trim(suggest(d, kDirectiveNames));
   fail(L.number, L.tokens[0], "unknown directive `" + d + "`",
        near.empty() ? "directives: " + join(kDirectiveNames) : near);
@@ -198,6 +201,36 @@ void Parser::dir_requires(const Line& L) {
       fail(L.number, t, "`" + t.text + "` is neither `GL X.Y` nor an extension name", usage);
     }
   }
+}
+
+// @probe x y r g b a TOLERANCE REASON | @probe vertex N r g b a TOLERANCE REASON (harness/judge/probe.h).
+void Parser::dir_probe(const Line& L) {
+  const std::string usage =
+      "expected: @probe x y r g b a tolerance REASON, or @probe vertex N r g b a tolerance REASON "
+      "(REASON: one word naming where the value comes from)";
+  Probe p;
+  p.line = L.number;
+  std::size_t i = 1;
+  if (i < L.tokens.size() && L.tokens[i].text == "vertex") p.vertex = true, ++i;
+  const std::size_t need = i + (p.vertex ? 1 : 2) + 4 + 1 + 1;
+  if (L.tokens.size() < need) fail(L.number, L.tokens.back().end(), "too few values for `@probe`", "@probe", usage);
+  if (L.tokens.size() > need)
+    fail(L.number, L.tokens[need], "`@probe` takes one REASON word; `" + L.tokens[need].text + "` is extra", usage);
+  const std::string place = p.vertex ? "a vertex index: a whole number" : "pixel coordinates: whole numbers";
+  p.x = directive_int(L, L.tokens[i++], usage + "; " + place);
+  if (!p.vertex) p.y = directive_int(L, L.tokens[i++], usage + "; " + place);
+  if (!p.vertex && (p.x >= s_.width || p.y >= s_.height))
+    fail(L.number, L.tokens[i - 2], "pixel (" + std::to_string(p.x) + "," + std::to_string(p.y) + ") is outside the " +
+         std::to_string(s_.width) + "x" + std::to_string(s_.height) + " image", "put @size before @probe, or probe inside");
+  for (int c = 0; c < 4; ++c, ++i) p.rgba[c] = parse_number(L.number, L.tokens[i].col, L.tokens[i].text);
+  const Token& tol = L.tokens[i++];
+  p.tolerance = parse_number(L.number, tol.col, tol.text);
+  if (!(p.tolerance >= 0) || std::isinf(p.tolerance))
+    fail(L.number, tol, "a probe tolerance must be finite and not negative", usage);
+  p.reason = L.tokens[i].text;
+  if (classify_number(p.reason) != NumKind::Bad)
+    fail(L.number, L.tokens[i], "the REASON `" + p.reason + "` is a number", usage);
+  s_.probes.push_back(p);
 }
 
 void Parser::dir_robustness(const Line& L) {

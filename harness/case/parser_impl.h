@@ -131,6 +131,7 @@ class Parser {
   void dir_requires(const Line& L);
   void dir_robustness(const Line& L);
   void dir_mesh(const Line& L);
+  void dir_probe(const Line& L);
   int directive_int(const Line& L, const Token& t, const std::string& what) const;
 
   Scene& s_;

@@ -13,7 +13,6 @@
   X(POLYGON_SMOOTH, "§3.5.6 antialiased polygons") \
   X(MULTISAMPLE, "§3.2.1 multisampling")           \
   X(DITHER, "§4.1.9 dithering")                    \
-  X(DEPTH_TEST, "§4.1.6 the depth buffer test")    \
   X(LINE_STIPPLE, "§3.4.2 line stipple")           \
   X(POLYGON_STIPPLE, "§3.5.5 polygon stipple")     \
   X(POLYGON_OFFSET_FILL, "§3.5.5 polygon offset")  \
@@ -31,10 +30,6 @@
   X(EdgeFlag, "§2.6.2 polygon edges")                                    \
   X(LineStipple, "§3.4.2 line stipple")                                  \
   X(ProvokingVertex, "GL 3.2 §2.18 / EXT_provoking_vertex flat shading") \
-  X(DepthFunc, "§4.1.6 the depth buffer test")                           \
-  X(DepthMask, "§4.2.2 the depth buffer mask")                           \
-  X(ClearDepth, "§4.2.3 clearing the depth buffer")                      \
-  X(PointParameter, "§3.3 point parameters")                             \
   X(RasterPos, "§2.13 the current raster position")                      \
   X(NewList, "§5.4 display lists")                                       \
   X(EndList, "§5.4 display lists")                                       \

@@ -58,6 +58,17 @@ struct ToleranceOverride {
   int line = 0;
 };
 
+// @probe x y r g b a TOLERANCE REASON, or @probe vertex N r g b a TOLERANCE REASON: a value the case
+// itself expects (from a peer suite or a hand calculation), checked on the reference and on GL alike.
+struct Probe {
+  bool vertex = false;      // a feedback vertex's primary colour instead of a pixel
+  int x = 0, y = 0;         // the pixel (row 0 at the bottom); for a vertex probe x is its index
+  float rgba[4] = {0, 0, 0, 0};
+  double tolerance = 0;     // per channel, absolute
+  std::string reason;       // where the expectation comes from, one word
+  int line = 0;
+};
+
 struct Scene {
   std::string file;  // path as given (relative to the repo when run from it)
   std::string name;  // readable id: folder/stem
@@ -67,6 +78,7 @@ struct Scene {
   std::vector<Call> calls;
   Expectations expect;
   std::vector<ToleranceOverride> tolerances;
+  std::vector<Probe> probes;
   std::vector<std::string> requires_;  // "GL 2.1", "GL_ARB_xxx"
   bool expectFail = false;             // *.expect_fail.case: must FAIL against the reference
   std::string text;                    // the file's text, for reports

@@ -1,4 +1,5 @@
 #include "harness/judge/compare.h"
+#include "harness/judge/probe.h"
 
 #include <algorithm>
 #include <cmath>
@@ -487,6 +488,7 @@ CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outp
   }
   if (scene.expect.color) compare_pixel_colors(ref, actual.image, clear, b, out);
   if (scene.expect.image) compare_image_budget(ref.image, actual.image, *scene.expect.image, out);
+  if (!scene.probes.empty()) compare_probes(scene, ref, actual, out);
   return out;
 }
 

@@ -42,6 +42,7 @@ enum CoverageMaskValue : std::uint8_t { kOkEmpty = 0, kOkCovered = 1, kExtra = 2
 
 struct CompareResult {
   LayerResult vertices, coverage, color, image;
+  LayerResult probe;  // the case's @probe expectations, on the reference and on GL (harness/judge/probe.h)
   std::vector<VertexRow> rows;  // every compared value, in comparison order (see failing_first)
   // Image statistics: OIIO compare of ref vs actual, RGBA float; max/mean/rms in 1/255 units.
   double maxError = 0, meanError = 0, rmsError = 0, psnr = 0;
@@ -53,7 +54,7 @@ struct CompareResult {
   std::vector<std::uint8_t> coverageMask;  // CoverageMaskValue per pixel, when coverage ran
   std::vector<std::string> notes;          // e.g. "feedback has no secondary colour: ..."
 
-  bool passed() const { return vertices.pass && coverage.pass && color.pass && image.pass; }
+  bool passed() const { return vertices.pass && coverage.pass && color.pass && image.pass && probe.pass; }
 };
 
 CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b);

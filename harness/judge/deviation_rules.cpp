@@ -207,6 +207,7 @@ PartSet failing_parts(const Scene& scene, const CompareResult& cmp) {
   if (cmp.color.ran && !cmp.color.pass) s |= part_bit(FailurePart::PixelColor);
   if (cmp.image.ran && !cmp.image.pass) s |= part_bit(FailurePart::Image);
   if (scene.expect.noCrash && cmp.nanPixels > 0) s |= part_bit(FailurePart::NaN);
+  if (cmp.probe.ran && !cmp.probe.pass) s |= part_bit(FailurePart::Probe);
   return s;
 }
 

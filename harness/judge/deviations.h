@@ -27,7 +27,8 @@ namespace ff {
   X(Coverage, "coverage")                                                 \
   X(PixelColor, "pixel colours")                                          \
   X(Image, "image budget")                                                \
-  X(NaN, "NaN pixels")
+  X(NaN, "NaN pixels")                                                    \
+  X(Probe, "@probe expectations")
 
 enum class FailurePart : unsigned {
 #define FF_X(id, text) id,

@@ -74,6 +74,10 @@ void dispatch(const Call& in, Sink& s) {
     case Op::ClearColor: s.clear_color(v[0], v[1], v[2], v[3]); break;
     case Op::Clear: s.clear(e[0]); break;
     case Op::BlendFunc: s.blend_func(e[0], e[1]); break;
+    case Op::DepthFunc: s.depth_func(e[0]); break;
+    case Op::DepthMask: s.depth_mask(v[0] != 0); break;
+    case Op::ClearDepth: s.clear_depth(v[0]); break;
+    case Op::PointParameter: s.point_parameterfv(e[0], v); break;
     case Op::EnableClientState: s.enable_client_state(e[0]); break;
     case Op::DisableClientState: s.disable_client_state(e[0]); break;
     case Op::VertexPointer: s.vertex_pointer(to_gl_int(v[0]), e[0], to_gl_int(v[1]), at(in, v[2])); break;

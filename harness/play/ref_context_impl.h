@@ -84,8 +84,12 @@ class RefContextT final : public RefContext, private Sink {
     const float c[4] = {r, g, b, a};
     m().clear_color(c);
   }
-  void clear(gl::Enum) override { m().clear(); }
+  void clear(gl::Enum mask) override { m().clear(mask); }
   void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { m().blend_func(sfactor, dfactor); }
+  void depth_func(gl::Enum func) override { m().depth_func(func); }
+  void depth_mask(bool flag) override { m().depth_mask(flag); }
+  void clear_depth(double d) override { m().clear_depth(d); }
+  void point_parameterfv(gl::Enum pname, const float* v) override { m().point_parameter(pname, v); }
 
   // ---- vertex arrays (§2.8): ArrayElement as the per-vertex calls it stands for; DrawArrays and
   // DrawElements as Begin, one ArrayElement per element, End (their definition in §2.8) ----

@@ -46,6 +46,10 @@ class Sink {
   virtual void clear_color(float r, float g, float b, float a) = 0;
   virtual void clear(gl::Enum mask) = 0;
   virtual void blend_func(gl::Enum sfactor, gl::Enum dfactor) = 0;
+  virtual void depth_func(gl::Enum func) = 0;
+  virtual void depth_mask(bool flag) = 0;
+  virtual void clear_depth(double depth) = 0;
+  virtual void point_parameterfv(gl::Enum pname, const float* v) = 0;  // one value, or three for attenuation
   // Vertex arrays (§2.8): pointers into client memory (the case's @array blocks).
   virtual void enable_client_state(gl::Enum array) = 0;
   virtual void disable_client_state(gl::Enum array) = 0;

@@ -40,7 +40,8 @@ namespace {
                       X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) \
                           X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer)         \
                               X(glColorPointer) X(glArrayElement) X(glDrawArrays) X(glDrawElements)                    \
-                                  X(glDrawRangeElements)
+                                  X(glDrawRangeElements) X(glDepthFunc) X(glDepthMask) X(glClearDepth)      \
+                                      X(glPointParameterfv)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
 
 struct GLFns {
@@ -110,6 +111,10 @@ class GLSink final : public Sink {
   void clear_color(float r, float g, float b, float a) override { gl_.glClearColor(r, g, b, a); }
   void clear(gl::Enum mask) override { gl_.glClear(mask); }
   void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { gl_.glBlendFunc(sfactor, dfactor); }
+  void depth_func(gl::Enum func) override { gl_.glDepthFunc(func); }
+  void depth_mask(bool flag) override { gl_.glDepthMask(flag ? GL_TRUE : GL_FALSE); }
+  void clear_depth(double d) override { gl_.glClearDepth(d); }
+  void point_parameterfv(gl::Enum pname, const float* v) override { gl_.glPointParameterfv(pname, v); }
   // Vertex arrays: the driver's own array paths (§2.8), never an expansion into immediate mode.
   void enable_client_state(gl::Enum a) override { gl_.glEnableClientState(a); }
   void disable_client_state(gl::Enum a) override { gl_.glDisableClientState(a); }
