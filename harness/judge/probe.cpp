@@ -1,5 +1,6 @@
 #include "harness/judge/probe.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 

@@ -3,6 +3,7 @@
 // reference that misses one is a reference failure, reported as such, so the reference is checked
 // independently of itself; GL missing one fails the layer too.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 
