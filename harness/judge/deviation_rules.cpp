@@ -167,6 +167,16 @@ PartSet pred_LineGrazeFragment(const RuleInput& in) {
   return kRasterParts;
 }
 
+PartSet pred_PointDistanceEyeZ(const RuleInput& in) {
+  // GL 2.1 §3.3: d is the eye-coordinate distance from the eye to the vertex; a driver that takes
+  // |z_eye| instead differs wherever b or c weighs d and a point lies off the eye's z axis.
+  const bool weighed = draws(in.scene, {gl::POINTS}) && any_call(in.scene, [](const Call& c) {
+                         return c.op == Op::PointParameter && !c.e.empty() && c.e[0] == gl::POINT_DISTANCE_ATTENUATION &&
+                                c.v.size() >= 3 && (c.v[1] != 0 || c.v[2] != 0);
+                       });
+  return weighed ? kRasterParts : 0;
+}
+
 struct PredicateRow {
   std::string_view name;
   PartSet (*fn)(const RuleInput&);

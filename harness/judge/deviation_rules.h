@@ -33,7 +33,9 @@ namespace ff {
   X(LineGrazeFragment, "line-graze-fragment",                                                           \
     "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")            \
   X(IntegerNormalConversion, "integer-normal-conversion",                                               \
-    "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)")
+    "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)") \
+  X(PointDistanceEyeZ, "point-distance-eye-z",                                                          \
+    "points under a distance attenuation with b or c non-zero; only coverage, pixel colours or image fail")
 
 enum class DeviationPredicate {
 #define FF_X(id, name, what) id,
