@@ -48,10 +48,6 @@
   X(ClearColor, false, parse_clear_color, 4, 4)             \
   X(Clear, false, parse_clear, 0, 0)                        \
   X(BlendFunc, false, parse_blend_func, 0, 0)               \
-  X(DepthFunc, false, parse_depth_func, 0, 0)               \
-  X(DepthMask, false, parse_depth_mask, 1, 1)               \
-  X(ClearDepth, false, parse_clear_depth, 1, 1)             \
-  X(PointParameter, false, parse_point_param, 1, 3, 0, 0)   \
   X(EnableClientState, false, parse_client_state, 0, 0)     \
   X(DisableClientState, false, parse_client_state, 0, 0)    \
   X(VertexPointer, false, parse_pointer, 3, 3)              \
@@ -61,7 +57,11 @@
   X(ArrayElement, true, parse_array_element, 1, 1)          \
   X(DrawArrays, false, parse_draw_arrays, 2, 2)             \
   X(DrawElements, false, parse_draw_elements, 2, 2)         \
-  X(DrawRangeElements, false, parse_draw_elements, 4, 4)
+  X(DrawRangeElements, false, parse_draw_elements, 4, 4)    \
+  X(DepthFunc, false, parse_depth_func, 0, 0)               \
+  X(DepthMask, false, parse_depth_mask, 1, 1)               \
+  X(ClearDepth, false, parse_clear_depth, 1, 1)             \
+  X(PointParameter, false, parse_point_param, 1, 3, 0, 0)
 
 namespace ff {
 
