@@ -17,7 +17,7 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                        ClientArray = 1ull << 15, ArrayType = 1ull << 16, IndexType = 1ull << 17,
                        BufferTarget = 1ull << 18, BufferUsage = 1ull << 19, DepthFunc = 1ull << 20,
                        Provoking = 1ull << 21, ListMode = 1ull << 22, AttribBit = 1ull << 23,
-                       ClientAttribBit = 1ull << 24;
+                       ClientAttribBit = 1ull << 24, PointParam = 1ull << 25;
 }  // namespace arg
 
 // The one list of the suite's enums: X(NAME, VALUE, KINDS) for GL_NAME; Y(IDENT, NAME, VALUE, KINDS)
@@ -27,11 +27,11 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
 #define FF_GL_ENUMS(X, Y)                                                                                               \
   /* Begin modes (§2.6.1) */                                                                                           \
   X(POINTS, 0x0000, arg::BeginMode)                                                                                     \
-  X(LINES, 0x0001, arg::BeginMode) X(LINE_LOOP, 0x0002, arg::BeginMode) X(LINE_STRIP, 0x0003, arg::BeginMode)           \
-      X(TRIANGLES, 0x0004, arg::BeginMode) X(TRIANGLE_STRIP, 0x0005, arg::BeginMode)                                    \
-          X(TRIANGLE_FAN, 0x0006, arg::BeginMode) X(QUADS, 0x0007, arg::BeginMode)                                      \
-              X(QUAD_STRIP, 0x0008, arg::BeginMode)                                                                     \
-                  X(POLYGON, 0x0009, arg::BeginMode) /* Faces and orientation (§2.14.1, §3.5.1) */                    \
+  X(LINES, 0x0001, arg::BeginMode)                                                                                      \
+  X(LINE_LOOP, 0x0002, arg::BeginMode) X(LINE_STRIP, 0x0003, arg::BeginMode) X(TRIANGLES, 0x0004, arg::BeginMode)       \
+      X(TRIANGLE_STRIP, 0x0005, arg::BeginMode) X(TRIANGLE_FAN, 0x0006, arg::BeginMode)                                 \
+          X(QUADS, 0x0007, arg::BeginMode) X(QUAD_STRIP, 0x0008, arg::BeginMode)                                        \
+              X(POLYGON, 0x0009, arg::BeginMode) /* Faces and orientation (§2.14.1, §3.5.1) */                        \
       X(FRONT, 0x0404, arg::Face) X(BACK, 0x0405, arg::Face) X(FRONT_AND_BACK, 0x0408, arg::Face) X(CW, 0x0900,         \
                                                                                                     arg::Orientation)   \
           X(CCW, 0x0901, arg::Orientation) /* Capabilities (glEnable) the reference models; see docs/case-format.md */  \
@@ -50,7 +50,7 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                               COLOR_SUM, 0x8458,                                                                        \
                               arg::Cap) /* Pinned off by the harness and refused in cases (harness/case/refused.h) */   \
       X(DITHER, 0x0BD0, arg::None) X(LINE_SMOOTH, 0x0B20, arg::None) X(POINT_SMOOTH, 0x0B10, arg::None)                 \
-          X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None) X(DEPTH_TEST, 0x0B71, arg::None) X(    \
+          X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None) X(DEPTH_TEST, 0x0B71, arg::Cap) X(     \
               LINE_STIPPLE, 0x0B24, arg::None) /* Vertex arrays (§2.8): client arrays, component types, index types */ \
       X(VERTEX_ARRAY, 0x8074, arg::ClientArray) X(NORMAL_ARRAY, 0x8075, arg::ClientArray)                               \
           X(COLOR_ARRAY, 0x8076, arg::ClientArray) X(SECONDARY_COLOR_ARRAY, 0x845E, arg::ClientArray)                   \
@@ -87,29 +87,33 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                       X(COPY_PIXEL_TOKEN, 0x0706, arg::None)                                                            \
                           X(LINE_RESET_TOKEN, 0x0707, arg::None) /* Clear mask bits (§4.2.3): a bitfield, not an       \
                                                                     enumerant (COLOR_BUFFER_BIT shares 0x4000) */       \
-      X(DEPTH_BUFFER_BIT, 0x0100, arg::ClearBit | arg::AttribBit) X(                                                    \
-          COLOR_BUFFER_BIT, 0x4000,                                                                                     \
-          arg::ClearBit | arg::AttribBit) /* Blending (§4.1.8): the modelled factors, and GL 2.1's one equation    \
-                                             without ARB_imaging */                                                  \
+      X(DEPTH_BUFFER_BIT, 0x0100, arg::ClearBit | arg::AttribBit)                                                       \
+          X(COLOR_BUFFER_BIT, 0x4000, arg::ClearBit | arg::AttribBit) /* Blending (§4.1.8): the modelled factors, and  \
+                                                                         GL 2.1's one equation without ARB_imaging */                                                                                                 \
       X(ZERO, 0, arg::BlendFactor) X(ONE, 1, arg::BlendFactor) X(SRC_ALPHA, 0x0302, arg::BlendFactor)                   \
           X(ONE_MINUS_SRC_ALPHA, 0x0303, arg::BlendFactor) X(FUNC_ADD, 0x8006, arg::None) /* Queries */                 \
-      X(SUBPIXEL_BITS, 0x0D50, arg::None) X(MAX_LIGHTS, 0x0D31, arg::None) X(CLAMP_VERTEX_COLOR, 0x891A, arg::None) \
-      /* Display lists (§5.4) */                                                                                        \
-      X(COMPILE, 0x1300, arg::ListMode) X(COMPILE_AND_EXECUTE, 0x1301, arg::ListMode)                                   \
-      /* Attribute groups (§6.1.14): the PushAttrib mask bits whose state the reference models */                       \
+      X(SUBPIXEL_BITS, 0x0D50, arg::None) X(MAX_LIGHTS, 0x0D31, arg::None)                                              \
+          X(CLAMP_VERTEX_COLOR, 0x891A, arg::None) /* Display lists (§5.4) */                                          \
+      X(COMPILE, 0x1300, arg::ListMode)                                                                                 \
+          X(COMPILE_AND_EXECUTE, 0x1301,                                                                                \
+            arg::ListMode) /* Attribute groups (§6.1.14): the PushAttrib mask bits whose state the reference models */ \
       X(CURRENT_BIT, 0x00000001, arg::AttribBit) X(POINT_BIT, 0x00000002, arg::AttribBit)                               \
-      X(LINE_BIT, 0x00000004, arg::AttribBit) X(POLYGON_BIT, 0x00000008, arg::AttribBit)                                \
-      X(LIGHTING_BIT, 0x00000040, arg::AttribBit) X(FOG_BIT, 0x00000080, arg::AttribBit)                                \
-      X(VIEWPORT_BIT, 0x00000800, arg::AttribBit) X(TRANSFORM_BIT, 0x00001000, arg::AttribBit)                          \
-      X(ENABLE_BIT, 0x00002000, arg::AttribBit) X(SCISSOR_BIT, 0x00080000, arg::AttribBit)                              \
-      X(ALL_ATTRIB_BITS, 0xFFFFFFFF, arg::AttribBit)                                                                    \
-      X(CLIENT_VERTEX_ARRAY_BIT, 0x00000002, arg::ClientAttribBit)                                                      \
-      X(CLIENT_ALL_ATTRIB_BITS, 0xFFFFFFFF, arg::ClientAttribBit)                                                       \
-      /* Buffer objects (§2.9) */                                                                                       \
+          X(LINE_BIT, 0x00000004, arg::AttribBit) X(POLYGON_BIT, 0x00000008, arg::AttribBit)                            \
+              X(LIGHTING_BIT, 0x00000040, arg::AttribBit) X(FOG_BIT, 0x00000080, arg::AttribBit)                        \
+                  X(VIEWPORT_BIT, 0x00000800, arg::AttribBit) X(TRANSFORM_BIT, 0x00001000, arg::AttribBit)              \
+                      X(ENABLE_BIT, 0x00002000, arg::AttribBit) X(SCISSOR_BIT, 0x00080000, arg::AttribBit)              \
+                          X(ALL_ATTRIB_BITS, 0xFFFFFFFF, arg::AttribBit) X(CLIENT_VERTEX_ARRAY_BIT, 0x00000002,         \
+                                                                           arg::ClientAttribBit)                        \
+                              X(CLIENT_ALL_ATTRIB_BITS, 0xFFFFFFFF, arg::ClientAttribBit) /* Buffer objects (§2.9) */  \
       X(ARRAY_BUFFER, 0x8892, arg::BufferTarget) X(ELEMENT_ARRAY_BUFFER, 0x8893, arg::BufferTarget)                     \
-      X(STREAM_DRAW, 0x88E0, arg::BufferUsage) X(STATIC_DRAW, 0x88E4, arg::BufferUsage)                                 \
-      X(DYNAMIC_DRAW, 0x88E8, arg::BufferUsage)                                                                         \
-      X(MAX_ATTRIB_STACK_DEPTH, 0x0D35, arg::None) X(MAX_CLIENT_ATTRIB_STACK_DEPTH, 0x0D3B, arg::None)
+          X(STREAM_DRAW, 0x88E0, arg::BufferUsage) X(STATIC_DRAW, 0x88E4, arg::BufferUsage)                             \
+              X(DYNAMIC_DRAW, 0x88E8, arg::BufferUsage) X(MAX_ATTRIB_STACK_DEPTH, 0x0D35, arg::None)                    \
+                  X(MAX_CLIENT_ATTRIB_STACK_DEPTH, 0x0D3B, arg::None) /* Depth test (§4.1.6) */                        \
+      X(NEVER, 0x0200, arg::DepthFunc) X(LESS, 0x0201, arg::DepthFunc) X(EQUAL, 0x0202, arg::DepthFunc)                 \
+          X(LEQUAL, 0x0203, arg::DepthFunc) X(GREATER, 0x0204, arg::DepthFunc) X(NOTEQUAL, 0x0205, arg::DepthFunc)      \
+              X(GEQUAL, 0x0206, arg::DepthFunc) X(ALWAYS, 0x0207, arg::DepthFunc) /* Point parameters (§3.3) */        \
+      X(POINT_SIZE_MIN, 0x8126, arg::PointParam) X(POINT_SIZE_MAX, 0x8127, arg::PointParam)                             \
+          X(POINT_FADE_THRESHOLD_SIZE, 0x8128, arg::PointParam) X(POINT_DISTANCE_ATTENUATION, 0x8129, arg::PointParam)
 
 #define FF_GL_ENUM_CONST(name, value, kinds) inline constexpr Enum name = value;
 #define FF_GL_ENUM_CONST_Y(ident, name, value, kinds) inline constexpr Enum ident = value;

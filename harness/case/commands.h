@@ -66,7 +66,11 @@
   X(PushClientAttrib, false, parse_push_attrib, 0, 0)       \
   X(PopClientAttrib, false, parse_pop_attrib, 0, 0)         \
   X(BindBuffer, false, parse_bind_buffer, 1, 1)             \
-  X(BufferData, false, parse_buffer_data, 0, 0)
+  X(BufferData, false, parse_buffer_data, 0, 0)             \
+  X(DepthFunc, false, parse_depth_func, 0, 0)               \
+  X(DepthMask, false, parse_depth_mask, 1, 1)               \
+  X(ClearDepth, false, parse_clear_depth, 1, 1)             \
+  X(PointParameter, false, parse_point_param, 1, 3, 0, 0)
 
 namespace ff {
 

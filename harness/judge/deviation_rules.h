@@ -37,7 +37,9 @@ namespace ff {
   X(IntegerNormalConversion, "integer-normal-conversion",                                                 \
     "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)") \
   X(ColorSumUnclamped, "color-sum-unclamped",                                                             \
-    "COLOR_SUM or separate specular, GL's image holds a value above 1, and only pixel colours fail")
+    "COLOR_SUM or separate specular, GL's image holds a value above 1, and only pixel colours fail")      \
+  X(PointDistanceEyeZ, "point-distance-eye-z",                                                            \
+    "points under a distance attenuation with b or c non-zero; only coverage, pixel colours or image fail")
 
 enum class DeviationPredicate {
 #define FF_X(id, name, what) id,

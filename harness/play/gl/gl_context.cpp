@@ -30,20 +30,20 @@ FF_GL_ENUMS(FF_SAME_ENUM, FF_SAME_ENUM_Y)
 namespace {
 
 // ---- The GL entry points the player uses, fetched per context. ----
-#define FF_GL_REQUIRED(X)                                                                                              \
-  X(glEnable)                                                                                                          \
-  X(glDisable) X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace)       \
-      X(glCullFace) X(glShadeModel) X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode)       \
-          X(glLoadIdentity) X(glLoadMatrixf) X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho)      \
-              X(glFrustum) X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)    \
-                  X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)                \
-                      X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) \
-                          X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer)         \
-                              X(glColorPointer) X(glArrayElement) X(glDrawArrays) X(glDrawElements)                    \
-                                  X(glDrawRangeElements)                                                       \
-                                      X(glNewList) X(glEndList) X(glCallList) X(glPushAttrib) X(glPopAttrib)   \
-                                          X(glPushClientAttrib) X(glPopClientAttrib) X(glBindBuffer)           \
-                                              X(glBufferData)
+#define FF_GL_REQUIRED(X)                                                                                             \
+  X(glEnable)                                                                                                         \
+  X(glDisable)                                                                                                        \
+  X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace) X(glCullFace)     \
+      X(glShadeModel) X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity)  \
+          X(glLoadMatrixf) X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum)          \
+              X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane) X(glPointSize) \
+                  X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish) \
+                      X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) X(glEnableClientState)      \
+                          X(glDisableClientState) X(glVertexPointer) X(glNormalPointer) X(glColorPointer)             \
+                              X(glArrayElement) X(glDrawArrays) X(glDrawElements) X(glDrawRangeElements) X(glNewList) \
+                                  X(glEndList) X(glCallList) X(glPushAttrib) X(glPopAttrib) X(glPushClientAttrib)     \
+                                      X(glPopClientAttrib) X(glBindBuffer) X(glBufferData) X(glDrawRangeElements)     \
+                                          X(glDepthFunc) X(glDepthMask) X(glClearDepth) X(glPointParameterfv)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
 
 struct GLFns {
@@ -60,9 +60,9 @@ GLFns load_gl(GLPlatform& p) {
 #undef FF_GL_LOAD
 #define FF_GL_CHECK(name) \
   if (!f.name) throw std::runtime_error("GL entry point " #name " not found");
-      FF_GL_REQUIRED(FF_GL_CHECK)
+  FF_GL_REQUIRED(FF_GL_CHECK)
 #undef FF_GL_CHECK
-          return f;
+  return f;
 }
 
 // Real GL as a Sink: each entry point 1:1 onto the context's GL (dispatch() decodes the calls).
@@ -113,6 +113,10 @@ class GLSink final : public Sink {
   void clear_color(float r, float g, float b, float a) override { gl_.glClearColor(r, g, b, a); }
   void clear(gl::Enum mask) override { gl_.glClear(mask); }
   void blend_func(gl::Enum sfactor, gl::Enum dfactor) override { gl_.glBlendFunc(sfactor, dfactor); }
+  void depth_func(gl::Enum func) override { gl_.glDepthFunc(func); }
+  void depth_mask(bool flag) override { gl_.glDepthMask(flag ? GL_TRUE : GL_FALSE); }
+  void clear_depth(double d) override { gl_.glClearDepth(d); }
+  void point_parameterfv(gl::Enum pname, const float* v) override { gl_.glPointParameterfv(pname, v); }
   // Vertex arrays: the driver's own array paths (§2.8), never an expansion into immediate mode.
   void enable_client_state(gl::Enum a) override { gl_.glEnableClientState(a); }
   void disable_client_state(gl::Enum a) override { gl_.glDisableClientState(a); }
