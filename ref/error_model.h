@@ -26,6 +26,7 @@ struct ErrorBounds {
   double position = 0;  // window x/y, pixels
   double depth = 0;     // window z
   double gradient = 0;  // largest colour change per pixel along a drawn primitive (for the pixel layer)
+  double clipW = 0;     // clip w (feedback's 4th coordinate, the raster position's w), absolute
   std::string derivation;
   // Draws with a vertex whose colour is a tie (ref/vertex_bounds.h): their colours are not compared.
   std::vector<int> colorTieDraws;
@@ -34,6 +35,7 @@ struct ErrorBounds {
     position = std::max(position, o.position);
     depth = std::max(depth, o.depth);
     gradient = std::max(gradient, o.gradient);
+    clipW = std::max(clipW, o.clipW);
     if (derivation.find(o.derivation) == std::string::npos)
       derivation += (derivation.empty() ? "" : "; ") + o.derivation;
     for (int d : o.colorTieDraws)
@@ -100,6 +102,7 @@ inline ErrorBounds tier_bounds(const ErrorBounds& gl, double opEps, int subpixel
   b.position = std::max(0.0, gl.position - std::ldexp(1.0, -subpixelBits)) * k;
   b.depth = std::max(0.0, gl.depth - std::ldexp(1.0, -24)) * k;
   b.gradient = gl.gradient;
+  b.clipW = gl.clipW * k;
   b.colorTieDraws = gl.colorTieDraws;
   b.derivation = "tier: (" + gl.derivation + ") with 1e-5 -> " + std::to_string(opEps) + ", no conversion, no snapping";
   return b;

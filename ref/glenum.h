@@ -81,6 +81,8 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
               X(STACK_UNDERFLOW, 0x0504, arg::None) /* Feedback (§5.3) */                                              \
       X(RENDER, 0x1C00, arg::None) X(FEEDBACK, 0x1C01, arg::None)                                                       \
           Y(FB_4D_COLOR_TEXTURE, 4D_COLOR_TEXTURE, 0x0604, arg::None) X(PASS_THROUGH_TOKEN, 0x0700, arg::None)          \
+          Y(FB_2D, 2D, 0x0600, arg::None) Y(FB_3D, 3D, 0x0601, arg::None) Y(FB_3D_COLOR, 3D_COLOR, 0x0602, arg::None)  \
+          Y(FB_3D_COLOR_TEXTURE, 3D_COLOR_TEXTURE, 0x0603, arg::None) /* the other feedback types (Table 5.2) */      \
               X(POINT_TOKEN, 0x0701, arg::None) X(LINE_TOKEN, 0x0702, arg::None) X(POLYGON_TOKEN, 0x0703, arg::None)    \
                   X(BITMAP_TOKEN, 0x0704, arg::None) X(DRAW_PIXEL_TOKEN, 0x0705, arg::None)                             \
                       X(COPY_PIXEL_TOKEN, 0x0706, arg::None)                                                            \

@@ -23,6 +23,8 @@
 #include "ref/raster_line.h"
 #include "ref/raster_point.h"
 #include "ref/raster_polygon.h"
+#include "ref/raster_pos.h"
+#include "ref/out_vertex.h"
 #include "ref/simd_machine.h"
 #include "ref/state.h"
 #include "ref/vertex_bounds.h"
@@ -214,16 +216,28 @@ class Machine {
   void secondary_color(float r, float g, float b) { current_.secondary = Vec4<S>(S(r), S(g), S(b), S(1)); }
 
   void begin(gl::Enum mode) {
-    mode_ = mode;
     verts_.clear();
     batch_.reset();
-    features_ = derive_features(lighting_);
+    begin_state(mode);
     drawFeatures_.push_back(features_);
+  }
+  // What a draw (or a raster position, a point) fixes at its start.
+  void begin_state(gl::Enum mode) {
+    mode_ = mode;
+    features_ = derive_features(lighting_);
     bounds_.merge(color_floor_bounds(features_));
     absModelview_ = abs_matrix(modelview_.top().m);
     absProjection_ = abs_matrix(projection_.top().m);
     anyClipPlane_ = false;
     for (bool on : clipPlanes_.enabled) anyClipPlane_ = anyClipPlane_ || on;
+  }
+
+  // §2.13 (ref/raster_pos.h): processed as a vertex of a point, then point-clipped.
+  void raster_pos(float x, float y, float z, float w) {
+    begin_state(gl::POINTS);
+    const Vec4<S> obj = Vec4<S>(S(x), S(y), S(z), S(w));
+    out_.rasterPos.push_back(
+        raster_record(process_vertex(obj), obj, clipPlanes_, viewport_, depthRange_, absModelview_, absProjection_));
   }
 
   void vertex(float x, float y, float z, float w) {
@@ -395,6 +409,8 @@ class Machine {
     const double c[4] = {Traits<S>::to_double(pv.clip.x), Traits<S>::to_double(pv.clip.y),
                          Traits<S>::to_double(pv.clip.z), Traits<S>::to_double(pv.clip.w)};
     const bool inside = c[3] > 0 && std::fabs(c[0]) <= c[3] && std::fabs(c[1]) <= c[3] && std::fabs(c[2]) <= c[3];
+    // Clip w: the transform's k·ε·|P||M||obj|, plus a clip lerp's for the vertices clipping generates.
+    bounds_.clipW = std::max(bounds_.clipW, (errmodel::kOpsTransform + errmodel::kOpsClip) * errmodel::kEps * mc[3]);
     const int bits = opt_.variants.subpixelBits;
     if (inside) {
       const WindowBound wb =
@@ -474,20 +490,6 @@ class Machine {
     p[3] = static_cast<float>(Traits<S>::to_double(c.w));
   }
 
-  OutVertex to_out(const WindowVertex<S>& w) const {
-    OutVertex o;
-    o.x = Traits<S>::to_double(w.win.x);
-    o.y = Traits<S>::to_double(w.win.y);
-    o.z = Traits<S>::to_double(w.win.z);
-    o.w = Traits<S>::to_double(w.w);
-    const S* c[2] = {&w.color.x, &w.secondary.x};
-    for (int k = 0; k < 4; ++k) {
-      o.color[k] = Traits<S>::to_double(c[0][k]);
-      o.secondary[k] = Traits<S>::to_double(c[1][k]);
-    }
-    return o;
-  }
-
   // §2.14.7 flat shading: every vertex takes the provoking vertex's colours.
   // §2.6.1 primitive assembly; the provoking vertex per Table 2.2 (last for points/lines/strips/fans,
   // first for POLYGON).
@@ -549,7 +551,7 @@ class Machine {
     const WindowVertex<S>* pre = batch_.window_for(index, userPlanes);
     if (!pre && !clip_point(p, clipPlanes_)) return;
     WindowVertex<S> w = pre ? *pre : window(p, false);
-    out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
+    out_.primitives.push_back({PrimKind::Point, {to_out_vertex(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
     const PixelBox fb{0, 0, out_.image.width, out_.image.height};  // loops clamped to the framebuffer
     for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
@@ -568,7 +570,7 @@ class Machine {
     if (flat_) apply_flat(a, b);
     if (!clip_line(a, b, clipPlanes_, opt_.variants.mutant == Mutant::ClipFromFarEndpoint)) return;
     WindowVertex<S> wa = window(a, false), wb = window(b, false);
-    out_.primitives.push_back({PrimKind::Line, {to_out(wa), to_out(wb)}, drawIndex_});
+    out_.primitives.push_back({PrimKind::Line, {to_out_vertex(wa), to_out_vertex(wb)}, drawIndex_});
     track_gradient(wa, wb);
     const Mutant m = opt_.variants.mutant;
     const bool slide = m == Mutant::BresenhamTruncated || m == Mutant::BresenhamXOnly;
@@ -635,7 +637,7 @@ class Machine {
       for (size_t i = 0; i < clipped.size(); ++i) win[i] = window(clipped[i], true);
     for (size_t i = 0; i < win.size(); ++i) track_gradient(win[i], win[(i + 1) % win.size()]);
     OutPrimitive prim{PrimKind::Polygon, {}, drawIndex_};
-    for (const auto& w : win) prim.v.push_back(to_out(w));
+    for (const auto& w : win) prim.v.push_back(to_out_vertex(w));
     out_.primitives.push_back(std::move(prim));
     coverage_.begin_primitive();  // one polygon writes each pixel at most once, however it is split
     const bool phong = phong_shaded();

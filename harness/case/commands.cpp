@@ -226,6 +226,14 @@ void parse_begin(Parser& p, Args& a, Call& c) {
   p.beginLine = a.line().number;
 }
 
+// §2.13: RasterPos is not allowed between Begin and End (the table's INSIDE_BEGIN says so).
+void parse_raster_pos(Parser&, Args& a, Call& c) {
+  a.usage("RasterPos x y [z [w]]");
+  c.v = a.numbers(2);
+  if (a.more()) c.v.push_back(a.number());
+  if (a.more()) c.v.push_back(a.number());
+}
+
 void parse_end(Parser& p, Args& a, Call&) {
   a.usage("End");
   if (!p.openBegin)

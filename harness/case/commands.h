@@ -57,7 +57,8 @@
   X(ArrayElement, true, parse_array_element, 1, 1)          \
   X(DrawArrays, false, parse_draw_arrays, 2, 2)             \
   X(DrawElements, false, parse_draw_elements, 2, 2)         \
-  X(DrawRangeElements, false, parse_draw_elements, 4, 4)
+  X(DrawRangeElements, false, parse_draw_elements, 4, 4)    \
+  X(RasterPos, false, parse_raster_pos, 2, 4, 0, 1)
 
 namespace ff {
 

@@ -64,7 +64,14 @@ void Parser::dir_size(const Line& L) {
   sizeLine_ = L.number;
 }
 
-constexpr std::string_view kExpectNames[] = {"vertices", "coverage", "color", "image", "defined"};
+constexpr std::string_view kExpectNames[] = {"vertices", "coverage",  "color",   "image",
+                                             "defined",  "rasterpos", "feedback"};
+// §5.3 Table 5.2's feedback types, as @expect feedback spells them.
+constexpr std::pair<std::string_view, gl::Enum> kFeedbackTypes[] = {{"2D", gl::FB_2D},
+                                                                    {"3D", gl::FB_3D},
+                                                                    {"3D_COLOR", gl::FB_3D_COLOR},
+                                                                    {"3D_COLOR_TEXTURE", gl::FB_3D_COLOR_TEXTURE},
+                                                                    {"4D_COLOR_TEXTURE", gl::FB_4D_COLOR_TEXTURE}};
 
 void Parser::dir_expect(const Line& L) {
   if (L.tokens.size() < 2)
@@ -80,7 +87,20 @@ void Parser::dir_expect(const Line& L) {
       s_.expect.color = true;
     else if (t.text == "defined")
       s_.expect.noCrash = true;
-    else if (t.text == "image")
+    else if (t.text == "rasterpos")
+      s_.expect.rasterPos = true;
+    else if (t.text == "feedback") {
+      std::vector<std::string_view> types;
+      for (const auto& [name, e] : kFeedbackTypes) types.push_back(name);
+      const std::string usage = "expected: @expect feedback " + join(types, "|");
+      if (s_.expect.feedbackType) fail(L.number, t, "second `@expect feedback`", "one feedback type per case");
+      if (i + 1 >= L.tokens.size()) fail(L.number, t.end(), "`@expect feedback` without a type", "feedback", usage);
+      const Token& ty = L.tokens[++i];
+      for (const auto& [name, e] : kFeedbackTypes)
+        if (ty.text == name) s_.expect.feedbackType = e;
+      if (!s_.expect.feedbackType)
+        fail(L.number, ty, "unknown feedback type `" + ty.text + "`", suggest(ty.text, types) + usage);
+    } else if (t.text == "image")
       return dir_expect_image(L, i + 1);
     else {
       fail(L.number, t, "unknown expectation `" + t.text + "`",

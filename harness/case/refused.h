@@ -35,7 +35,6 @@
   X(DepthMask, "§4.2.2 the depth buffer mask")                           \
   X(ClearDepth, "§4.2.3 clearing the depth buffer")                      \
   X(PointParameter, "§3.3 point parameters")                             \
-  X(RasterPos, "§2.13 the current raster position")                      \
   X(NewList, "§5.4 display lists")                                       \
   X(EndList, "§5.4 display lists")                                       \
   X(CallList, "§5.4 display lists")                                      \

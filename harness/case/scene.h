@@ -48,6 +48,8 @@ struct Expectations {
   bool color = false;                // @expect color   (colour of covered pixels)
   std::optional<FuzzyBudget> image;  // @expect image fuzzy maxDifference=a-b totalPixels=c-d
   bool noCrash = false;              // @expect defined  (robustness: a defined verdict only)
+  bool rasterPos = false;            // @expect rasterpos  (the raster position after each RasterPos, §2.13)
+  gl::Enum feedbackType = 0;         // @expect feedback TYPE  (a feedback pass of that type, §5.3); 0: none
 };
 
 // @tolerance NAME VALUE reason...   (NAME: color, position, depth; in the unit documented)

@@ -190,7 +190,7 @@ std::string golden_text(const Golden& g, const std::string& imageRecord) {
   t += std::string("tier ") + g.tier + "\n";
   t += std::string("size ") + std::to_string(g.out.image.width) + " " + std::to_string(g.out.image.height) + "\n";
   t += std::string("bounds ") + hex_double(g.bounds.color) + " " + hex_double(g.bounds.position) + " " +
-       hex_double(g.bounds.depth) + " " + hex_double(g.bounds.gradient) + "\n";
+       hex_double(g.bounds.depth) + " " + hex_double(g.bounds.gradient) + " " + hex_double(g.bounds.clipW) + "\n";
   t += std::string("derivation ") + one_line(g.bounds.derivation) + "\n";
   t += std::string("color-ties ") + std::to_string(g.bounds.colorTieDraws.size());
   for (int d : g.bounds.colorTieDraws) t += " " + std::to_string(d);
@@ -213,6 +213,14 @@ std::string golden_text(const Golden& g, const std::string& imageRecord) {
       }
       t += "\n";
     }
+  }
+  t += std::string("raster ") + std::to_string(g.out.rasterPos.size()) + "\n";
+  for (const RasterPosRecord& r : g.out.rasterPos) {
+    t += std::string("r ") + (r.valid ? "1" : "0");
+    for (const double* a : {r.pos, r.color, r.secondary})
+      for (int k = 0; k < 4; ++k) t += " " + hex_double(a[k]);
+    for (double d : {r.distance, r.zDistance, r.wBound, r.distanceBound}) t += " " + hex_double(d);
+    t += "\n";
   }
   t += rle_record("coverage", g.out.coverage);
   t += rle_record("writers", g.out.writers);
@@ -255,7 +263,10 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
       throw fail(std::string("bad count '") + excerpt(t) + "'");
     return static_cast<size_t>(v);
   };
-  if (next("ffconform-golden") != std::to_string(kGoldenFormat)) throw fail("unsupported golden format");
+  // Format 3 (no clip-w bound, no raster record) stays readable: its cases use neither.
+  const std::string format = next("ffconform-golden");
+  if (format != std::to_string(kGoldenFormat) && format != "3") throw fail("unsupported golden format");
+  const bool v3 = format == "3";
   g.caseName = next("case");
   g.inputHash = next("input-hash");
   g.refVersion = next("ref-version");
@@ -270,7 +281,8 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
   const size_t pixels = size_t(g.out.image.width) * g.out.image.height;
   g.out.image.rgba.assign(pixels * 4, 0.0f);
   auto b = words(next("bounds"));
-  if (b.size() != 4) throw fail("bounds needs 4 numbers");
+  if (b.size() != (v3 ? 4u : 5u)) throw fail(v3 ? "bounds needs 4 numbers" : "bounds needs 5 numbers");
+  if (!v3) g.bounds.clipW = num(b[4]);
   g.bounds.color = num(b[0]);
   g.bounds.position = num(b[1]);
   g.bounds.depth = num(b[2]);
@@ -305,6 +317,23 @@ Golden parse_golden_text(const std::string& text, const std::string& where, std:
       prim.v.push_back(o);
     }
     g.out.primitives.push_back(std::move(prim));
+  }
+  const size_t nr = v3 ? 0 : count(next("raster"));
+  for (size_t i = 0; i < nr; ++i) {
+    auto v = words(next("r"));
+    if (v.size() != 17 || (v[0] != "0" && v[0] != "1")) throw fail("r needs valid (0/1) and 16 numbers");
+    RasterPosRecord r;
+    r.valid = v[0] == "1";
+    for (int k = 0; k < 4; ++k) {
+      r.pos[k] = num(v[1 + k]);
+      r.color[k] = num(v[5 + k]);
+      r.secondary[k] = num(v[9 + k]);
+    }
+    r.distance = num(v[13]);
+    r.zDistance = num(v[14]);
+    r.wBound = num(v[15]);
+    r.distanceBound = num(v[16]);
+    g.out.rasterPos.push_back(r);
   }
   // A run-length record of per-pixel values no larger than maxValue (rle_record).
   auto rle = [&](const char* key, size_t maxValue, auto& out) {

@@ -5,18 +5,20 @@
 // Layout: golden/cases/<folder>/<stem>.golden (text) and, when the image has a non-zero pixel,
 // golden/cases/<folder>/<stem>.exr (OpenEXR float RGBA, ZIP, top row first as viewers expect).
 // Text format (one record per line, every double a C99 hex float, "0"/"1" for 0 and 1):
-//   ffconform-golden 1
+//   ffconform-golden 4                               (format 3, without clip-w and raster, is read too)
 //   case <name>
 //   input-hash fnv1a64:<16 hex digits over the case text, then each call's op, enums and float bits>
 //   ref-version <kRefVersion>
 //   tier <tier>
 //   size <w> <h>
-//   bounds <color> <position> <depth> <gradient>
+//   bounds <color> <position> <depth> <gradient> <clipW>
 //   derivation <text to end of line>
 //   errors <n> <e1> ... <en>                          (GL error enums, decimal)
 //   primitives <n>
 //   p <kind 0-3> <drawIndex> <nverts>                  then nverts lines:
 //   v <x> <y> <z> <w> <r> <g> <b> <a> <sr> <sg> <sb> <sa>
+//   raster <n>                                          then n lines (one per RasterPos, §2.13):
+//   r <valid 0|1> <x> <y> <z> <w> <r> <g> <b> <a> <sr> <sg> <sb> <sa> <distance> <|z_e|> <w bound> <distance bound>
 //   coverage <nruns>                                    then lines of runs "<class>:<count>" (class 0 MustNot, 1 May, 2
 //   Near, 3 Must) writers <nruns>                                     then runs "<n>:<count>": Outputs::writers (0-255)
 //   image none | image exr <stem>.exr | image hex <npixels>   then "<x> <y> <r> <g> <b> <a>" lines (hex)
@@ -38,7 +40,7 @@ namespace ff {
 // then stale until re-blessed. Format changes bump kGoldenFormat instead (the history of both is in
 // the commit log). Coverage class 2 = Near, 3 = Must.
 inline constexpr std::string_view kRefVersion = "3";
-inline constexpr int kGoldenFormat = 3;
+inline constexpr int kGoldenFormat = 4;
 // Limits on what is read back: the text file's size (a golden of the documented mesh maximum, about
 // 790,000 vertices of ~280 bytes, is ~220 MB) and the image side (the parser's @size range).
 inline constexpr std::size_t kMaxGoldenBytes = std::size_t{256} << 20;

@@ -53,13 +53,25 @@ VertexRow value_row(int prim, int vert, const char* field, double ref, double ac
 
 // Window x, y (position bound), z (depth bound), primary RGBA (colour bound). Feedback carries
 // no secondary colour (§5.3, GL_4D_COLOR_TEXTURE reports the primary only).
+// A typed feedback pass (b.fields) reports fewer or more of them: w against the clip-w bound, and the
+// texture coordinates s t r q, which the reference knows exactly ((0,0,0,1), bound 0).
 void vertex_rows(const OutVertex& r, const OutVertex& a, int prim, int vert, const CompareBounds& b,
                  std::vector<VertexRow>& rows) {
-  rows.push_back(value_row(prim, vert, "x", r.x, a.x, b.position));
-  rows.push_back(value_row(prim, vert, "y", r.y, a.y, b.position));
-  rows.push_back(value_row(prim, vert, "z", r.z, a.z, b.depth));
+  const VertexFields& f = b.fields;
+  auto add = [&](const char* name, double rv, double av, double bound) {
+    rows.push_back(value_row(prim, vert, "", rv, av, bound));
+    rows.back().field = std::string(f.prefix) + name;
+  };
+  add("x", r.x, a.x, b.position);
+  add("y", r.y, a.y, b.position);
+  if (f.z) add("z", r.z, a.z, b.depth);
+  if (f.w) add("w", r.w, a.w, b.clipW);
   static const char* kChannel[4] = {"r", "g", "b", "a"};
-  for (int c = 0; c < 4; ++c) rows.push_back(value_row(prim, vert, kChannel[c], r.color[c], a.color[c], b.color));
+  static const char* kTex[4] = {"s", "t", "p", "q"};  // "p" for r: "r" names red
+  if (f.color)
+    for (int c = 0; c < 4; ++c) add(kChannel[c], r.color[c], a.color[c], b.color);
+  if (f.tex)
+    for (int c = 0; c < 4; ++c) add(kTex[c], r.tex[c], a.tex[c], 0.0);
 }
 
 // A candidate alignment's quality: fewer failures first, then the larger worst margin.
@@ -265,6 +277,12 @@ bool pixel_covered(const float* rgba, const float clear[4]) {
   return false;
 }
 
+VertexRow bounded_row(int prim, int vert, const std::string& field, double ref, double actual, double bound) {
+  VertexRow r = value_row(prim, vert, "", ref, actual, bound);
+  r.field = field;
+  return r;
+}
+
 std::vector<VertexRow> failing_first(const std::vector<VertexRow>& rows) {
   std::vector<VertexRow> v = rows;
   std::stable_partition(v.begin(), v.end(), [](const VertexRow& r) { return !r.pass; });
@@ -311,7 +329,7 @@ void compare_vertices(const Outputs& ref, const Outputs& actual, const CompareBo
       out.notes.push_back("draw " + std::to_string(d) + ": its colour is a tie under §2.1.1's precision; not compared");
     }
   }
-  if (has_secondary(ref.primitives))
+  if (has_secondary(ref.primitives) && b.fields.color)
     out.notes.push_back(
         "feedback has no secondary colour: vertex colours compare the primary only; "
         "the image layers see primary + secondary");
@@ -472,6 +490,8 @@ CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outp
     out.diff = abs_diff(ref.image, actual.image);
   }
   if (scene.expect.vertices) compare_vertices(ref, actual, b, out);
+  if (scene.expect.rasterPos) compare_raster_pos(scene, ref, actual, b, out);
+  if (scene.expect.feedbackType) compare_feedback(scene, ref, actual, b, out);
   if (both && !same_size(ref.image, actual.image)) {  // always a failure, whatever the case expects
     const std::string why = image_problem(ref.image, actual.image);
     fail_layer(out.image, why);

@@ -12,10 +12,19 @@
 
 namespace ff {
 
+// Which values of a vertex a stream comparison looks at: the vertices layer's x y z RGBA, or what one
+// feedback type reports (§5.3, Table 5.2); the rows' field names then carry `prefix` ("fb.x").
+struct VertexFields {
+  bool z = true, w = false, color = true, tex = false;
+  const char* prefix = "";
+};
+
 struct CompareBounds {
   double color = 0;                  // per channel, absolute, for vertex colours (includes ½ LSB conversion)
   double position = 0;               // window x/y, pixels
   double depth = 0;                  // window z
+  double clipW = 0;                  // clip w (feedback 4D, raster position)
+  VertexFields fields{};             // what compare_vertices compares
   double pixelColor = 0;             // per channel for covered pixels (vertex bound + interpolation slack)
   std::string derivation;            // one line: which terms contributed
   std::vector<int> colorTieDraws{};  // draws whose colours are a tie (ref/vertex_bounds.h): not compared
@@ -24,7 +33,7 @@ struct CompareBounds {
 // One compared value. diff = actual - ref; margin = bound - |diff| (negative: failed by that much).
 struct VertexRow {
   int prim = 0, vert = 0;  // reference primitive index (after fan split) and vertex within it
-  std::string field;       // "x","y","z","r","g","b","a"
+  std::string field;       // "x","y","z","r","g","b","a"; "fb.x"... (feedback layer); "raster.x"... (raster layer)
   double ref = 0, actual = 0, diff = 0, bound = 0, margin = 0;
   bool pass = true;
 };
@@ -42,7 +51,8 @@ enum CoverageMaskValue : std::uint8_t { kOkEmpty = 0, kOkCovered = 1, kExtra = 2
 
 struct CompareResult {
   LayerResult vertices, coverage, color, image;
-  std::vector<VertexRow> rows;  // every compared value, in comparison order (see failing_first)
+  LayerResult rasterPos, feedback;  // @expect rasterpos, @expect feedback TYPE
+  std::vector<VertexRow> rows;      // every compared value, in comparison order (see failing_first)
   // Image statistics: OIIO compare of ref vs actual, RGBA float; max/mean/rms in 1/255 units.
   double maxError = 0, meanError = 0, rmsError = 0, psnr = 0;
   int maxX = -1, maxY = -1;
@@ -53,7 +63,9 @@ struct CompareResult {
   std::vector<std::uint8_t> coverageMask;  // CoverageMaskValue per pixel, when coverage ran
   std::vector<std::string> notes;          // e.g. "feedback has no secondary colour: ..."
 
-  bool passed() const { return vertices.pass && coverage.pass && color.pass && image.pass; }
+  bool passed() const {
+    return vertices.pass && coverage.pass && color.pass && image.pass && rasterPos.pass && feedback.pass;
+  }
 };
 
 CompareResult compare_outputs(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b);
@@ -64,6 +76,12 @@ void compare_coverage(const Outputs& ref, const Image& actual, const float clear
 void compare_pixel_colors(const Outputs& ref, const Image& actual, const float clear[4], const CompareBounds& b,
                           CompareResult& out);
 void compare_image_budget(const Image& ref, const Image& actual, const FuzzyBudget& budget, CompareResult& out);
+// harness/judge/compare_raster.cpp: the raster state after each RasterPos (§2.13).
+void compare_raster_pos(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b,
+                        CompareResult& out);
+// harness/judge/compare_feedback.cpp: the token stream of a feedback pass of the scene's type (§5.3).
+void compare_feedback(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b,
+                      CompareResult& out);
 
 // The clear colour in effect at the scene's last Clear call (ClearColor values clamped to [0,1],
 // §4.2.3); (0,0,0,0), GL's initial value, when the scene sets none.
@@ -72,6 +90,9 @@ void scene_clear_color(const Scene& scene, float out[4]);
 // GL's pixel counts as covered when any channel differs from the clear colour. With the suite's
 // convention (clear to 0,0,0,0, draw with alpha 1) that is "alpha > 0 or any channel non-zero".
 bool pixel_covered(const float* rgba, const float clear[4]);
+
+// One compared value (bound inclusive; both NaN match; one NaN fails with margin -inf).
+VertexRow bounded_row(int prim, int vert, const std::string& field, double ref, double actual, double bound);
 
 // Rows with pass == false first, each group in its original order.
 std::vector<VertexRow> failing_first(const std::vector<VertexRow>& rows);

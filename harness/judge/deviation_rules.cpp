@@ -194,15 +194,27 @@ std::vector<std::string> deviation_predicate_names() {
 
 PartSet failing_parts(const Scene& scene, const CompareResult& cmp) {
   PartSet s = 0;
-  long failingRows = 0;
+  long failingRows = 0, failingFeedbackRows = 0;
   for (const VertexRow& r : cmp.rows) {
     if (r.pass) continue;
-    ++failingRows;
-    if (is_colour_field(r.field)) s |= part_bit(FailurePart::VertexColor);
-    if (is_position_field(r.field)) s |= part_bit(FailurePart::VertexPosition);
+    if (r.field.rfind("raster.", 0) == 0) {
+      s |= part_bit(FailurePart::RasterPos);
+      continue;
+    }
+    // The feedback layer's values are vertex values too (fb.x, fb.r, ...): a rule about vertex colours
+    // covers both layers, since both read feedback (§5.3).
+    const bool feedback = r.field.rfind("fb.", 0) == 0;
+    const std::string field = feedback ? r.field.substr(3) : r.field;
+    ++(feedback ? failingFeedbackRows : failingRows);
+    if (is_colour_field(field)) s |= part_bit(FailurePart::VertexColor);
+    if (is_position_field(field) || field == "w") s |= part_bit(FailurePart::VertexPosition);
+    if (field == "s" || field == "t" || field == "p" || field == "q") s |= part_bit(FailurePart::VertexStructure);
   }
   if (cmp.vertices.ran && !cmp.vertices.pass && cmp.vertices.failures > failingRows)
     s |= part_bit(FailurePart::VertexStructure);
+  if (cmp.feedback.ran && !cmp.feedback.pass && cmp.feedback.failures > failingFeedbackRows)
+    s |= part_bit(FailurePart::VertexStructure);
+  if (cmp.rasterPos.ran && !cmp.rasterPos.pass) s |= part_bit(FailurePart::RasterPos);
   if (cmp.coverage.ran && !cmp.coverage.pass) s |= part_bit(FailurePart::Coverage);
   if (cmp.color.ran && !cmp.color.pass) s |= part_bit(FailurePart::PixelColor);
   if (cmp.image.ran && !cmp.image.pass) s |= part_bit(FailurePart::Image);

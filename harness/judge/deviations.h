@@ -27,6 +27,7 @@ namespace ff {
   X(Coverage, "coverage")                                                 \
   X(PixelColor, "pixel colours")                                          \
   X(Image, "image budget")                                                \
+  X(RasterPos, "raster position")                                         \
   X(NaN, "NaN pixels")
 
 enum class FailurePart : unsigned {

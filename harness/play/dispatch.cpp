@@ -47,6 +47,7 @@ void dispatch(const Call& in, Sink& s) {
     case Op::Color: s.color4f(v[0], v[1], v[2], v[3]); break;
     case Op::SecondaryColor: s.secondary_color3f(v[0], v[1], v[2]); break;
     case Op::Vertex: s.vertex4f(v[0], v[1], v[2], v[3]); break;
+    case Op::RasterPos: s.raster_pos4f(v[0], v[1], v[2], v[3]); break;
     case Op::Begin: s.begin(e[0]); break;
     case Op::End: s.end(); break;
     case Op::MatrixMode: s.matrix_mode(e[0]); break;

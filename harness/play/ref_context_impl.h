@@ -52,6 +52,7 @@ class RefContextT final : public RefContext, private Sink {
   }
   void secondary_color3f(float r, float g, float b) override { m().secondary_color(r, g, b); }
   void vertex4f(float x, float y, float z, float w) override { m().vertex(x, y, z, w); }
+  void raster_pos4f(float x, float y, float z, float w) override { m().raster_pos(x, y, z, w); }
   void begin(gl::Enum mode) override { m().begin(mode); }
   void end() override { m().end(); }
   void matrix_mode(gl::Enum mode) override { m().matrix_mode(mode); }

@@ -23,6 +23,7 @@ class Sink {
   virtual void color4f(float r, float g, float b, float a) = 0;
   virtual void secondary_color3f(float r, float g, float b) = 0;
   virtual void vertex4f(float x, float y, float z, float w) = 0;
+  virtual void raster_pos4f(float x, float y, float z, float w) = 0;  // §2.13
   virtual void begin(gl::Enum mode) = 0;
   virtual void end() = 0;
   virtual void matrix_mode(gl::Enum mode) = 0;

@@ -159,7 +159,8 @@ json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rul
   if (c.file != "cases/" + c.caseName + ".case") d["f"] = text(c.file);
   json layers = json::array();
   const std::pair<const char*, const LayerResult*> ls[] = {
-      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"colour", &c.cmp.color}, {"image", &c.cmp.image}};
+      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage},   {"colour", &c.cmp.color},
+      {"image", &c.cmp.image},       {"rasterpos", &c.cmp.rasterPos}, {"feedback", &c.cmp.feedback}};
   for (auto& [name, l] : ls)
     if (l->ran) layers.push_back(layer(name, *l));
   d["layers"] = layers;

@@ -89,7 +89,9 @@ json compare_json(const CompareResult& c) {
            {{"vertices", layer_json(c.vertices)},
             {"coverage", layer_json(c.coverage)},
             {"color", layer_json(c.color)},
-            {"image", layer_json(c.image)}}},
+            {"image", layer_json(c.image)},
+            {"rasterpos", layer_json(c.rasterPos)},
+            {"feedback", layer_json(c.feedback)}}},
           {"stats",
            {{"haveImageStats", c.haveImageStats},
             {"maxError", num(c.maxError)},
@@ -112,6 +114,8 @@ CompareResult compare_of(const json& j) {
   c.coverage = layer_of(L.at("coverage"));
   c.color = layer_of(L.at("color"));
   c.image = layer_of(L.at("image"));
+  if (L.contains("rasterpos")) c.rasterPos = layer_of(L.at("rasterpos"));  // older results.json have neither
+  if (L.contains("feedback")) c.feedback = layer_of(L.at("feedback"));
   const json& s = j.at("stats");
   c.haveImageStats = get_or(s, "haveImageStats", false);
   c.maxError = num_at(s, "maxError"), c.meanError = num_at(s, "meanError"), c.rmsError = num_at(s, "rmsError");
@@ -245,7 +249,8 @@ void case_properties(std::ostringstream& x, const CaseResult& c) {
   if (!verdict_is_failure(c.verdict)) return;
   std::ostringstream p;
   const std::pair<const char*, const LayerResult*> layers[] = {
-      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"color", &c.cmp.color}, {"image", &c.cmp.image}};
+      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage},   {"color", &c.cmp.color},
+      {"image", &c.cmp.image},       {"rasterpos", &c.cmp.rasterPos}, {"feedback", &c.cmp.feedback}};
   bool anyFailed = false;
   for (auto& [name, l] : layers)
     if (l->ran && !l->pass) {
@@ -273,7 +278,8 @@ std::string failure_text(const CaseResult& c) {
   std::ostringstream t;
   if (!c.message.empty()) t << c.message << "\n";
   const std::pair<const char*, const LayerResult*> layers[] = {
-      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage}, {"color", &c.cmp.color}, {"image", &c.cmp.image}};
+      {"vertices", &c.cmp.vertices}, {"coverage", &c.cmp.coverage},   {"color", &c.cmp.color},
+      {"image", &c.cmp.image},       {"rasterpos", &c.cmp.rasterPos}, {"feedback", &c.cmp.feedback}};
   for (auto& [name, l] : layers)
     if (l->ran) t << name << ": " << (l->pass ? "pass" : "FAIL") << ": " << l->summary << "\n";
   int shown = 0;

@@ -34,6 +34,7 @@ CompareBounds bounds_for(const ref::ErrorBounds& e, const Scene& s) {
   b.color = e.color;
   b.position = e.position;
   b.depth = e.depth;
+  b.clipW = e.clipW;
   // The colour layer compares only pixels one primitive may write, with §3.4.1's t (and §3.5.1's
   // barycentrics) at the fragment's own centre. 1.5 pixels of colour gradient stays as slack because
   // §3.4.2 "replicates" wide-line fragments, which may mean each replica carries its column's data

@@ -126,6 +126,16 @@ void write_body(Writer& w, const Outputs& o) {
   for (Coverage c : o.coverage) w.u8(static_cast<std::uint8_t>(c));
   w.u32(static_cast<std::uint32_t>(o.writers.size()));
   for (std::uint8_t n : o.writers) w.u8(n);
+  w.u32(static_cast<std::uint32_t>(o.rasterPos.size()));
+  for (const RasterPosRecord& p : o.rasterPos) {
+    w.u8(p.valid ? 1 : 0);
+    for (const double* a : {p.pos, p.color, p.secondary})
+      for (int k = 0; k < 4; ++k) w.f64(a[k]);
+    for (double d : {p.distance, p.zDistance, p.wBound, p.distanceBound}) w.f64(d);
+  }
+  w.u32(o.feedbackType);
+  w.u32(static_cast<std::uint32_t>(o.feedback.size()));
+  for (float f : o.feedback) w.f32(f);
   w.u32(static_cast<std::uint32_t>(o.glErrors.size()));
   for (std::uint32_t e : o.glErrors) w.u32(e);
   w.u32(static_cast<std::uint32_t>(o.info.size()));
@@ -172,6 +182,21 @@ void read_body(Reader& r, Outputs& o) {
   }
   const std::uint32_t writers = r.count(1, "writer counts");
   for (std::uint32_t i = 0; i < writers; ++i) o.writers.push_back(r.u8());
+  const std::uint32_t rasters = r.count(1 + 16 * 8, "raster positions");
+  for (std::uint32_t i = 0; i < rasters; ++i) {
+    RasterPosRecord p;
+    const std::uint8_t valid = r.u8();
+    if (valid > 1) throw Malformed("raster position valid flag " + std::to_string(valid));
+    p.valid = valid == 1;
+    for (double* a : {p.pos, p.color, p.secondary})
+      for (int k = 0; k < 4; ++k) a[k] = r.f64();
+    for (double* d : {&p.distance, &p.zDistance, &p.wBound, &p.distanceBound}) *d = r.f64();
+    o.rasterPos.push_back(p);
+  }
+  o.feedbackType = r.u32();
+  const std::uint32_t fb = r.count(4, "feedback floats");
+  o.feedback.resize(fb);
+  for (float& f : o.feedback) f = r.f32();
   const std::uint32_t errs = r.count(4, "glErrors");
   for (std::uint32_t i = 0; i < errs; ++i) o.glErrors.push_back(r.u32());
   const std::uint32_t infos = r.count(8, "info pairs");
@@ -221,8 +246,8 @@ std::string unframed(const char (&magic)[4], const std::string& bytes) {
   return bytes.substr(12, n);
 }
 
-constexpr char kSceneMagic[4] = {'F', 'F', 'S', '1'};
-constexpr char kRefMagic[4] = {'F', 'F', 'R', '1'};
+constexpr char kSceneMagic[4] = {'F', 'F', 'S', '2'};
+constexpr char kRefMagic[4] = {'F', 'F', 'R', '2'};
 
 }  // namespace
 
@@ -232,6 +257,7 @@ std::string serialize_scene(const Scene& s) {
   w.str(s.name);
   w.i32(s.width);
   w.i32(s.height);
+  w.u32(s.expect.feedbackType);  // the only expectation that changes what GL is asked to produce
   w.u32(static_cast<std::uint32_t>(s.calls.size()));
   // An array block (Call::data, shared by the calls that point into it) travels once: its number, then
   // its bytes the first time it is met; 0 for a call without one.
@@ -264,6 +290,7 @@ bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err) {
     s.name = r.str();
     s.width = r.i32();
     s.height = r.i32();
+    s.expect.feedbackType = r.u32();
     const std::uint32_t n = r.count(21, "calls");  // op + two counts + line + column + block number
     s.calls.reserve(n);
     std::vector<std::shared_ptr<const std::vector<std::uint8_t>>> blocks;
@@ -297,7 +324,7 @@ bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err) {
 std::string serialize_ref_answer(const Outputs& out, const ref::ErrorBounds& b, const ref::Magnitudes& m,
                                  const std::string& note) {
   Writer w;
-  for (double d : {b.color, b.position, b.depth, b.gradient}) w.f64(d);
+  for (double d : {b.color, b.position, b.depth, b.gradient, b.clipW}) w.f64(d);
   w.str(b.derivation);
   w.u32(static_cast<std::uint32_t>(b.colorTieDraws.size()));
   for (int d : b.colorTieDraws) w.u32(static_cast<std::uint32_t>(d));
@@ -317,6 +344,7 @@ bool deserialize_ref_answer(const std::string& bytes, Outputs& out, ref::ErrorBo
     b.position = r.f64();
     b.depth = r.f64();
     b.gradient = r.f64();
+    b.clipW = r.f64();
     b.derivation = r.str();
     const std::uint32_t ties = r.u32();
     if (ties > r.left() / 4) throw Malformed("colour-tie count " + std::to_string(ties) + " beyond the answer");

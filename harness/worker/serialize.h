@@ -1,6 +1,7 @@
 // Outputs <-> bytes, for the pipe between a GL worker child and the parent.
 // Format (little-endian, kSerializeVersion): "FFOUT\0" magic, u32 version, u64 body length, body, u64 FNV-1a
-// of the body. Body: primitives, image, coverage, writers, glErrors, info, each count-prefixed. Doubles and
+// of the body. Body: primitives, image, coverage, writers, raster positions, feedback type and buffer, glErrors,
+// info, each count-prefixed. Doubles and
 // floats travel as their bit patterns, so values round-trip exactly (NaN payloads included).
 #pragma once
 #include <string>
@@ -12,7 +13,7 @@
 
 namespace ff {
 
-inline constexpr unsigned kSerializeVersion = 2;  // coverage class 2 = Near, 3 = Must
+inline constexpr unsigned kSerializeVersion = 3;  // 3: raster positions and the typed feedback buffer
 
 std::string serialize(const Outputs& out);
 
@@ -21,13 +22,13 @@ std::string serialize(const Outputs& out);
 // and says what was wrong in `err` (e.g. "truncated: body needs 812 bytes, 400 left").
 bool deserialize(const std::string& bytes, Outputs& out, std::string& err);
 
-// A scene's name, file, size and calls (what play() needs), for a long-lived worker's requests.
-// Frame: "FFS1", u64 body length, body, u64 FNV-1a of the body. Same checks as deserialize().
+// A scene's name, file, size, feedback type and calls (what play() needs), for a long-lived worker's requests.
+// Frame: "FFS2", u64 body length, body, u64 FNV-1a of the body. Same checks as deserialize().
 std::string serialize_scene(const Scene& s);
 bool deserialize_scene(const std::string& bytes, Scene& s, std::string& err);
 
 // The reference's answer from its contained child: Outputs, error bounds and a one-line note
-// (where it came from). Frame "FFR1" as above.
+// (where it came from). Frame "FFR2" as above (bounds with clip w).
 // The magnitudes (ref/precision_bound.h) travel too, for the loose bound.
 std::string serialize_ref_answer(const Outputs& out, const ref::ErrorBounds& b, const ref::Magnitudes& m,
                                  const std::string& note);

@@ -60,7 +60,7 @@ bool read_exact(int fd, char* p, std::size_t n) {
   return true;
 }
 
-// One request: serialize_scene's frame, "FFS1" + u64 length + body + u64 checksum.
+// One request: serialize_scene's frame, "FFS2" + u64 length + body + u64 checksum.
 bool read_request(int fd, std::string& req) {
   req.assign(12, '\0');
   if (!read_exact(fd, req.data(), 12)) return false;

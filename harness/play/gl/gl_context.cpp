@@ -30,17 +30,18 @@ FF_GL_ENUMS(FF_SAME_ENUM, FF_SAME_ENUM_Y)
 namespace {
 
 // ---- The GL entry points the player uses, fetched per context. ----
-#define FF_GL_REQUIRED(X)                                                                                              \
-  X(glEnable)                                                                                                          \
-  X(glDisable) X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace)       \
-      X(glCullFace) X(glShadeModel) X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode)       \
-          X(glLoadIdentity) X(glLoadMatrixf) X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho)      \
-              X(glFrustum) X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane)    \
-                  X(glPointSize) X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString)                \
-                      X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) \
-                          X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer)         \
-                              X(glColorPointer) X(glArrayElement) X(glDrawArrays) X(glDrawElements)                    \
-                                  X(glDrawRangeElements)
+#define FF_GL_REQUIRED(X)                                                                                             \
+  X(glEnable)                                                                                                         \
+  X(glDisable)                                                                                                        \
+  X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace) X(glCullFace)     \
+      X(glShadeModel) X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity)  \
+          X(glLoadMatrixf) X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum)          \
+              X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane) X(glPointSize) \
+                  X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish) \
+                      X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) X(glEnableClientState)      \
+                          X(glDisableClientState) X(glVertexPointer) X(glNormalPointer) X(glColorPointer)             \
+                              X(glArrayElement) X(glDrawArrays) X(glDrawElements) X(glDrawRangeElements)              \
+                                  X(glRasterPos4f) X(glGetFloatv) X(glGetBooleanv)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
 
 struct GLFns {
@@ -57,9 +58,9 @@ GLFns load_gl(GLPlatform& p) {
 #undef FF_GL_LOAD
 #define FF_GL_CHECK(name) \
   if (!f.name) throw std::runtime_error("GL entry point " #name " not found");
-      FF_GL_REQUIRED(FF_GL_CHECK)
+  FF_GL_REQUIRED(FF_GL_CHECK)
 #undef FF_GL_CHECK
-          return f;
+  return f;
 }
 
 // Real GL as a Sink: each entry point 1:1 onto the context's GL (dispatch() decodes the calls).
@@ -82,6 +83,7 @@ class GLSink final : public Sink {
     if (gl_.glSecondaryColor3f) gl_.glSecondaryColor3f(r, g, b);
   }
   void vertex4f(float x, float y, float z, float w) override { gl_.glVertex4f(x, y, z, w); }
+  void raster_pos4f(float x, float y, float z, float w) override { gl_.glRasterPos4f(x, y, z, w); }
   void begin(gl::Enum mode) override { gl_.glBegin(mode); }
   void end() override { gl_.glEnd(); }
   void matrix_mode(gl::Enum mode) override { gl_.glMatrixMode(mode); }
@@ -168,7 +170,24 @@ void pin_state(const GLFns& gl, int width, int height) {
 struct ErrorSink {
   std::vector<std::uint32_t>* errors = nullptr;
   std::vector<std::pair<std::string, std::string>>* info = nullptr;
+  std::vector<RasterPosRecord>* raster = nullptr;  // the raster state after each RasterPos, when given
 };
+
+// §6.1.2 / Table 6.5: the five raster-position values the state tables list, as GL reports them.
+RasterPosRecord query_raster_pos(const GLFns& gl) {
+  RasterPosRecord r;
+  GLboolean valid = GL_FALSE;
+  GLfloat pos[4] = {0, 0, 0, 0}, color[4] = {0, 0, 0, 0}, secondary[4] = {0, 0, 0, 0}, distance = 0;
+  gl.glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
+  gl.glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+  gl.glGetFloatv(GL_CURRENT_RASTER_COLOR, color);
+  gl.glGetFloatv(GL_CURRENT_RASTER_SECONDARY_COLOR, secondary);
+  gl.glGetFloatv(GL_CURRENT_RASTER_DISTANCE, &distance);
+  r.valid = valid == GL_TRUE;
+  for (int k = 0; k < 4; ++k) r.pos[k] = pos[k], r.color[k] = color[k], r.secondary[k] = secondary[k];
+  r.distance = distance;
+  return r;
+}
 
 // Plays the calls; with markDraws, a glPassThrough(k) precedes the k-th Begin so feedback tells
 // which draw produced which primitive. glGetError after every call outside Begin/End.
@@ -185,6 +204,7 @@ void replay(const GLFns& gl, const std::vector<Call>& calls, bool markDraws, Err
       inBegin = c.op == Op::Begin;
     }
     dispatch(c, glSink);
+    if (c.op == Op::RasterPos && sink.raster) sink.raster->push_back(query_raster_pos(gl));
     if (c.op == Op::End) inBegin = false;
     if (!inBegin) drain_errors(gl, sink.errors, sink.info, i, c);
   }
@@ -222,10 +242,15 @@ class GLContext final : public Context {
     height_ = height;
     calls_.clear();
   }
+  void feedback_type(gl::Enum type) override { feedbackType_ = type; }
   void call(const Call& c) override { calls_.push_back(c); }
   Outputs finish() override {
     Outputs out;
-    out.primitives = feedback_pass();
+    out.primitives = parse_feedback(feedback_pass(GL_4D_COLOR_TEXTURE));
+    if (feedbackType_) {
+      out.feedbackType = feedbackType_;
+      out.feedback = feedback_pass(feedbackType_);
+    }
     render_pass(out);
     return out;
   }
@@ -238,17 +263,20 @@ class GLContext final : public Context {
     return gl;
   }
 
-  // Pass 1 (§5.3): feedback mode; grows the buffer and replays again on overflow.
-  std::vector<OutPrimitive> feedback_pass() {
+  // Pass 1 (§5.3): feedback mode of `type`; grows the buffer and replays again on overflow.
+  std::vector<float> feedback_pass(GLenum type) {
     std::size_t size = 4096 + 8 * calls_.size();  // a guess; each overflow quadruples it
     for (;;) {
       GLFns gl = fresh_context();
       std::vector<GLfloat> buf(size);
-      gl.glFeedbackBuffer(static_cast<GLsizei>(size), GL_4D_COLOR_TEXTURE, buf.data());
+      gl.glFeedbackBuffer(static_cast<GLsizei>(size), type, buf.data());
       gl.glRenderMode(GL_FEEDBACK);
       replay(gl, calls_, true, {});
       const GLint n = gl.glRenderMode(GL_RENDER);
-      if (n >= 0) return parse_feedback(buf.data(), static_cast<std::size_t>(n));
+      if (n >= 0) {
+        buf.resize(static_cast<std::size_t>(n));
+        return buf;
+      }
       if (size >= (std::size_t{1} << 28)) throw std::runtime_error("feedback buffer overflow beyond 2^28 floats");
       size *= 4;
     }
@@ -257,7 +285,7 @@ class GLContext final : public Context {
   // Pass 2: normal rendering, errors recorded, image read back after glFinish.
   void render_pass(Outputs& out) {
     GLFns gl = fresh_context();
-    replay(gl, calls_, false, {&out.glErrors, &out.info});
+    replay(gl, calls_, false, {&out.glErrors, &out.info, &out.rasterPos});
     gl.glFinish();
     out.image.width = width_;
     out.image.height = height_;
@@ -291,6 +319,7 @@ class GLContext final : public Context {
   BackendSpec spec_;
   std::unique_ptr<GLPlatform> platform_;
   int width_ = 64, height_ = 64;
+  GLenum feedbackType_ = 0;
   std::vector<Call> calls_;
 };
 
@@ -331,6 +360,10 @@ class FeedbackReader {
 };
 
 }  // namespace
+
+std::vector<OutPrimitive> parse_feedback(const std::vector<float>& buf) {
+  return parse_feedback(buf.data(), buf.size());
+}
 
 std::vector<OutPrimitive> parse_feedback(const float* buf, std::size_t count) {
   std::vector<OutPrimitive> prims;

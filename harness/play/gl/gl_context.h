@@ -42,6 +42,7 @@ std::unique_ptr<GLPlatform> make_egl_platform(const BackendSpec&);
 // vertex is window x y z, clip w, RGBA, then s t r q (ignored). PASS_THROUGH_TOKEN v sets the drawIndex
 // of what follows to v. Throws std::runtime_error on an unknown token or a block cut short.
 std::vector<OutPrimitive> parse_feedback(const float* buf, std::size_t count);
+std::vector<OutPrimitive> parse_feedback(const std::vector<float>& buf);
 
 // The rotation part M of gluLookAt (column-major, ready for glMultMatrixf), from
 // eye, centre, up = v[0..8]: f = normalize(centre - eye), s = normalize(f x normalize(up)),
