@@ -23,11 +23,11 @@ struct CompareBounds {
   double color = 0;                  // per channel, absolute, for vertex colours (includes ½ LSB conversion)
   double position = 0;               // window x/y, pixels
   double depth = 0;                  // window z
-  double clipW = 0;                  // clip w (feedback 4D, raster position)
-  VertexFields fields{};             // what compare_vertices compares
   double pixelColor = 0;             // per channel for covered pixels (vertex bound + interpolation slack)
   std::string derivation;            // one line: which terms contributed
   std::vector<int> colorTieDraws{};  // draws whose colours are a tie (ref/vertex_bounds.h): not compared
+  double clipW = 0;                  // clip w (feedback 4D_COLOR_TEXTURE)
+  VertexFields fields{};             // what compare_vertices compares
 };
 
 // One compared value. diff = actual - ref; margin = bound - |diff| (negative: failed by that much).

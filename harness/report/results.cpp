@@ -128,8 +128,10 @@ CompareResult compare_of(const json& j) {
 }
 
 json bounds_json(const CompareBounds& b) {
-  return {{"color", num(b.color)},           {"position", num(b.position)}, {"depth", num(b.depth)},
-          {"pixelColor", num(b.pixelColor)}, {"derivation", b.derivation},  {"colorTieDraws", b.colorTieDraws}};
+  return {{"color", num(b.color)},      {"position", num(b.position)},
+          {"depth", num(b.depth)},      {"pixelColor", num(b.pixelColor)},
+          {"derivation", b.derivation}, {"colorTieDraws", b.colorTieDraws},
+          {"clipW", num(b.clipW)}};
 }
 
 CompareBounds bounds_of(const json& j) {
@@ -138,7 +140,8 @@ CompareBounds bounds_of(const json& j) {
                        num_at(j, "depth"),
                        num_at(j, "pixelColor"),
                        get_or<std::string>(j, "derivation", ""),
-                       get_or(j, "colorTieDraws", std::vector<int>{})};
+                       get_or(j, "colorTieDraws", std::vector<int>{}),
+                       j.contains("clipW") ? num_at(j, "clipW") : 0.0};
 }
 
 // ---- CaseResult <-> JSON -----------------------------------------------------------------------
