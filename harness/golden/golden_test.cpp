@@ -46,6 +46,16 @@ void expect_identical(const Outputs& a, const Outputs& b) {
   EXPECT_EQ(a.coverage, b.coverage);
   EXPECT_EQ(a.writers, b.writers);
   EXPECT_EQ(a.glErrors, b.glErrors);
+  ASSERT_EQ(a.rasterPos.size(), b.rasterPos.size());
+  for (size_t i = 0; i < a.rasterPos.size(); ++i) {
+    const RasterPosRecord &p = a.rasterPos[i], &q = b.rasterPos[i];
+    EXPECT_EQ(p.valid, q.valid);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_TRUE(same_bits(p.pos[k], q.pos[k]) && same_bits(p.color[k], q.color[k]) &&
+                  same_bits(p.secondary[k], q.secondary[k]));
+    EXPECT_TRUE(same_bits(p.distance, q.distance) && same_bits(p.zDistance, q.zDistance) &&
+                same_bits(p.wBound, q.wBound) && same_bits(p.distanceBound, q.distanceBound));
+  }
   ASSERT_EQ(a.image.width, b.image.width);
   ASSERT_EQ(a.image.height, b.image.height);
   ASSERT_EQ(a.image.rgba.size(), b.image.rgba.size());
@@ -88,6 +98,10 @@ Outputs awkward_outputs(int w, int h, bool denseImage) {
     o.primitives.push_back(prim);
   }
   o.glErrors = {0x0500, 0x0503};
+  RasterPosRecord rp;
+  rp.valid = false;
+  rp.pos[0] = 1.0 / 3, rp.color[3] = -0.0, rp.distance = 1e300, rp.distanceBound = 0x1p-30;
+  o.rasterPos = {rp, RasterPosRecord{}};
   o.image.width = w;
   o.image.height = h;
   o.image.rgba.assign(size_t(w) * h * 4, 0.0f);

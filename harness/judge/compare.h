@@ -62,6 +62,7 @@ struct CompareResult {
   Image diff;                              // |ref-actual| per channel (for heatmaps)
   std::vector<std::uint8_t> coverageMask;  // CoverageMaskValue per pixel, when coverage ran
   std::vector<std::string> notes;          // e.g. "feedback has no secondary colour: ..."
+  long lineResetMismatches = 0;            // feedback layer: segments with the other of LINE / LINE_RESET_TOKEN
 
   bool passed() const {
     return vertices.pass && coverage.pass && color.pass && image.pass && rasterPos.pass && feedback.pass;

@@ -162,7 +162,9 @@ void compare_feedback(const Scene& scene, const Outputs& ref, const Outputs& act
   if (!marksInOrder)
     p.problems.push_back(std::to_string(p.passThrough.size()) + " PASS_THROUGH_TOKENs for " +
                          std::to_string(modes.size()) + " draws, or out of order");
+  const std::size_t before = p.problems.size();
   check_line_resets(modes, p, p.problems);
+  out.lineResetMismatches = static_cast<long>(p.problems.size() - before);
 
   CompareBounds fb = b;
   fb.fields = VertexFields{t.coords >= 3, t.coords == 4, t.color, t.tex, "fb."};

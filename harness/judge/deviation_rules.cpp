@@ -167,6 +167,23 @@ PartSet pred_LineGrazeFragment(const RuleInput& in) {
   return kRasterParts;
 }
 
+PartSet pred_FeedbackNoLineReset(const RuleInput& in) {
+  // GL 2.1 §5.3: LINE_RESET_TOKEN "is returned whenever the line stipple pattern is reset", and §3.4.2 resets
+  // it at each Begin and before every segment of LINES, whether or not LINE_STIPPLE is enabled.
+  return draws(in.scene, {gl::LINES, gl::LINE_STRIP, gl::LINE_LOOP}) ? part_bit(FailurePart::LineResetToken) : 0;
+}
+
+PartSet pred_RasterDistW(const RuleInput& in) {
+  // GL 2.1 §2.13: the raster distance is the eye-space distance to the point, (x_e, y_e, z_e)/w_e; it
+  // differs from |(x_e, y_e, z_e)| only when w_e != 1, and only the distance can show it.
+  const bool w =
+      any_call(in.scene, [](const Call& c) { return c.op == Op::RasterPos && c.v.size() == 4 && c.v[3] != 1; });
+  if (!w) return 0;
+  for (const VertexRow& r : in.cmp.rows)
+    if (!r.pass && r.field.rfind("raster.", 0) == 0 && r.field != "raster.distance") return 0;
+  return part_bit(FailurePart::RasterPos);
+}
+
 struct PredicateRow {
   std::string_view name;
   PartSet (*fn)(const RuleInput&);
@@ -212,8 +229,11 @@ PartSet failing_parts(const Scene& scene, const CompareResult& cmp) {
   }
   if (cmp.vertices.ran && !cmp.vertices.pass && cmp.vertices.failures > failingRows)
     s |= part_bit(FailurePart::VertexStructure);
-  if (cmp.feedback.ran && !cmp.feedback.pass && cmp.feedback.failures > failingFeedbackRows)
-    s |= part_bit(FailurePart::VertexStructure);
+  if (cmp.feedback.ran && !cmp.feedback.pass) {
+    if (cmp.lineResetMismatches > 0) s |= part_bit(FailurePart::LineResetToken);
+    if (cmp.feedback.failures - cmp.lineResetMismatches > failingFeedbackRows)
+      s |= part_bit(FailurePart::VertexStructure);
+  }
   if (cmp.rasterPos.ran && !cmp.rasterPos.pass) s |= part_bit(FailurePart::RasterPos);
   if (cmp.coverage.ran && !cmp.coverage.pass) s |= part_bit(FailurePart::Coverage);
   if (cmp.color.ran && !cmp.color.pass) s |= part_bit(FailurePart::PixelColor);

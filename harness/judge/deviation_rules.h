@@ -18,6 +18,10 @@ namespace ff {
 #define FF_DEVIATION_PREDICATES(X)                                                                      \
   X(FeedbackNotFlat, "feedback-not-flat",                                                               \
     "ShadeModel FLAT and the failures are vertex colours only (feedback reports per-vertex colours)")   \
+  X(FeedbackNoLineReset, "feedback-no-line-reset",                                                      \
+    "lines in a typed feedback pass, LINE_TOKEN where LINE_RESET_TOKEN is due")                         \
+  X(RasterDistW, "raster-distance-w",                                                                   \
+    "a RasterPos with w != 1, and only the raster distance fails (no division by w_e)")                 \
   X(SpotEdgeUnlit, "spot-edge-unlit",                                                                   \
     "a spot light whose cos(cutoff) is exactly 0 or 1 in binary32, and every failing colour is darker") \
   X(PowZeroZero, "pow-zero-zero",                                                                       \

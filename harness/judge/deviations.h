@@ -28,6 +28,7 @@ namespace ff {
   X(PixelColor, "pixel colours")                                          \
   X(Image, "image budget")                                                \
   X(RasterPos, "raster position")                                         \
+  X(LineResetToken, "feedback line tokens (LINE vs LINE_RESET)")          \
   X(NaN, "NaN pixels")
 
 enum class FailurePart : unsigned {

@@ -34,6 +34,13 @@ Outputs sample_outputs() {
   o.image.rgba[5] = -0.f;
   o.coverage = {Coverage::Must, Coverage::May, Coverage::MustNot, Coverage::Near};
   o.writers = {1, 2, 0, 255};
+  RasterPosRecord rp;
+  rp.valid = false;
+  rp.pos[1] = -0.0, rp.color[2] = std::numeric_limits<double>::quiet_NaN(), rp.secondary[0] = 0.25;
+  rp.distance = 7.5, rp.zDistance = 3, rp.wBound = 1e-9, rp.distanceBound = 2e-7;
+  o.rasterPos = {rp, RasterPosRecord{}};
+  o.feedbackType = 0x0602;  // GL_3D_COLOR
+  o.feedback = {1793.f, 1.5f, -0.f, std::numeric_limits<float>::infinity()};
   o.glErrors = {0x0500, 0x0502};
   o.info = {{"GL_RENDERER", "llvmpipe"}, {std::string("nul\0key", 7), ""}};
   return o;
@@ -71,6 +78,22 @@ TEST(Serialize, RoundTripsEveryFieldBitExactly) {
   for (std::size_t i = 0; i < in.image.rgba.size(); ++i) EXPECT_TRUE(same_bits(out.image.rgba[i], in.image.rgba[i]));
   EXPECT_EQ(out.coverage, in.coverage);
   EXPECT_EQ(out.writers, in.writers);
+  ASSERT_EQ(out.rasterPos.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const RasterPosRecord &a = in.rasterPos[i], &b = out.rasterPos[i];
+    EXPECT_EQ(a.valid, b.valid);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_TRUE(same_bits(a.pos[k], b.pos[k]));
+      EXPECT_TRUE(same_bits(a.color[k], b.color[k]));
+      EXPECT_TRUE(same_bits(a.secondary[k], b.secondary[k]));
+    }
+    for (auto [x, y] : {std::pair{a.distance, b.distance}, {a.zDistance, b.zDistance}, {a.wBound, b.wBound},
+                        {a.distanceBound, b.distanceBound}})
+      EXPECT_TRUE(same_bits(x, y));
+  }
+  EXPECT_EQ(out.feedbackType, 0x0602u);
+  ASSERT_EQ(out.feedback.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(same_bits(out.feedback[i], in.feedback[i]));
   EXPECT_EQ(out.glErrors, in.glErrors);
   EXPECT_EQ(out.info, in.info);
 }
@@ -149,6 +172,7 @@ TEST(Serialize, SceneRoundTripAndCorruption) {
   s.name = "x/y";
   s.width = 17;
   s.height = 3;
+  s.expect.feedbackType = 0x0601;  // GL_3D: the one expectation that travels
   s.calls = {Call{Op::Light, {gl::LIGHT0, gl::POSITION}, {0, 1, -0.f, std::nanf("0x123")}, 4, 2},
              Call{Op::End, {}, {}, 0, 0}};
   const std::string bytes = serialize_scene(s);
@@ -158,6 +182,7 @@ TEST(Serialize, SceneRoundTripAndCorruption) {
   EXPECT_EQ(back.file, s.file);
   EXPECT_EQ(back.name, s.name);
   EXPECT_EQ(back.width, 17);
+  EXPECT_EQ(back.expect.feedbackType, 0x0601u);
   EXPECT_EQ(back.height, 3);
   ASSERT_EQ(back.calls.size(), 2u);
   EXPECT_EQ(back.calls[0].op, Op::Light);

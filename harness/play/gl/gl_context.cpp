@@ -33,11 +33,12 @@ namespace {
 #define FF_GL_REQUIRED(X)                                                                                             \
   X(glEnable)                                                                                                         \
   X(glDisable)                                                                                                        \
-  X(glLightfv) X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace) X(glCullFace)     \
-      X(glShadeModel) X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity)  \
-          X(glLoadMatrixf) X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum)          \
-              X(glPushMatrix) X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane) X(glPointSize) \
-                  X(glLineWidth) X(glClearColor) X(glClear) X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish) \
+  X(glLightfv)                                                                                                        \
+  X(glLightModelfv) X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace) X(glCullFace) X(glShadeModel)  \
+      X(glNormal3f) X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity) X(glLoadMatrixf) \
+          X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum) X(glPushMatrix)           \
+              X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane) X(glPointSize) X(glLineWidth)  \
+                  X(glClearColor) X(glClear) X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish)                \
                       X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) X(glEnableClientState)      \
                           X(glDisableClientState) X(glVertexPointer) X(glNormalPointer) X(glColorPointer)             \
                               X(glArrayElement) X(glDrawArrays) X(glDrawElements) X(glDrawRangeElements)              \
@@ -240,6 +241,7 @@ class GLContext final : public Context {
   void begin_scene(int width, int height) override {
     width_ = width;
     height_ = height;
+    feedbackType_ = 0;  // a long-lived worker's next scene asks again (Context::feedback_type)
     calls_.clear();
   }
   void feedback_type(gl::Enum type) override { feedbackType_ = type; }
