@@ -70,7 +70,8 @@
   X(DepthFunc, false, parse_depth_func, 0, 0)               \
   X(DepthMask, false, parse_depth_mask, 1, 1)               \
   X(ClearDepth, false, parse_clear_depth, 1, 1)             \
-  X(PointParameter, false, parse_point_param, 1, 3, 0, 0)
+  X(PointParameter, false, parse_point_param, 1, 3, 0, 0)   \
+  X(RasterPos, false, parse_raster_pos, 2, 4, 0, 1)
 
 namespace ff {
 

@@ -30,7 +30,6 @@
   X(EdgeFlag, "§2.6.2 polygon edges")                                    \
   X(LineStipple, "§3.4.2 line stipple")                                  \
   X(ProvokingVertex, "GL 3.2 §2.18 / EXT_provoking_vertex flat shading") \
-  X(RasterPos, "§2.13 the current raster position")                      \
   X(TexCoord, "§3.8 texturing")                                          \
   X(MultiTexCoord, "§3.8 texturing")                                     \
   X(Fog, "§3.10 fog")                                                    \

@@ -28,7 +28,9 @@ namespace ff {
   X(PixelColor, "pixel colours")                                          \
   X(Image, "image budget")                                                \
   X(NaN, "NaN pixels")                                                    \
-  X(Probe, "@probe expectations")
+  X(Probe, "@probe expectations")                                         \
+  X(RasterPos, "raster position")                                         \
+  X(LineResetToken, "feedback line tokens (LINE vs LINE_RESET)")
 
 enum class FailurePart : unsigned {
 #define FF_X(id, text) id,
