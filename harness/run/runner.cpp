@@ -151,7 +151,25 @@ void warn_unused_rules(const std::map<std::string, DeviationList>& rules, const 
 
 }  // namespace
 
-std::vector<std::string> backend_disagreements(const RunResults& r) {
+namespace {
+
+// KNOWN-DEVIATION and PASS only, and no passing backend lists a rule that explained another's.
+bool documented_asymmetry(const std::vector<const CaseResult*>& rs, const std::map<std::string, DeviationList>& rules) {
+  for (const CaseResult* x : rs) {
+    if (x->verdict == Verdict::Pass) continue;
+    if (x->verdict != Verdict::KnownDeviation || !x->deviation) return false;
+    for (const CaseResult* y : rs) {
+      if (y->verdict != Verdict::Pass) continue;
+      const auto list = rules.find(y->backend);
+      if (list == rules.end() || list->second.find(x->deviation->rule) != nullptr) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> backend_disagreements(const RunResults& r, const std::map<std::string, DeviationList>& rules) {
   // Two Mesa paths run the same driver code for vertices; their verdicts on a case must match.
   // A verdict that is the same on every real-GL backend agrees; ref:/mutant: backends are not GL.
   std::map<std::string, std::vector<const CaseResult*>> byCase;
@@ -159,13 +177,12 @@ std::vector<std::string> backend_disagreements(const RunResults& r) {
     if (c.backend.rfind("ref", 0) != 0 && c.backend.rfind("mutant:", 0) != 0) byCase[c.caseName].push_back(&c);
   std::vector<std::string> out;
   for (auto& [name, rs] : byCase) {
-    for (const CaseResult* c : rs)
-      if (c->verdict != rs.front()->verdict) {
-        std::string d = name + ":";
-        for (const CaseResult* x : rs) d += " " + x->backend + "=" + std::string(verdict_name(x->verdict));
-        out.push_back(d);
-        break;
-      }
+    const bool same =
+        std::all_of(rs.begin(), rs.end(), [&](const CaseResult* c) { return c->verdict == rs.front()->verdict; });
+    if (same || documented_asymmetry(rs, rules)) continue;
+    std::string d = name + ":";
+    for (const CaseResult* x : rs) d += " " + x->backend + "=" + std::string(verdict_name(x->verdict));
+    out.push_back(d);
   }
   return out;
 }
@@ -320,7 +337,7 @@ ExitStatus run_cases(const RunOptions& optIn) {
   bool failures = false, incomplete = !problems.empty() || !missing.empty(), inputErrors = false;
   long unavailable = 0;
   if (opt.requireAgreement) {
-    const std::vector<std::string> disagreements = backend_disagreements(results);
+    const std::vector<std::string> disagreements = backend_disagreements(results, rules);
     for (const std::string& d : disagreements) std::fprintf(stderr, "ffconform: backends disagree: %s\n", d.c_str());
     if (!disagreements.empty()) failures = true;
   }

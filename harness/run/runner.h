@@ -65,8 +65,13 @@ std::string find_project_root(const std::vector<std::string>& caseFiles, const s
 // Runs everything; never throws for a bad case (it becomes that case's result).
 ExitStatus run_cases(const RunOptions& opt);
 
-// "case: backend=VERDICT ..." for each case whose real-GL backends gave different verdicts.
-std::vector<std::string> backend_disagreements(const RunResults& r);
+// "case: backend=VERDICT ..." for each case whose real-GL backends gave different verdicts. One
+// difference is documented, not a disagreement: KNOWN-DEVIATION on some backends and PASS on the
+// others, when the rule that explained it is absent from every passing backend's list in `rules`
+// (label -> its deviation list), i.e. the lists themselves say the fault is one path's (a
+// framebuffer of OSMesa's, say, that EGL's FBO does not share).
+std::vector<std::string> backend_disagreements(const RunResults& r,
+                                               const std::map<std::string, DeviationList>& rules = {});
 
 // Judges one case file on one backend.
 CaseResult run_one(const std::string& caseFile, const Backend& backend, const CaseContext& ctx);

@@ -35,6 +35,33 @@ TEST(BackendAgreement, DifferentVerdictsAreReportedWithEveryBackend) {
   EXPECT_EQ(d[0], "a: osmesa-llvmpipe=PASS egl-llvmpipe=FAIL");
 }
 
+// A deviation one path's list documents and the other's does not (OSMesa's float buffer, say) is an
+// asymmetry the lists explain; the same verdicts with the rule in both lists are a disagreement.
+TEST(BackendAgreement, OnePathsListedDeviationAgainstPassIsDocumented) {
+  CaseResult known = result("a", "osmesa-llvmpipe", Verdict::KnownDeviation);
+  known.deviation = Deviation("color-sum-unclamped", "GL 2.1 §3.10", "sum unclamped");
+  RunResults r;
+  r.cases = {known, result("a", "egl-llvmpipe", Verdict::Pass)};
+  std::map<std::string, DeviationList> rules;
+  rules["osmesa-llvmpipe"].rules = {*known.deviation};
+  rules["egl-llvmpipe"].rules = {};
+  EXPECT_TRUE(backend_disagreements(r, rules).empty());
+  rules["egl-llvmpipe"].rules = {*known.deviation};  // EGL lists it too, yet passes: a disagreement
+  EXPECT_EQ(backend_disagreements(r, rules).size(), 1u);
+  EXPECT_EQ(backend_disagreements(r).size(), 1u);  // no lists given: nothing documents it
+}
+
+TEST(BackendAgreement, FailAgainstKnownDeviationIsNeverDocumented) {
+  CaseResult known = result("a", "osmesa-llvmpipe", Verdict::KnownDeviation);
+  known.deviation = Deviation("r", "§", "why");
+  RunResults r;
+  r.cases = {known, result("a", "egl-llvmpipe", Verdict::Fail)};
+  std::map<std::string, DeviationList> rules;
+  rules["osmesa-llvmpipe"].rules = {*known.deviation};
+  rules["egl-llvmpipe"].rules = {};
+  EXPECT_EQ(backend_disagreements(r, rules).size(), 1u);
+}
+
 TEST(BackendAgreement, ReferenceAndMutantBackendsAreNotCompared) {
   RunResults r;
   r.cases = {result("a", "osmesa-llvmpipe", Verdict::Pass), result("a", "ref:float", Verdict::Fail),
