@@ -166,6 +166,11 @@ std::vector<PipeVertex<S>> clip_polygon_plane(const std::vector<PipeVertex<S>>& 
       const PipeVertex<S>& outside = sc >= 0 ? nxt : cur;
       S di = plane_distance(inside, p, k), dout = plane_distance(outside, p, k);
       out.push_back(lerp_vertex(inside, outside, clip_fraction(di, dout)));
+      // Edge flags (§2.6.2): entering, the new vertex starts what is left of cur's edge; leaving, it
+      // starts the edge clipping adds along the plane (ref/polygon_mode.h Edge::Clip).
+      out.back().edge = sc < 0 ? cur.edge : 2;
+    } else if (sc == 0 && sn < 0) {
+      out.back().edge = 2;  // cur lies on the plane: the edge leaving it now runs along the plane
     }
   }
   return out;

@@ -17,6 +17,7 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                        ClientArray = 1ull << 15, ArrayType = 1ull << 16, IndexType = 1ull << 17,
                        BufferTarget = 1ull << 18, BufferUsage = 1ull << 19, DepthFunc = 1ull << 20,
                        Provoking = 1ull << 21;
+inline constexpr Kinds PolygonModeValue = 1ull << 26;  // PolygonMode's mode (§3.5.4)
 }  // namespace arg
 
 // The one list of the suite's enums: X(NAME, VALUE, KINDS) for GL_NAME; Y(IDENT, NAME, VALUE, KINDS)
@@ -50,7 +51,11 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                               arg::Cap) /* Pinned off by the harness and refused in cases (harness/case/refused.h) */   \
       X(DITHER, 0x0BD0, arg::None) X(LINE_SMOOTH, 0x0B20, arg::None) X(POINT_SMOOTH, 0x0B10, arg::None)                 \
           X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None) X(DEPTH_TEST, 0x0B71, arg::None) X(    \
-              LINE_STIPPLE, 0x0B24, arg::None) /* Vertex arrays (§2.8): client arrays, component types, index types */ \
+              LINE_STIPPLE, 0x0B24, arg::Cap) /* Vertex arrays (§2.8): client arrays, component types, index types */ \
+      X(POINT, 0x1B00, arg::PolygonModeValue) X(LINE, 0x1B01, arg::PolygonModeValue)                                \
+          X(FILL, 0x1B02, arg::PolygonModeValue) /* Polygon modes (§3.5.4) */                                        \
+      X(FIRST_VERTEX_CONVENTION, 0x8E4D, arg::Provoking) X(LAST_VERTEX_CONVENTION, 0x8E4E, arg::Provoking)           \
+          X(QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, 0x8E4C, arg::None) /* GL 3.2 §2.19 provoking vertex */         \
       X(VERTEX_ARRAY, 0x8074, arg::ClientArray) X(NORMAL_ARRAY, 0x8075, arg::ClientArray)                               \
           X(COLOR_ARRAY, 0x8076, arg::ClientArray) X(SECONDARY_COLOR_ARRAY, 0x845E, arg::ClientArray)                   \
               X(BYTE, 0x1400, arg::ArrayType) X(UNSIGNED_BYTE, 0x1401, arg::ArrayType | arg::IndexType)                 \

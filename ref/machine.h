@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ref/assembly.h"
 #include "ref/blend.h"
 #include "ref/clip.h"
 #include "ref/color_material.h"
@@ -18,13 +19,16 @@
 #include "ref/precision_bound.h"
 #include "ref/features.h"
 #include "ref/lighting.h"
+#include "ref/out_vertex.h"
 #include "ref/outputs.h"
 #include "ref/phong.h"
+#include "ref/polygon_mode.h"
 #include "ref/raster_line.h"
 #include "ref/raster_point.h"
 #include "ref/raster_polygon.h"
 #include "ref/simd_machine.h"
 #include "ref/state.h"
+#include "ref/stipple.h"
 #include "ref/vertex_bounds.h"
 #include "ref/vertex_stage.h"
 #include "ref/window.h"
@@ -73,6 +77,7 @@ class Machine {
       case gl::SCISSOR_TEST: scissorEnabled_ = on; break;
       case gl::COLOR_SUM: colorSum_ = on; break;
       case gl::BLEND: blendEnabled_ = on; break;
+      case gl::LINE_STIPPLE: stipple_.enabled = on; break;
       default: break;  // DITHER, smoothing, etc.: not modelled, pinned off by the harness
     }
   }
@@ -133,6 +138,10 @@ class Machine {
   void front_face(gl::Enum mode) { frontFaceCCW_ = mode == gl::CCW; }
   void cull_face(gl::Enum mode) { cullMode_ = mode; }
   void shade_model(gl::Enum mode) { flat_ = mode == gl::FLAT; }
+  void provoking_vertex(gl::Enum m) { provoking_ = provoking_of(m); }
+  void line_stipple(int factor, unsigned pattern) { stipple_ = set_stipple(stipple_, factor, pattern); }
+  void polygon_mode(gl::Enum face, gl::Enum mode) { polyModes_.set(face, mode); }
+  void edge_flag(bool boundary) { edgeFlag_ = boundary; }
   // §3.3 / §3.4.2: a size or width <= 0 is INVALID_VALUE and leaves the state as it was (NaN is
   // not <= 0: it is stored, and rasterizes as size 1).
   void point_size(float s) {
@@ -223,6 +232,7 @@ class Machine {
     absModelview_ = abs_matrix(modelview_.top().m);
     absProjection_ = abs_matrix(projection_.top().m);
     anyClipPlane_ = false;
+    stippleCount_ = stippleSlack_ = 0;  // §3.4.2: Begin resets the stipple counter
     for (bool on : clipPlanes_.enabled) anyClipPlane_ = anyClipPlane_ || on;
   }
 
@@ -231,9 +241,10 @@ class Machine {
     if (batch_.active(opt_.batch)) {
       batch_.add(obj, current_);
       verts_.emplace_back();
-      return;
+    } else {
+      verts_.push_back(process_vertex(obj));
     }
-    verts_.push_back(process_vertex(obj));
+    verts_.back().edge = edgeFlag_ ? 1 : 0;
   }
 
   // The batch tier: processes the vertices recorded since the last flush with the current state (the
@@ -474,69 +485,19 @@ class Machine {
     p[3] = static_cast<float>(Traits<S>::to_double(c.w));
   }
 
-  OutVertex to_out(const WindowVertex<S>& w) const {
-    OutVertex o;
-    o.x = Traits<S>::to_double(w.win.x);
-    o.y = Traits<S>::to_double(w.win.y);
-    o.z = Traits<S>::to_double(w.win.z);
-    o.w = Traits<S>::to_double(w.w);
-    const S* c[2] = {&w.color.x, &w.secondary.x};
-    for (int k = 0; k < 4; ++k) {
-      o.color[k] = Traits<S>::to_double(c[0][k]);
-      o.secondary[k] = Traits<S>::to_double(c[1][k]);
-    }
-    return o;
-  }
-
-  // §2.14.7 flat shading: every vertex takes the provoking vertex's colours.
-  // §2.6.1 primitive assembly; the provoking vertex per Table 2.2 (last for points/lines/strips/fans,
-  // first for POLYGON).
+  // §2.6.1 primitive assembly (ref/assembly.h, with the provoking vertex of each primitive).
   void assemble_and_draw() {
     const auto& v = verts_;
-    const size_t n = v.size();
-    auto line = [&](size_t a, size_t b) { draw_line(v[a], v[b]); };
-    auto tri = [&](size_t a, size_t b, size_t c, size_t prov) {
-      draw_polygon({v[a], v[b], v[c]}, prov == a ? 0 : prov == b ? 1 : 2);
-    };
-    switch (mode_) {
-      case gl::POINTS:
-        for (size_t i = 0; i < n; ++i) draw_point(v[i], i);
-        break;
-      case gl::LINES:
-        for (size_t i = 0; i + 1 < n; i += 2) line(i, i + 1);
-        break;
-      case gl::LINE_STRIP:
-        for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1);
-        break;
-      case gl::LINE_LOOP:
-        for (size_t i = 0; i + 1 < n; ++i) line(i, i + 1);
-        if (n >= 2) line(n - 1, 0);
-        break;
-      case gl::TRIANGLES:
-        for (size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2, i + 2);
-        break;
-      case gl::TRIANGLE_STRIP:
-        for (size_t i = 0; i + 2 < n; ++i) {
-          if (i % 2 == 0)
-            tri(i, i + 1, i + 2, i + 2);
-          else
-            tri(i + 1, i, i + 2, i + 2);
-        }
-        break;
-      case gl::TRIANGLE_FAN:
-        for (size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1, i + 1);
-        break;
-      case gl::QUADS:
-        for (size_t i = 0; i + 3 < n; i += 4) draw_polygon({v[i], v[i + 1], v[i + 2], v[i + 3]}, 3);
-        break;
-      case gl::QUAD_STRIP:
-        for (size_t i = 0; i + 3 < n; i += 2) draw_polygon({v[i], v[i + 1], v[i + 3], v[i + 2]}, 2);
-        break;
-      case gl::POLYGON:
-        if (n >= 3) draw_polygon(std::vector<PipeVertex<S>>(v.begin(), v.end()), 0);
-        break;
-      default: break;
-    }
+    assemble(
+        mode_, v.size(), provoking_, [&](size_t i) { draw_point(v[i], i); },
+        [&](const AssembledLine& l) { draw_line(v[l.a], v[l.b], l.provoking == l.a, l.resetStipple); },
+        [&](const AssembledPolygon& p) {
+          std::vector<PipeVertex<S>> poly;
+          for (size_t i : p.v) poly.push_back(v[i]);
+          if (!p.edgeFlags)
+            for (auto& q : poly) q.edge = 1;
+          draw_polygon(std::move(poly), p.provoking);
+        });
   }
 
   WindowVertex<S> window(const PipeVertex<S>& p, bool back) const { return to_window(p, viewport_, depthRange_, back); }
@@ -548,12 +509,24 @@ class Machine {
     const bool userPlanes = std::find(on.begin(), on.end(), true) != on.end();
     const WindowVertex<S>* pre = batch_.window_for(index, userPlanes);
     if (!pre && !clip_point(p, clipPlanes_)) return;
-    WindowVertex<S> w = pre ? *pre : window(p, false);
-    out_.primitives.push_back({PrimKind::Point, {to_out(w)}, drawIndex_});
+    raster_point(pre ? *pre : window(p, false), true);
+  }
+
+  // A point's fragments (§3.3) and classes; an undetermined one (a POINT-mode vertex that starts an
+  // edge clipping added, ref/polygon_mode.h) is neither drawn nor fed back, and its pixels are only MAY.
+  void raster_point(const WindowVertex<S>& w, bool determined) {
+    coverage_.begin_primitive();
+    if (!determined) {
+      CoverageMap one(coverage_.width, coverage_.height);
+      classify_point(w.win, pointSize_, one);
+      for (int i = 0; i < one.width * one.height; ++i)
+        if (one.cls[i] != Coverage::MustNot) coverage_.raise(i % one.width, i / one.width, Coverage::May);
+      return;
+    }
+    out_.primitives.push_back({PrimKind::Point, {out_vertex(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
     const PixelBox fb{0, 0, out_.image.width, out_.image.height};  // loops clamped to the framebuffer
     for (const Pixel& px : rasterize_point(w.win, pointSize_, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
-    coverage_.begin_primitive();
     classify_point(w.win, pointSize_, coverage_);
   }
 
@@ -564,28 +537,46 @@ class Machine {
     return std::max(1, iw);
   }
 
-  void draw_line(PipeVertex<S> a, PipeVertex<S> b) {
-    if (flat_) apply_flat(a, b);
-    if (!clip_line(a, b, clipPlanes_, opt_.variants.mutant == Mutant::ClipFromFarEndpoint)) return;
-    WindowVertex<S> wa = window(a, false), wb = window(b, false);
-    out_.primitives.push_back({PrimKind::Line, {to_out(wa), to_out(wb)}, drawIndex_});
+  // provokingA: a is the provoking vertex (FIRST_VERTEX_CONVENTION); reset: §3.4.2 resets the stipple
+  // counter before this segment (mutants StippleNoResetLines / StippleResetStrip get that wrong).
+  void draw_line(PipeVertex<S> a, PipeVertex<S> b, bool provokingA, bool reset) {
+    if (flat_) provokingA ? apply_flat(b, a) : apply_flat(a, b);
+    const Mutant m = opt_.variants.mutant;
+    if ((reset && !(m == Mutant::StippleNoResetLines && mode_ == gl::LINES)) || m == Mutant::StippleResetStrip)
+      stippleCount_ = stippleSlack_ = 0;
+    if (!clip_line(a, b, clipPlanes_, m == Mutant::ClipFromFarEndpoint)) return;
+    raster_line(window(a, false), window(b, false), true, true);
+  }
+
+  // One segment's fragments (§3.4.1, §3.4.2 width and stipple) and classes. Undetermined (an edge
+  // clipping added, in LINE mode): neither drawn nor fed back, its pixels only MAY. rule4: may pair
+  // with the previous segment under §3.4.1 rule 4.
+  void raster_line(const WindowVertex<S>& wa, const WindowVertex<S>& wb, bool determined, bool rule4) {
+    if (determined) out_.primitives.push_back({PrimKind::Line, {out_vertex(wa), out_vertex(wb)}, drawIndex_});
     track_gradient(wa, wb);
     const Mutant m = opt_.variants.mutant;
-    const bool slide = m == Mutant::BresenhamTruncated || m == Mutant::BresenhamXOnly;
-    const LineAlgo algo = slide ? LineAlgo::Bresenham : opt_.variants.line;
-    const SlideLineChange change = m == Mutant::BresenhamTruncated ? SlideLineChange::TruncatedEndpoints
-                                   : m == Mutant::BresenhamXOnly   ? SlideLineChange::XStepsOnly
-                                                                   : SlideLineChange::None;
-    auto frags =
-        rasterize_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, algo, m == Mutant::LastPixelDrawn, change);
-    for (const auto& f : frags) {
+    SlideLineChange change{};
+    const LineAlgo algo = line_algo(opt_.variants, change);
+    const int width = line_width_int(), bits = opt_.variants.subpixelBits;
+    auto frags = rasterize_line(wa, wb, width, bits, algo, m == Mutant::LastPixelDrawn, change);
+    for (size_t i = 0; i < frags.size() && determined; ++i) {
+      if (!stipple_keeps(stipple_, stippleCount_ + std::int64_t(i / width))) continue;  // one count per group
       // §3.4.1: attributes interpolated with t (already perspective-corrected by the rasterizer).
+      const auto& f = frags[i];
       Vec4<S> pri = wa.color * (S(1) - f.t) + wb.color * f.t;
       Vec4<S> sec = wa.secondary * (S(1) - f.t) + wb.secondary * f.t;
       write_fragment(f.x, f.y, fragment_color(pri, sec));
     }
-    coverage_.begin_primitive(rule4_pair(wa, wb));
-    classify_line(wa, wb, line_width_int(), opt_.variants.subpixelBits, coverage_);
+    SparseCoverage cov = classify_line_sparse(wa, wb, width, bits);
+    if (!frags.empty())
+      stipple_coverage(stipple_, stippleCount_, stippleSlack_, stipple_frame(wa, wb, frags[0], width), cov);
+    const Coverage cap = determined && (frags.size() || !stipple_.enabled) ? Coverage::Must : Coverage::May;
+    const bool pair = rule4_pair(wa, wb) && rule4;
+    if (!rule4) lastSegment_.valid = false;
+    coverage_.begin_primitive(pair);
+    for (const auto& [p, c] : cov) coverage_.raise(p.x, p.y, std::min(c, cap));
+    stippleCount_ += std::int64_t(frags.size() / size_t(width));
+    ++stippleSlack_;
   }
 
   // §3.4.1 rule 4: this segment starts exactly where the previous segment of the same Begin/End
@@ -610,11 +601,6 @@ class Machine {
     lastSegment_ = now;
     return pair;
   }
-  static bool same_colour(const Vec4<S>& p, const Vec4<S>& q) {
-    for (int i = 0; i < 4; ++i)
-      if (!(p[i] == q[i])) return false;  // NaN never matches
-    return true;
-  }
 
   void draw_polygon(std::vector<PipeVertex<S>> poly, size_t provoking) {
     if (flat_)
@@ -633,9 +619,10 @@ class Machine {
         !front && lighting_.model.twoSide && lighting_.enabled && opt_.variants.mutant != Mutant::FrontColorForBack;
     if (useBack)
       for (size_t i = 0; i < clipped.size(); ++i) win[i] = window(clipped[i], true);
+    if (polyModes_.of(front) != gl::FILL) return draw_outline(clipped, win, polyModes_.of(front) == gl::LINE);
     for (size_t i = 0; i < win.size(); ++i) track_gradient(win[i], win[(i + 1) % win.size()]);
     OutPrimitive prim{PrimKind::Polygon, {}, drawIndex_};
-    for (const auto& w : win) prim.v.push_back(to_out(w));
+    for (const auto& w : win) prim.v.push_back(out_vertex(w));
     out_.primitives.push_back(std::move(prim));
     coverage_.begin_primitive();  // one polygon writes each pixel at most once, however it is split
     const bool phong = phong_shaded();
@@ -656,6 +643,19 @@ class Machine {
     }
   }
 
+  // §3.5.4 POINT / LINE: the vertices that start a boundary edge as points, the boundary edges as
+  // connected segments (one stipple counter over the polygon), each with the colours its facing chose.
+  void draw_outline(const std::vector<PipeVertex<S>>& clipped, const std::vector<WindowVertex<S>>& win, bool lines) {
+    stippleCount_ = stippleSlack_ = 0;
+    for (size_t i = 0; i < win.size(); ++i) {
+      if (clipped[i].edge == 0) continue;
+      if (lines)
+        raster_line(win[i], win[(i + 1) % win.size()], clipped[i].edge == 1, false);
+      else
+        raster_point(win[i], clipped[i].edge == 1);
+    }
+  }
+
   MachineOptions opt_;
   MatrixStack<S> modelview_, projection_;
   gl::Enum matrixMode_ = gl::MODELVIEW;
@@ -670,6 +670,11 @@ class Machine {
   bool blendEnabled_ = false;
   gl::Enum blendSrc_ = gl::ONE, blendDst_ = gl::ZERO;  // GL's initial BLEND_SRC / BLEND_DST (Table 6.21)
   gl::Enum cullMode_ = gl::BACK;
+  Provoking provoking_ = Provoking::Last;  // GL 3.2 §2.19: PROVOKING_VERTEX is LAST_VERTEX_CONVENTION initially
+  PolygonModes polyModes_;
+  bool edgeFlag_ = true;  // §2.6.2: the current edge flag is TRUE initially
+  StippleState stipple_;
+  std::int64_t stippleCount_ = 0, stippleSlack_ = 0;  // s (§3.4.2); segments since its reset (ref/stipple.h)
   S pointSize_ = S(1), lineWidth_ = S(1);
   float clearColor_[4] = {0, 0, 0, 0};
   gl::Enum mode_ = gl::POINTS;

@@ -27,7 +27,9 @@ enum class Shading : std::uint8_t { Gouraud, Phong };
   X(LastPixelDrawn, "last-pixel-drawn")            /* line segments not half-open: the last fragment drawn */ \
   X(ClipFromFarEndpoint, "clip-from-far-endpoint") /* clipped vertex interpolated from the outside end */     \
   X(NoClampBeforeInterp, "no-clamp-before-interp") /* colours interpolated before clamping to [0,1] */        \
-  X(FrontColorForBack, "front-color-for-back")     /* back faces get the front colour, two-sided */
+  X(FrontColorForBack, "front-color-for-back")     /* back faces get the front colour, two-sided */           \
+  X(StippleNoResetLines, "stipple-no-reset-lines") /* the stipple counter runs on across LINES segments */    \
+  X(StippleResetStrip, "stipple-reset-strip")      /* the stipple counter reset at every strip segment */
 // Legal controls: alternatives the spec allows, which no case may fail (a FAIL would be the suite
 // rejecting what GL permits). BresenhamTruncated: Bresenham from (int)(c - 1/2) endpoints, the line
 // moved by up to a pixel in x and y, which §3.4.1 rule 1 allows ("no more than one unit in either x or y").

@@ -25,6 +25,8 @@ struct PipeVertex {
   // lit with, and the current colour (COLOR_MATERIAL's source, §2.14.3). GL's path never reads them.
   Vec3<S> normal{0, 0, 1};
   Vec4<S> color{1, 1, 1, 1};
+  // The flag of the edge starting here (§2.6.2; ref/polygon_mode.h Edge): 1 boundary, 0 not, 2 clipping's.
+  unsigned char edge = 1;
 };
 
 // After perspective division and the viewport / depth-range transform (§2.11.1).
@@ -37,7 +39,8 @@ struct WindowVertex {
 };
 
 // §2.14.7 FLAT shading: every vertex of a primitive takes the provoking vertex's colours.
-template <class S> void apply_flat(PipeVertex<S>& v, const PipeVertex<S>& provoking) {
+template <class S>
+void apply_flat(PipeVertex<S>& v, const PipeVertex<S>& provoking) {
   v.front = provoking.front;
   v.back = provoking.back;
   v.frontSec = provoking.frontSec;

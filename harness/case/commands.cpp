@@ -31,6 +31,8 @@ const EnumClass kMatrixMode{"matrix mode", gl::arg::MatrixMode};
 const EnumClass kClipPlane{"clip plane", gl::arg::ClipPlane};
 const EnumClass kClearBit{"Clear mask bit", gl::arg::ClearBit};
 const EnumClass kBlendFactor{"blend factor", gl::arg::BlendFactor};
+const EnumClass kProvoking{"provoking-vertex convention", gl::arg::Provoking};
+const EnumClass kPolygonMode{"polygon mode", gl::arg::PolygonModeValue};
 
 }  // namespace
 
@@ -196,6 +198,39 @@ void parse_color_material(Parser&, Args& a, Call& c) {
 void parse_front_face(Parser&, Args& a, Call& c) { a.usage("FrontFace CW|CCW"), c.e = {a.enum_arg(kOrientation)}; }
 void parse_cull_face(Parser&, Args& a, Call& c) { a.usage("CullFace FACE"), c.e = {a.enum_arg(kFace)}; }
 void parse_shade_model(Parser&, Args& a, Call& c) { a.usage("ShadeModel FLAT|SMOOTH"), c.e = {a.enum_arg(kShade)}; }
+// ProvokingVertex (GL 3.2 §2.19, EXT_provoking_vertex): a case using it says `@requires`.
+void parse_provoking_vertex(Parser&, Args& a, Call& c) {
+  a.usage("ProvokingVertex FIRST_VERTEX_CONVENTION|LAST_VERTEX_CONVENTION");
+  c.e = {a.enum_arg(kProvoking)};
+}
+void parse_polygon_mode(Parser&, Args& a, Call& c) {
+  a.usage("PolygonMode FRONT|BACK|FRONT_AND_BACK POINT|LINE|FILL");
+  c.e = {a.enum_arg(kFace), a.enum_arg(kPolygonMode)};
+}
+// EdgeFlag TRUE|FALSE (§2.6.2): v = {1} or {0}.
+void parse_edge_flag(Parser& p, Args& a, Call& c) {
+  a.usage("EdgeFlag TRUE|FALSE");
+  const Token& t = a.raw();
+  const std::string_view w = strip_gl_prefix(t.text);
+  if (w != "TRUE" && w != "FALSE")
+    p.fail(a.line().number, t, "`" + t.text + "` is not TRUE or FALSE", "expected: " + a.usage());
+  c.v = {w == "TRUE" ? 1.0f : 0.0f};
+}
+// LineStipple factor pattern (§3.4.2): factor a GLint (GL clamps it to [1, 256], so 0 or 1000 are
+// legal and test the clamp); pattern a GLushort, decimal or 0x hexadecimal, at most 0xFFFF.
+void parse_line_stipple(Parser& p, Args& a, Call& c) {
+  a.usage("LineStipple factor pattern   (pattern: 0..65535 or 0x0000..0xFFFF)");
+  c.v.push_back(a.integer());
+  const Token& t = a.raw();
+  const bool hex = t.text.size() > 2 && (t.text.starts_with("0x") || t.text.starts_with("0X"));
+  const std::string digits = hex ? t.text.substr(2) : t.text;
+  const bool ok = !digits.empty() && digits.size() <= 5 &&
+                  digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") == std::string::npos;
+  const unsigned long v = ok ? std::stoul(digits, nullptr, hex ? 16 : 10) : 0;
+  if (!ok || v > 0xFFFF)
+    p.fail(a.line().number, t, "`" + t.text + "` is not a 16-bit pattern", "write 0..65535 or 0x0000..0xFFFF");
+  c.v.push_back(static_cast<float>(v));
+}
 void parse_normal(Parser&, Args& a, Call& c) { a.usage("Normal nx ny nz"), c.v = a.numbers(3); }
 void parse_secondary(Parser&, Args& a, Call& c) { a.usage("SecondaryColor r g b"), c.v = a.numbers(3); }
 

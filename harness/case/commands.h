@@ -21,6 +21,10 @@
   X(FrontFace, false, parse_front_face, 0, 0)               \
   X(CullFace, false, parse_cull_face, 0, 0)                 \
   X(ShadeModel, false, parse_shade_model, 0, 0)             \
+  X(ProvokingVertex, false, parse_provoking_vertex, 0, 0)   \
+  X(PolygonMode, false, parse_polygon_mode, 0, 0)           \
+  X(EdgeFlag, true, parse_edge_flag, 1, 1)                  \
+  X(LineStipple, false, parse_line_stipple, 2, 2)           \
   X(Normal, true, parse_normal, 3, 3)                       \
   X(Color, true, parse_color, 3, 4, 1)                      \
   X(SecondaryColor, true, parse_secondary, 3, 3)            \

@@ -14,7 +14,6 @@
   X(MULTISAMPLE, "§3.2.1 multisampling")           \
   X(DITHER, "§4.1.9 dithering")                    \
   X(DEPTH_TEST, "§4.1.6 the depth buffer test")    \
-  X(LINE_STIPPLE, "§3.4.2 line stipple")           \
   X(POLYGON_STIPPLE, "§3.5.5 polygon stipple")     \
   X(POLYGON_OFFSET_FILL, "§3.5.5 polygon offset")  \
   X(ALPHA_TEST, "§4.1.4 the alpha test")           \
@@ -27,10 +26,6 @@
   X(VERTEX_PROGRAM_POINT_SIZE, "§2.15 vertex shaders")
 
 #define FF_REFUSED_COMMANDS(X)                                           \
-  X(PolygonMode, "§3.5.4 polygon rasterization modes")                   \
-  X(EdgeFlag, "§2.6.2 polygon edges")                                    \
-  X(LineStipple, "§3.4.2 line stipple")                                  \
-  X(ProvokingVertex, "GL 3.2 §2.18 / EXT_provoking_vertex flat shading") \
   X(DepthFunc, "§4.1.6 the depth buffer test")                           \
   X(DepthMask, "§4.2.2 the depth buffer mask")                           \
   X(ClearDepth, "§4.2.3 clearing the depth buffer")                      \

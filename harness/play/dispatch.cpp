@@ -43,6 +43,10 @@ void dispatch(const Call& in, Sink& s) {
     case Op::FrontFace: s.front_face(e[0]); break;
     case Op::CullFace: s.cull_face(e[0]); break;
     case Op::ShadeModel: s.shade_model(e[0]); break;
+    case Op::ProvokingVertex: s.provoking_vertex(e[0]); break;
+    case Op::PolygonMode: s.polygon_mode(e[0], e[1]); break;
+    case Op::EdgeFlag: s.edge_flag(v[0] != 0); break;
+    case Op::LineStipple: s.line_stipple(to_gl_int(v[0]), static_cast<unsigned>(to_gl_int(v[1]))); break;
     case Op::Normal: s.normal3f(v[0], v[1], v[2]); break;
     case Op::Color: s.color4f(v[0], v[1], v[2], v[3]); break;
     case Op::SecondaryColor: s.secondary_color3f(v[0], v[1], v[2]); break;

@@ -45,6 +45,10 @@ class RefContextT final : public RefContext, private Sink {
   void front_face(gl::Enum mode) override { m().front_face(mode); }
   void cull_face(gl::Enum mode) override { m().cull_face(mode); }
   void shade_model(gl::Enum mode) override { m().shade_model(mode); }
+  void provoking_vertex(gl::Enum mode) override { m().provoking_vertex(mode); }
+  void polygon_mode(gl::Enum face, gl::Enum mode) override { m().polygon_mode(face, mode); }
+  void edge_flag(bool flag) override { m().edge_flag(flag); }
+  void line_stipple(int factor, unsigned pattern) override { m().line_stipple(factor, pattern); }
   void normal3f(float x, float y, float z) override { m().normal(x, y, z); }
   void color4f(float r, float g, float b, float a) override {
     if (batch_ && m().lighting().colorMaterial.enabled) m().flush_batch();  // an array's colour: a material change

@@ -19,6 +19,10 @@ class Sink {
   virtual void front_face(gl::Enum mode) = 0;
   virtual void cull_face(gl::Enum mode) = 0;
   virtual void shade_model(gl::Enum mode) = 0;
+  virtual void provoking_vertex(gl::Enum mode) = 0;  // GL 3.2 / EXT_provoking_vertex
+  virtual void polygon_mode(gl::Enum face, gl::Enum mode) = 0;
+  virtual void edge_flag(bool flag) = 0;
+  virtual void line_stipple(int factor, unsigned pattern) = 0;
   virtual void normal3f(float x, float y, float z) = 0;
   virtual void color4f(float r, float g, float b, float a) = 0;
   virtual void secondary_color3f(float r, float g, float b) = 0;

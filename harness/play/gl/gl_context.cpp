@@ -40,8 +40,8 @@ namespace {
                       X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) \
                           X(glEnableClientState) X(glDisableClientState) X(glVertexPointer) X(glNormalPointer)         \
                               X(glColorPointer) X(glArrayElement) X(glDrawArrays) X(glDrawElements)                    \
-                                  X(glDrawRangeElements)
-#define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer)
+                                  X(glDrawRangeElements) X(glPolygonMode) X(glEdgeFlag) X(glLineStipple)
+#define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer) X(glProvokingVertex)
 
 struct GLFns {
 #define FF_GL_MEMBER(name) decltype(&::name) name = nullptr;
@@ -76,6 +76,13 @@ class GLSink final : public Sink {
   void front_face(gl::Enum mode) override { gl_.glFrontFace(mode); }
   void cull_face(gl::Enum mode) override { gl_.glCullFace(mode); }
   void shade_model(gl::Enum mode) override { gl_.glShadeModel(mode); }
+  // Without the entry point the case's @requires makes it UNSUPPORTED; the call is dropped.
+  void provoking_vertex(gl::Enum mode) override {
+    if (gl_.glProvokingVertex) gl_.glProvokingVertex(mode);
+  }
+  void polygon_mode(gl::Enum face, gl::Enum mode) override { gl_.glPolygonMode(face, mode); }
+  void edge_flag(bool flag) override { gl_.glEdgeFlag(flag ? GL_TRUE : GL_FALSE); }
+  void line_stipple(int factor, unsigned pattern) override { gl_.glLineStipple(factor, static_cast<GLushort>(pattern)); }
   void normal3f(float x, float y, float z) override { gl_.glNormal3f(x, y, z); }
   void color4f(float r, float g, float b, float a) override { gl_.glColor4f(r, g, b, a); }
   void secondary_color3f(float r, float g, float b) override {
@@ -273,6 +280,9 @@ class GLContext final : public Context {
     info.emplace_back("GL_VERSION", gl_string(gl, GL_VERSION));
     info.emplace_back("GL_VENDOR", gl_string(gl, GL_VENDOR));
     info.emplace_back("GL_SUBPIXEL_BITS", gl_int(gl, GL_SUBPIXEL_BITS));
+    // Table 2.12's implementation-dependent quads rule (the reference assumes TRUE, ref/assembly.h).
+    info.emplace_back("GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION",
+                      gl_int(gl, GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION));
     info.emplace_back("GL_RED_BITS", gl_int(gl, GL_RED_BITS));
     info.emplace_back("GL_GREEN_BITS", gl_int(gl, GL_GREEN_BITS));
     info.emplace_back("GL_BLUE_BITS", gl_int(gl, GL_BLUE_BITS));
