@@ -17,9 +17,10 @@ inline Provoking provoking_of(gl::Enum convention) {
 
 // Table 2.12 footnote: under FIRST_VERTEX_CONVENTION the quads' provoking vertex follows the
 // convention only where QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is TRUE (implementation-dependent);
-// otherwise they keep LAST. The reference models an implementation whose query answers TRUE; the GL
-// player records the driver's answer (info GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION).
-inline constexpr bool kQuadsFollowProvokingConvention = true;
+// otherwise they keep LAST. The reference models an implementation whose query answers FALSE; the GL
+// player records the driver's answer (info GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION) and a driver
+// answering TRUE is UNSUPPORTED for a flat quad under FIRST (harness/judge/verdict.cpp).
+inline constexpr bool kQuadsFollowProvokingConvention = false;
 
 // One line segment: vertices a, b, the provoking one, and whether the stipple counter is reset
 // before it (§3.4.2: at each independent LINES segment; Begin resets it for every mode).

@@ -24,8 +24,10 @@ TEST(Provoking, TableTwoTwelveFirstConvention) {
   EXPECT_EQ(provoking(gl::TRIANGLES, 6, Provoking::First), (V{0, 3}));          // 3i-2
   EXPECT_EQ(provoking(gl::TRIANGLE_STRIP, 5, Provoking::First), (V{0, 1, 2}));  // i
   EXPECT_EQ(provoking(gl::TRIANGLE_FAN, 4, Provoking::First), (V{1, 2}));       // i+1
-  EXPECT_EQ(provoking(gl::QUADS, 8, Provoking::First), (V{0, 4}));              // 4i-3 (quads follow)
-  EXPECT_EQ(provoking(gl::QUAD_STRIP, 6, Provoking::First), (V{0, 2}));         // 2i-1 (quads follow)
+  // Quads under FIRST: 4i-3 / 2i-1 only where QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is TRUE; the
+  // reference models FALSE, so they keep LAST's 4i / 2i+2.
+  EXPECT_EQ(provoking(gl::QUADS, 8, Provoking::First), (V{3, 7}));
+  EXPECT_EQ(provoking(gl::QUAD_STRIP, 6, Provoking::First), (V{3, 5}));
   EXPECT_EQ(provoking(gl::POLYGON, 5, Provoking::First), (V{0}));               // 1
 }
 

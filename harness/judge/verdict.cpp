@@ -88,6 +88,25 @@ bool requirement_met(const std::string& req, const Outputs& gl) {
   return ext.find(" " + req + " ") != std::string::npos;
 }
 
+// GL 3.2 §2.19 Table 2.12: a flat QUADS or QUAD_STRIP drawn under FIRST_VERTEX_CONVENTION takes the
+// implementation-dependent quads rule; the reference models QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION =
+// FALSE (ref/assembly.h), so a driver answering TRUE is not compared on such a scene.
+static bool quads_follow_unmodelled(const Scene& s, const Outputs& gl) {
+  bool first = false, flat = false, quads = false;
+  for (const Call& c : s.calls) {
+    if (c.e.empty()) continue;
+    first = first || (c.op == Op::ProvokingVertex && c.e[0] == gl::FIRST_VERTEX_CONVENTION);
+    flat = flat || (c.op == Op::ShadeModel && c.e[0] == gl::FLAT);
+    const bool draw = c.op == Op::Begin || c.op == Op::DrawArrays || c.op == Op::DrawElements ||
+                      c.op == Op::DrawRangeElements;
+    quads = quads || (draw && (c.e[0] == gl::QUADS || c.e[0] == gl::QUAD_STRIP));
+  }
+  if (!(first && flat && quads)) return false;
+  for (const auto& [key, v] : gl.info)
+    if (key == "GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION") return v != "0";
+  return false;
+}
+
 bool within_loose_bound(const Scene& scene, const CompareResult& cmp, const CompareBounds& tight,
                         const ref::LooseBounds& loose) {
   const PartSet precision =
@@ -122,6 +141,12 @@ Judgement judge(const Scene& scene, const WorkerOutcome& worker, const CompareRe
         j.message = "@requires " + req + " not met";
         return j;
       }
+  if (worker.gl && quads_follow_unmodelled(scene, *worker.gl)) {
+    j.verdict = Verdict::Unsupported;
+    j.message = "QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is TRUE: flat quads under FIRST_VERTEX_CONVENTION take "
+                "vertex 1 there, the reference models FALSE (GL 3.2 Table 2.12)";
+    return j;
+  }
   if (!cmp) {
     if (scene.expect.noCrash) {
       j.verdict = scene.expectFail ? Verdict::UnexpectedPass : Verdict::Pass;
