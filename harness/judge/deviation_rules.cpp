@@ -69,6 +69,20 @@ PartSet pred_FeedbackNotFlat(const RuleInput& in) {
   return flat ? part_bit(FailurePart::VertexColor) : 0;
 }
 
+PartSet pred_StripEdgeFlag(const RuleInput& in) {
+  // GL 2.1 §2.6.2: only POLYGON, TRIANGLES and QUADS have their edges flagged by EdgeFlag; every edge
+  // of a strip's or fan's triangles is a boundary edge, drawn in LINE mode (§3.5.4) whatever the flag.
+  bool flagFalse = false, unfilled = false, hit = false;
+  for (const Call& c : in.scene.calls) {
+    if (c.op == Op::EdgeFlag && !c.v.empty()) flagFalse = c.v[0] == 0;
+    if (c.op == Op::PolygonMode && c.e.size() >= 2) unfilled = unfilled || c.e[1] != gl::FILL;
+    const bool strip = c.op == Op::Begin && !c.e.empty() &&
+                       (c.e[0] == gl::TRIANGLE_STRIP || c.e[0] == gl::TRIANGLE_FAN || c.e[0] == gl::QUAD_STRIP);
+    hit = hit || (strip && flagFalse && unfilled);
+  }
+  return hit ? kRasterParts : 0;
+}
+
 PartSet pred_IntegerNormalConversion(const RuleInput& in) {
   // GL 2.1 §2.8, Table 2.9: a signed integer normal component c of b bits converts to (2c + 1)/(2^b - 1),
   // so 0 is not 0. GL 4.2 changed the rule to max(c/(2^(b-1) - 1), -1), under which 0 stays 0; an

@@ -33,7 +33,9 @@ namespace ff {
   X(LineGrazeFragment, "line-graze-fragment",                                                           \
     "lines whose reference writes no fragment, and GL's only fault is extra covered pixels")            \
   X(IntegerNormalConversion, "integer-normal-conversion",                                               \
-    "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)")
+    "a BYTE, SHORT or INT normal array, and the failures are colours only (GL 4.2's c/(2^(b-1)-1) rule)") \
+  X(StripEdgeFlag, "strip-edge-flag",                                                                   \
+    "EdgeFlag FALSE before a strip or fan in LINE/POINT mode; only coverage, pixel colours or the image fail")
 
 enum class DeviationPredicate {
 #define FF_X(id, name, what) id,
