@@ -21,10 +21,6 @@
   X(FrontFace, false, parse_front_face, 0, 0)               \
   X(CullFace, false, parse_cull_face, 0, 0)                 \
   X(ShadeModel, false, parse_shade_model, 0, 0)             \
-  X(ProvokingVertex, false, parse_provoking_vertex, 0, 0)   \
-  X(PolygonMode, false, parse_polygon_mode, 0, 0)           \
-  X(EdgeFlag, true, parse_edge_flag, 1, 1)                  \
-  X(LineStipple, false, parse_line_stipple, 2, 2)           \
   X(Normal, true, parse_normal, 3, 3)                       \
   X(Color, true, parse_color, 3, 4, 1)                      \
   X(SecondaryColor, true, parse_secondary, 3, 3)            \
@@ -61,7 +57,11 @@
   X(ArrayElement, true, parse_array_element, 1, 1)          \
   X(DrawArrays, false, parse_draw_arrays, 2, 2)             \
   X(DrawElements, false, parse_draw_elements, 2, 2)         \
-  X(DrawRangeElements, false, parse_draw_elements, 4, 4)
+  X(DrawRangeElements, false, parse_draw_elements, 4, 4)    \
+  X(ProvokingVertex, false, parse_provoking_vertex, 0, 0)   \
+  X(PolygonMode, false, parse_polygon_mode, 0, 0)           \
+  X(EdgeFlag, true, parse_edge_flag, 1, 1)                  \
+  X(LineStipple, false, parse_line_stipple, 2, 2)
 
 namespace ff {
 
