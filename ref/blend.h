@@ -30,4 +30,15 @@ S blend_weight(gl::Enum factor, S srcAlpha) {
   }
 }
 
+// §4.1.8 equation FUNC_ADD: C = Cs·S + Cd·D per channel, alpha included, clamped to [0,1] as GL 2.1
+// does for a fixed-point buffer (§4.1.8 "the result is clamped"). The reference's buffer holds
+// floats, so the destination is read back unrounded; cases keep sums below 1 so a float buffer
+// (which skips the clamp) agrees. NaN in a source propagates (NaN·w is NaN; the clamp keeps it).
+template <class S>
+Vec4<S> blend_func_add(const Vec4<S>& src, const float* dst, gl::Enum sfactor, gl::Enum dfactor) {
+  const S sw = blend_weight(sfactor, src.w), dw = blend_weight(dfactor, src.w);
+  const Vec4<S> d = vec4_from<S>(dst);
+  return clamp01(Vec4<S>(src.x * sw + d.x * dw, src.y * sw + d.y * dw, src.z * sw + d.z * dw, src.w * sw + d.w * dw));
+}
+
 }  // namespace ff::ref

@@ -40,10 +40,16 @@ struct CoverageMap {
   // most one of their fragments.
   void begin_primitive(bool rule4WithPrevious = false) { ++prim_, rule4_ = rule4WithPrevious; }
 
+  // §4.1.2: while the scissor test is on, a fragment outside the box is discarded, so no primitive
+  // of the draw writes there: its pixels stay MUST-NOT (their classes are raised by nothing).
+  void set_scissor(bool on, int x, int y, int w, int h) {
+    scissorOn_ = on, sx0_ = x, sy0_ = y, sx1_ = long(x) + w, sy1_ = long(y) + h;
+  }
+
   // Max-combine (MustNot < May < Near < Must) and count the primitive once per pixel; out-of-bounds
-  // pixels are ignored.
+  // and scissored pixels are ignored.
   void raise(int x, int y, Coverage c) {
-    if (!inside(x, y)) return;
+    if (!inside(x, y) || (scissorOn_ && (x < sx0_ || x >= sx1_ || y < sy0_ || y >= sy1_))) return;
     const size_t i = static_cast<size_t>(y) * width + x;
     if (holding_) {  // a depth-tested primitive: its class per pixel, decided at commit
       auto [it, fresh] = held_.emplace(i, c);
@@ -77,7 +83,9 @@ struct CoverageMap {
   }
 
  private:
-  std::vector<std::int32_t> last_;  // the last primitive that raised each pixel
+  bool scissorOn_ = false;
+  long sx0_ = 0, sy0_ = 0, sx1_ = 0, sy1_ = 0;  // the box, half-open (long: x + w cannot overflow)
+  std::vector<std::int32_t> last_;              // the last primitive that raised each pixel
   std::vector<std::uint8_t> lastMerged_;
   std::int32_t prim_ = 0;
   bool rule4_ = false;

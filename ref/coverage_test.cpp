@@ -241,6 +241,22 @@ TEST(PointCoverage, NearEdgeIsMay) {
   EXPECT_EQ(s.at(1, 1), Coverage::May);
 }
 
+// §4.1.2: a size-3 point centred on (2.5, 2.5) covers pixels 1..3 in x and y; with the scissor box
+// x in [0, 2), y in [0, 8) the fragments at x = 2, 3 are discarded, so those pixels are MUST-NOT
+// (the reference would otherwise demand pixels a correct driver never writes).
+TEST(PointCoverage, ScissoredPixelsAreMustNot) {
+  CoverageMap m(8, 8);
+  m.set_scissor(true, 0, 0, 2, 8);
+  classify_point(Vec3<double>(2.5, 2.5, 0), 3.0, m);
+  EXPECT_EQ(m.at(1, 2), Coverage::Must);
+  EXPECT_EQ(m.at(2, 2), Coverage::MustNot);
+  EXPECT_EQ(m.at(3, 2), Coverage::MustNot);
+  m.set_scissor(false, 0, 0, 0, 0);
+  m.begin_primitive();
+  classify_point(Vec3<double>(2.5, 2.5, 0), 3.0, m);
+  EXPECT_EQ(m.at(3, 2), Coverage::Must);
+}
+
 // Triangles: rasterize_triangle (exact spans, top-left ties) always passes classify_triangle (edge
 // bands); a centre exactly on an edge is MAY, deep inside MUST.
 TEST(TriangleCoverage, RasterizerPassesAndEdgesAreMay) {

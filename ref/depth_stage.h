@@ -136,4 +136,11 @@ inline std::uint64_t primitive_key(const std::vector<std::uint64_t>& keys, std::
   return fnv1a(k, n * sizeof k[0]);
 }
 
+// The same for any number of vertices (a POLYGON's).
+inline std::uint64_t primitive_key(const std::vector<std::uint64_t>& keys, const std::vector<size_t>& idx) {
+  std::uint64_t h = fnv1a(nullptr, 0);
+  for (size_t i : idx) h = fnv1a(&keys[i], sizeof keys[i], h);
+  return h;
+}
+
 }  // namespace ff::ref

@@ -18,6 +18,7 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                        BufferTarget = 1ull << 18, BufferUsage = 1ull << 19, DepthFunc = 1ull << 20,
                        Provoking = 1ull << 21, ListMode = 1ull << 22, AttribBit = 1ull << 23,
                        ClientAttribBit = 1ull << 24, PointParam = 1ull << 25;
+inline constexpr Kinds PolygonModeValue = 1ull << 26;  // PolygonMode's mode (§3.5.4)
 }  // namespace arg
 
 // The one list of the suite's enums: X(NAME, VALUE, KINDS) for GL_NAME; Y(IDENT, NAME, VALUE, KINDS)
@@ -28,10 +29,10 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
   /* Begin modes (§2.6.1) */                                                                                           \
   X(POINTS, 0x0000, arg::BeginMode)                                                                                     \
   X(LINES, 0x0001, arg::BeginMode)                                                                                      \
-  X(LINE_LOOP, 0x0002, arg::BeginMode) X(LINE_STRIP, 0x0003, arg::BeginMode) X(TRIANGLES, 0x0004, arg::BeginMode)       \
-      X(TRIANGLE_STRIP, 0x0005, arg::BeginMode) X(TRIANGLE_FAN, 0x0006, arg::BeginMode)                                 \
-          X(QUADS, 0x0007, arg::BeginMode) X(QUAD_STRIP, 0x0008, arg::BeginMode)                                        \
-              X(POLYGON, 0x0009, arg::BeginMode) /* Faces and orientation (§2.14.1, §3.5.1) */                        \
+  X(LINE_LOOP, 0x0002, arg::BeginMode)                                                                                  \
+  X(LINE_STRIP, 0x0003, arg::BeginMode) X(TRIANGLES, 0x0004, arg::BeginMode) X(TRIANGLE_STRIP, 0x0005, arg::BeginMode)  \
+      X(TRIANGLE_FAN, 0x0006, arg::BeginMode) X(QUADS, 0x0007, arg::BeginMode) X(QUAD_STRIP, 0x0008, arg::BeginMode)    \
+          X(POLYGON, 0x0009, arg::BeginMode) /* Faces and orientation (§2.14.1, §3.5.1) */                            \
       X(FRONT, 0x0404, arg::Face) X(BACK, 0x0405, arg::Face) X(FRONT_AND_BACK, 0x0408, arg::Face) X(CW, 0x0900,         \
                                                                                                     arg::Orientation)   \
           X(CCW, 0x0901, arg::Orientation) /* Capabilities (glEnable) the reference models; see docs/case-format.md */  \
@@ -51,7 +52,11 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
                               arg::Cap) /* Pinned off by the harness and refused in cases (harness/case/refused.h) */   \
       X(DITHER, 0x0BD0, arg::None) X(LINE_SMOOTH, 0x0B20, arg::None) X(POINT_SMOOTH, 0x0B10, arg::None)                 \
           X(POLYGON_SMOOTH, 0x0B41, arg::None) X(MULTISAMPLE, 0x809D, arg::None) X(DEPTH_TEST, 0x0B71, arg::Cap) X(     \
-              LINE_STIPPLE, 0x0B24, arg::None) /* Vertex arrays (§2.8): client arrays, component types, index types */ \
+              LINE_STIPPLE, 0x0B24, arg::Cap) /* Vertex arrays (§2.8): client arrays, component types, index types */  \
+      X(POINT, 0x1B00, arg::PolygonModeValue) X(LINE, 0x1B01, arg::PolygonModeValue)                                    \
+          X(FILL, 0x1B02, arg::PolygonModeValue) /* Polygon modes (§3.5.4) */                                          \
+      X(FIRST_VERTEX_CONVENTION, 0x8E4D, arg::Provoking) X(LAST_VERTEX_CONVENTION, 0x8E4E, arg::Provoking)              \
+          X(QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, 0x8E4C, arg::None) /* GL 3.2 §2.19 provoking vertex */           \
       X(VERTEX_ARRAY, 0x8074, arg::ClientArray) X(NORMAL_ARRAY, 0x8075, arg::ClientArray)                               \
           X(COLOR_ARRAY, 0x8076, arg::ClientArray) X(SECONDARY_COLOR_ARRAY, 0x845E, arg::ClientArray)                   \
               X(BYTE, 0x1400, arg::ArrayType) X(UNSIGNED_BYTE, 0x1401, arg::ArrayType | arg::IndexType)                 \
@@ -80,18 +85,18 @@ inline constexpr Kinds None = 0, Cap = 1ull << 0, Light = 1ull << 1, LightParam 
       X(NO_ERROR, 0, arg::None) X(INVALID_ENUM, 0x0500, arg::None) X(INVALID_VALUE, 0x0501, arg::None)                  \
           X(INVALID_OPERATION, 0x0502, arg::None) X(STACK_OVERFLOW, 0x0503, arg::None)                                  \
               X(STACK_UNDERFLOW, 0x0504, arg::None) /* Feedback (§5.3) */                                              \
-      X(RENDER, 0x1C00, arg::None) X(FEEDBACK, 0x1C01, arg::None)                                                       \
-          Y(FB_4D_COLOR_TEXTURE, 4D_COLOR_TEXTURE, 0x0604, arg::None) X(PASS_THROUGH_TOKEN, 0x0700, arg::None)          \
-          Y(FB_2D, 2D, 0x0600, arg::None) Y(FB_3D, 3D, 0x0601, arg::None) Y(FB_3D_COLOR, 3D_COLOR, 0x0602, arg::None)  \
-          Y(FB_3D_COLOR_TEXTURE, 3D_COLOR_TEXTURE, 0x0603, arg::None) /* the other feedback types (Table 5.2) */      \
-              X(POINT_TOKEN, 0x0701, arg::None) X(LINE_TOKEN, 0x0702, arg::None) X(POLYGON_TOKEN, 0x0703, arg::None)    \
-                  X(BITMAP_TOKEN, 0x0704, arg::None) X(DRAW_PIXEL_TOKEN, 0x0705, arg::None)                             \
-                      X(COPY_PIXEL_TOKEN, 0x0706, arg::None)                                                            \
-                          X(LINE_RESET_TOKEN, 0x0707, arg::None) /* Clear mask bits (§4.2.3): a bitfield, not an       \
-                                                                    enumerant (COLOR_BUFFER_BIT shares 0x4000) */       \
+      X(RENDER, 0x1C00, arg::None) X(FEEDBACK, 0x1C01, arg::None) Y(                                                    \
+          FB_4D_COLOR_TEXTURE, 4D_COLOR_TEXTURE, 0x0604, arg::None) X(PASS_THROUGH_TOKEN, 0x0700, arg::None)            \
+          Y(FB_2D, 2D, 0x0600, arg::None) Y(FB_3D, 3D, 0x0601, arg::None) Y(FB_3D_COLOR, 3D_COLOR, 0x0602, arg::None)   \
+              Y(FB_3D_COLOR_TEXTURE, 3D_COLOR_TEXTURE, 0x0603, arg::None) /* the other feedback types (Table 5.2) */    \
+      X(POINT_TOKEN, 0x0701, arg::None) X(LINE_TOKEN, 0x0702, arg::None) X(POLYGON_TOKEN, 0x0703, arg::None)            \
+          X(BITMAP_TOKEN, 0x0704, arg::None) X(DRAW_PIXEL_TOKEN, 0x0705, arg::None)                                     \
+              X(COPY_PIXEL_TOKEN, 0x0706, arg::None)                                                                    \
+                  X(LINE_RESET_TOKEN, 0x0707, arg::None) /* Clear mask bits (§4.2.3): a bitfield, not an               \
+                                                            enumerant (COLOR_BUFFER_BIT shares 0x4000) */               \
       X(DEPTH_BUFFER_BIT, 0x0100, arg::ClearBit | arg::AttribBit)                                                       \
           X(COLOR_BUFFER_BIT, 0x4000, arg::ClearBit | arg::AttribBit) /* Blending (§4.1.8): the modelled factors, and  \
-                                                                         GL 2.1's one equation without ARB_imaging */                                                                                                 \
+                                                                         GL 2.1's one equation without ARB_imaging */   \
       X(ZERO, 0, arg::BlendFactor) X(ONE, 1, arg::BlendFactor) X(SRC_ALPHA, 0x0302, arg::BlendFactor)                   \
           X(ONE_MINUS_SRC_ALPHA, 0x0303, arg::BlendFactor) X(FUNC_ADD, 0x8006, arg::None) /* Queries */                 \
       X(SUBPIXEL_BITS, 0x0D50, arg::None) X(MAX_LIGHTS, 0x0D31, arg::None)                                              \

@@ -31,6 +31,9 @@ class Rule4Tracker {
     return paired;
   }
 
+  // The next segment pairs with nothing before it (a polygon outline's edges: ref/polygon_mode.h).
+  void forget() { last_.valid = false; }
+
  private:
   static bool same_colour(const Vec4<S>& p, const Vec4<S>& q) {
     for (int i = 0; i < 4; ++i)

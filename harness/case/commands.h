@@ -71,7 +71,11 @@
   X(DepthMask, false, parse_depth_mask, 1, 1)               \
   X(ClearDepth, false, parse_clear_depth, 1, 1)             \
   X(PointParameter, false, parse_point_param, 1, 3, 0, 0)   \
-  X(RasterPos, false, parse_raster_pos, 2, 4, 0, 1)
+  X(RasterPos, false, parse_raster_pos, 2, 4, 0, 1)         \
+  X(ProvokingVertex, false, parse_provoking_vertex, 0, 0)   \
+  X(PolygonMode, false, parse_polygon_mode, 0, 0)           \
+  X(EdgeFlag, true, parse_edge_flag, 1, 1)                  \
+  X(LineStipple, false, parse_line_stipple, 2, 2)
 
 namespace ff {
 

@@ -13,7 +13,6 @@
   X(POLYGON_SMOOTH, "§3.5.6 antialiased polygons") \
   X(MULTISAMPLE, "§3.2.1 multisampling")           \
   X(DITHER, "§4.1.9 dithering")                    \
-  X(LINE_STIPPLE, "§3.4.2 line stipple")           \
   X(POLYGON_STIPPLE, "§3.5.5 polygon stipple")     \
   X(POLYGON_OFFSET_FILL, "§3.5.5 polygon offset")  \
   X(ALPHA_TEST, "§4.1.4 the alpha test")           \
@@ -25,31 +24,27 @@
   X(AUTO_NORMAL, "§5.1 evaluators")                \
   X(VERTEX_PROGRAM_POINT_SIZE, "§2.15 vertex shaders")
 
-#define FF_REFUSED_COMMANDS(X)                                           \
-  X(PolygonMode, "§3.5.4 polygon rasterization modes")                   \
-  X(EdgeFlag, "§2.6.2 polygon edges")                                    \
-  X(LineStipple, "§3.4.2 line stipple")                                  \
-  X(ProvokingVertex, "GL 3.2 §2.18 / EXT_provoking_vertex flat shading") \
-  X(TexCoord, "§3.8 texturing")                                          \
-  X(MultiTexCoord, "§3.8 texturing")                                     \
-  X(Fog, "§3.10 fog")                                                    \
-  X(FogCoord, "§3.10 fog")                                               \
-  X(Index, "§2.7 colour index mode")                                     \
-  X(Rect, "§2.10 rectangles")                                            \
-  X(Bitmap, "§3.7 bitmaps")                                              \
-  X(DrawPixels, "§3.6 pixel rectangles")                                 \
-  X(PolygonOffset, "§3.5.5 polygon offset")                              \
-  X(PolygonStipple, "§3.5.5 polygon stipple")                            \
-  X(AlphaFunc, "§4.1.4 the alpha test")                                  \
-  X(StencilFunc, "§4.1.5 the stencil test")                              \
-  X(LogicOp, "§4.1.10 logical operation")                                \
-  X(ColorMask, "§4.2.2 buffer masks")                                    \
-  X(BlendEquation, "§4.1.8 blend equations other than FUNC_ADD")         \
-  X(BlendColor, "§4.1.8 constant blend colour")                          \
-  X(Hint, "§5.6 hints")                                                  \
-  X(TexImage2D, "§3.8 texturing")                                        \
-  X(EvalCoord, "§5.1 evaluators")                                        \
-  X(VertexAttrib, "§2.7 generic vertex attributes")                      \
+#define FF_REFUSED_COMMANDS(X)                                   \
+  X(TexCoord, "§3.8 texturing")                                  \
+  X(MultiTexCoord, "§3.8 texturing")                             \
+  X(Fog, "§3.10 fog")                                            \
+  X(FogCoord, "§3.10 fog")                                       \
+  X(Index, "§2.7 colour index mode")                             \
+  X(Rect, "§2.10 rectangles")                                    \
+  X(Bitmap, "§3.7 bitmaps")                                      \
+  X(DrawPixels, "§3.6 pixel rectangles")                         \
+  X(PolygonOffset, "§3.5.5 polygon offset")                      \
+  X(PolygonStipple, "§3.5.5 polygon stipple")                    \
+  X(AlphaFunc, "§4.1.4 the alpha test")                          \
+  X(StencilFunc, "§4.1.5 the stencil test")                      \
+  X(LogicOp, "§4.1.10 logical operation")                        \
+  X(ColorMask, "§4.2.2 buffer masks")                            \
+  X(BlendEquation, "§4.1.8 blend equations other than FUNC_ADD") \
+  X(BlendColor, "§4.1.8 constant blend colour")                  \
+  X(Hint, "§5.6 hints")                                          \
+  X(TexImage2D, "§3.8 texturing")                                \
+  X(EvalCoord, "§5.1 evaluators")                                \
+  X(VertexAttrib, "§2.7 generic vertex attributes")              \
   X(UseProgram, "§2.15 shaders")
 
 namespace ff {

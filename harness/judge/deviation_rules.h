@@ -43,7 +43,9 @@ namespace ff {
   X(FeedbackNoLineReset, "feedback-no-line-reset",                                                          \
     "lines in a typed feedback pass, LINE_TOKEN where LINE_RESET_TOKEN is due")                             \
   X(RasterDistW, "raster-distance-w",                                                                       \
-    "a RasterPos with w != 1, and only the raster distance fails (no division by w_e)")
+    "a RasterPos with w != 1, and only the raster distance fails (no division by w_e)")                     \
+  X(StripEdgeFlag, "strip-edge-flag",                                                                       \
+    "EdgeFlag FALSE before a strip or fan in LINE/POINT mode; only coverage, pixel colours or the image fail")
 
 enum class DeviationPredicate {
 #define FF_X(id, name, what) id,
