@@ -9,9 +9,14 @@
 #include <type_traits>
 #include <vector>
 
+#include "ref/assembly.h"
 #include "ref/clip.h"
+#include "ref/depth.h"
+#include "ref/point_params.h"
+#include "ref/polygon_mode.h"
 #include "ref/glenum.h"
 #include "ref/state.h"
+#include "ref/stipple.h"
 #include "ref/window.h"
 
 namespace ff::ref {
@@ -22,14 +27,18 @@ using Rgba = float[4];  // CLEAR_COLOR as Machine holds it
 // Machine member MEMBER (of type TYPE) when the mask names any of GROUPS. A value in several groups
 // (the enables: ENABLE_BIT and their own group) is listed once with all of them; a whole struct listed
 // before one of its fields lets a narrower group restore that field alone. State the reference does
-// not model has no line (DEPTH_BUFFER_BIT has none yet: the depth test is refused by the case format).
+// not model has no line. The provoking-vertex convention is in the lighting group, as
+// EXT_provoking_vertex lists PROVOKING_VERTEX_EXT; the current raster position (CURRENT_BIT) is not
+// state here: each RasterPos's record is compared right after it (ref/raster_pos.h).
 #define FF_ATTRIB_FIELDS(X)                                                                             \
   X(gl::CURRENT_BIT, current, CurrentValues<S>, current_)                                               \
+  X(gl::CURRENT_BIT, edgeFlag, bool, edgeFlag_)                                                         \
   X(gl::LIGHTING_BIT, lights, decltype(LightingState<S>{}.lights), lighting_.lights)                    \
   X(gl::LIGHTING_BIT, model, LightModelState<S>, lighting_.model)                                       \
   X(gl::LIGHTING_BIT, material, decltype(LightingState<S>{}.material), lighting_.material)              \
   X(gl::LIGHTING_BIT, colorMaterial, ColorMaterialState, lighting_.colorMaterial)                       \
   X(gl::LIGHTING_BIT, shadeFlat, bool, flat_)                                                           \
+  X(gl::LIGHTING_BIT, provoking, Provoking, provoking_)                                                 \
   X(gl::LIGHTING_BIT | gl::ENABLE_BIT, lightingOn, bool, lighting_.enabled)                             \
   X(gl::LIGHTING_BIT | gl::ENABLE_BIT, colorMaterialOn, bool, lighting_.colorMaterial.enabled)          \
   X(gl::TRANSFORM_BIT, matrixMode, gl::Enum, matrixMode_)                                               \
@@ -40,7 +49,11 @@ using Rgba = float[4];  // CLEAR_COLOR as Machine holds it
   X(gl::VIEWPORT_BIT, viewport, ViewportBox, viewport_)                                                 \
   X(gl::VIEWPORT_BIT, depthRange, DepthRangeS<S>, depthRange_)                                          \
   X(gl::POINT_BIT, pointSize, S, pointSize_)                                                            \
+  X(gl::POINT_BIT, pointParams, PointParams, pointParams_)                                              \
   X(gl::LINE_BIT, lineWidth, S, lineWidth_)                                                             \
+  X(gl::LINE_BIT, stipple, StippleState, stipple_)                                                      \
+  X(gl::LINE_BIT | gl::ENABLE_BIT, stippleOn, bool, stipple_.enabled)                                   \
+  X(gl::POLYGON_BIT, polygonModes, PolygonModes, polyModes_)                                            \
   X(gl::POLYGON_BIT, cullMode, gl::Enum, cullMode_)                                                     \
   X(gl::POLYGON_BIT, frontFaceCCW, bool, frontFaceCCW_)                                                 \
   X(gl::POLYGON_BIT | gl::ENABLE_BIT, cullOn, bool, cullEnabled_)                                       \
@@ -50,7 +63,9 @@ using Rgba = float[4];  // CLEAR_COLOR as Machine holds it
   X(gl::COLOR_BUFFER_BIT | gl::ENABLE_BIT, blendOn, bool, blendEnabled_)                                \
   X(gl::SCISSOR_BIT, scissorBox, ViewportBox, scissorBox_)                                              \
   X(gl::SCISSOR_BIT | gl::ENABLE_BIT, scissorOn, bool, scissorEnabled_)                                 \
-  X(gl::FOG_BIT | gl::ENABLE_BIT, colorSumOn, bool, colorSum_)
+  X(gl::FOG_BIT | gl::ENABLE_BIT, colorSumOn, bool, colorSum_)                                          \
+  X(gl::DEPTH_BUFFER_BIT, depth, DepthState, depth_.state)                                              \
+  X(gl::DEPTH_BUFFER_BIT | gl::ENABLE_BIT, depthOn, bool, depth_.state.test)
 
 // §6.1.14 ties each light's enable to ENABLE_BIT as well as LIGHTING_BIT; the enable lives inside the
 // light's struct, so it is saved beside the list (restored after `lights`, so both groups agree).
