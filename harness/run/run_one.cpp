@@ -159,7 +159,8 @@ CaseResult run_scene(const Scene& s, const Backend& backend, const CaseContext& 
     WorkerResult w = run_backend(s, backend, ctx);
     c.signal = w.signal;
     c.stderrTail = w.stderrTail;
-    for (auto& [k, v] : w.out.info) c.info[k] = v;
+    for (auto& [k, v] : w.out.info)  // GL_EXTENSIONS served @requires in judge(); kilobytes, not kept
+      if (k != "GL_EXTENSIONS") c.info[k] = v;
     if (w.status == WorkerStatus::Unsupported) c.info["ffconform.unsupported"] = "backend";
     // compare
     const bool ok = w.status == WorkerStatus::Ok;

@@ -35,19 +35,19 @@ namespace {
   X(glDisable)                                                                                                        \
   X(glLightfv)                                                                                                        \
   X(glLightModelfv)                                                                                                   \
-  X(glLightModeli) X(glMaterialfv) X(glColorMaterial) X(glFrontFace) X(glCullFace) X(glShadeModel) X(glNormal3f)      \
-      X(glColor4f) X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity) X(glLoadMatrixf)               \
-          X(glMultMatrixf) X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum) X(glPushMatrix)           \
-              X(glPopMatrix) X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane) X(glPointSize) X(glLineWidth)  \
-                  X(glClearColor) X(glClear) X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish)                \
-                      X(glFeedbackBuffer) X(glRenderMode) X(glPassThrough) X(glBlendFunc) X(glEnableClientState)      \
-                          X(glDisableClientState) X(glVertexPointer) X(glNormalPointer) X(glColorPointer)             \
-                              X(glArrayElement) X(glDrawArrays) X(glDrawElements) X(glDrawRangeElements) X(glNewList) \
-                                  X(glEndList) X(glCallList) X(glPushAttrib) X(glPopAttrib) X(glPushClientAttrib)     \
-                                      X(glPopClientAttrib) X(glBindBuffer) X(glBufferData) X(glDepthFunc)             \
-                                          X(glDepthMask) X(glClearDepth) X(glPointParameterfv) X(glRasterPos4f)       \
-                                              X(glGetFloatv) X(glGetBooleanv) X(glPolygonMode) X(glEdgeFlag)          \
-                                                  X(glLineStipple)
+  X(glLightModeli)                                                                                                    \
+  X(glMaterialfv) X(glColorMaterial) X(glFrontFace) X(glCullFace) X(glShadeModel) X(glNormal3f) X(glColor4f)          \
+      X(glVertex4f) X(glBegin) X(glEnd) X(glMatrixMode) X(glLoadIdentity) X(glLoadMatrixf) X(glMultMatrixf)           \
+          X(glTranslatef) X(glRotatef) X(glScalef) X(glOrtho) X(glFrustum) X(glPushMatrix) X(glPopMatrix)             \
+              X(glViewport) X(glScissor) X(glDepthRange) X(glClipPlane) X(glPointSize) X(glLineWidth) X(glClearColor) \
+                  X(glClear) X(glGetError) X(glGetString) X(glGetIntegerv) X(glFinish) X(glFeedbackBuffer)            \
+                      X(glRenderMode) X(glPassThrough) X(glBlendFunc) X(glEnableClientState) X(glDisableClientState)  \
+                          X(glVertexPointer) X(glNormalPointer) X(glColorPointer) X(glArrayElement) X(glDrawArrays)   \
+                              X(glDrawElements) X(glDrawRangeElements) X(glNewList) X(glEndList) X(glCallList)        \
+                                  X(glPushAttrib) X(glPopAttrib) X(glPushClientAttrib) X(glPopClientAttrib)           \
+                                      X(glBindBuffer) X(glBufferData) X(glDepthFunc) X(glDepthMask) X(glClearDepth)   \
+                                          X(glPointParameterfv) X(glRasterPos4f) X(glGetFloatv) X(glGetBooleanv)      \
+                                              X(glPolygonMode) X(glEdgeFlag) X(glLineStipple)
 #define FF_GL_OPTIONAL(X) X(glSecondaryColor3f) X(glClampColor) X(glSecondaryColorPointer) X(glProvokingVertex)
 
 struct GLFns {
@@ -334,7 +334,9 @@ class GLContext final : public Context {
     info.emplace_back("GL_VERSION", gl_string(gl, GL_VERSION));
     info.emplace_back("GL_VENDOR", gl_string(gl, GL_VENDOR));
     info.emplace_back("GL_SUBPIXEL_BITS", gl_int(gl, GL_SUBPIXEL_BITS));
-    // Table 2.12's implementation-dependent quads rule (the reference assumes TRUE, ref/assembly.h).
+    // The extensions, for @requires (the judge reads them; results do not keep the long string).
+    info.emplace_back("GL_EXTENSIONS", gl_string(gl, GL_EXTENSIONS));
+    // Table 2.12's implementation-dependent quads rule (the reference models FALSE, ref/assembly.h).
     info.emplace_back("GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION",
                       gl_int(gl, GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION));
     info.emplace_back("GL_RED_BITS", gl_int(gl, GL_RED_BITS));
