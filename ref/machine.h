@@ -531,7 +531,6 @@ class Machine {
     }
     out_.primitives.push_back({PrimKind::Point, {out_vertex(w)}, drawIndex_});
     Vec4<S> c = fragment_color(w.color, w.secondary);
-    const S size = point_size_at(pointSize_, p.eye, pointParams_);
     const PixelBox fb{0, 0, out_.image.width, out_.image.height};  // loops clamped to the framebuffer
     depth_.set_primitive(point_depth(w, bounds_, primKey_));
     for (const Pixel& px : rasterize_point(w.win, size, opt_.variants.point, fb)) write_fragment(px.x, px.y, c);
