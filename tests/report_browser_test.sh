@@ -15,7 +15,7 @@
 #                   deviation by rule), against
 #                   OSMesa and a mutant, so the page shows PASS, FAIL and KNOWN-DEVIATION
 #   --main          the main job: `ffconform run cases --backend osmesa,egl -j 2` (or the
-#                   results.json named by $MAIN_RESULTS), then the report's size (<= 1 MB) and its
+#                   results.json named by $MAIN_RESULTS), then the report's size (<= 1.5 MB) and its
 #                   time to interactive in Chromium (<= 1 s, body[data-interactive-ms]) are measured
 #                   and printed, and the non-PASS table must be the page's first table; a 1920x1080
 #                   screenshot of the overview is left as OUT_DIR/overview.png

@@ -29,6 +29,15 @@ using nlohmann::json;
 namespace ff::explore {
 namespace {
 
+// The text without its @title lines (a reduced scene keeps the generator's; a case has one).
+std::string without_titles(const std::string& text) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind("@title", 0) != 0) out += l + "\n";
+  return out;
+}
+
 // One line: no newlines, no '#' (a case-file comment would end there).
 std::string one_line(std::string s, size_t max = 300) {
   for (char& c : s)
@@ -226,6 +235,7 @@ int run_explore(const ExploreOptions& optIn, ExploreSummary* summaryOut) {
       for (std::string l; std::getline(in, l);)
         if (l.rfind("@title", 0) != 0 && l.rfind("#", 0) != 0) reducedText += l + "\n";
     }
+    reducedText = without_titles(reducedText);  // the header below gives the file its one @title
     last = runner.run_text(reducedText, backend);
     Signature rs = signature_of(last, reducedText);
     if (rs.backend == rec.sig.backend && rs.kind == rec.sig.kind)

@@ -139,7 +139,11 @@ PartSet pred_PowZeroZero(const RuleInput& in) {
   const bool specLight = !lightSpecSet || any_call(s, [&](const Call& c) {
     return c.op == Op::Light && c.e.size() >= 2 && c.e[1] == gl::SPECULAR && rgb_nonzero(c);
   });
-  if (!(zero && specMaterial && specLight)) return 0;
+  // And a light to carry it: with no LIGHTi enabled there is no specular term at all.
+  const bool anyLight = any_call(s, [](const Call& c) {
+    return c.op == Op::Enable && !c.e.empty() && c.e[0] >= gl::LIGHT0 && c.e[0] < gl::LIGHT0 + gl::kMaxLights;
+  });
+  if (!(zero && specMaterial && specLight && anyLight)) return 0;
   if (failing_colours_darker(in.cmp)) return kColourParts;
   return pixelsDarker ? part_bit(FailurePart::PixelColor) | part_bit(FailurePart::Image) : 0;
 }

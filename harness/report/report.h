@@ -44,6 +44,8 @@ struct ReportOptions {
   int maxVertexRows = 200;         // per case; the rest is counted, not shown (failing rows come first)
   int maxPassVertexRows = 0;       // the same for PASS cases (their worst margins are in the layer lines;
                                    // every kept row is in results.json): keeps the main job's page under 1 MB
+  int maxKnownVertexRows = 12;     // the same for KNOWN-DEVIATION (failing rows first: enough to see the
+                                   // listed fault; the rule says what it is, results.json has the rest)
   size_t maxCaseTextBytes = 2500;  // per case text (shown once however many results share it)
   // Folders the report may read images from (report_data.h FileRules): the results' own folders.
   // Empty: baseDir alone.

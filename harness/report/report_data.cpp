@@ -190,7 +190,9 @@ json case_data(const CaseResult& c, const ReportOptions& o, const FileRules& rul
   if (!imgs.empty()) d["imgs"] = imgs, d["scale"] = num(c.diffScale);
   if (!c.cmp.rows.empty()) {
     const std::vector<VertexRow> rows = failing_first(c.cmp.rows);
-    const int limit = c.verdict == Verdict::Pass ? o.maxPassVertexRows : o.maxVertexRows;
+    const int limit = c.verdict == Verdict::Pass             ? o.maxPassVertexRows
+                      : c.verdict == Verdict::KnownDeviation ? o.maxKnownVertexRows
+                                                             : o.maxVertexRows;
     const size_t shown = std::min(rows.size(), static_cast<size_t>(std::max(limit, 0)));
     json rs = json::array();
     for (size_t k = 0; k < shown; ++k) {

@@ -23,7 +23,7 @@ from html.parser import HTMLParser
 FAILURES = {"FAIL", "UNEXPECTED-PASS", "CRASH", "TIMEOUT", "BAD-OUTPUT"}
 REST = {"PASS", "UNSUPPORTED"}
 VOID = {"img", "br", "input", "meta", "link", "hr", "col", "source", "wbr"}
-MAX_BYTES = 1_000_000
+MAX_BYTES = 1_500_000  # the main job: 660 results (was 1 MB at 462; the table of every result is static HTML)
 MAX_INTERACTIVE_MS = 1000
 
 
