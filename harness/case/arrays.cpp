@@ -28,15 +28,12 @@ int array_slot(gl::Enum a) {
 constexpr const char* kSlotNames[] = {"VERTEX_ARRAY", "NORMAL_ARRAY", "COLOR_ARRAY", "SECONDARY_COLOR_ARRAY"};
 
 // Reads a whole-number argument >= 0 (a count, index, stride or size). A negative one is GL's
-// INVALID_VALUE, allowed in an @robustness case; one that a 32-bit GLsizei/GLint cannot hold (or a
-// NaN, which @robustness admits as a number) cannot be passed to GL at all, so it is an error always.
+// INVALID_VALUE, allowed in an @robustness case; one no 32-bit integer holds is an error always.
 long whole(Parser& p, Args& a, const char* what) {
   const float f = a.integer();
-  if (!(std::fabs(f) < 2147483648.0f))
-    p.fail(a.line().number, a.last(), std::string(what) + " must be a 32-bit integer (|n| < 2^31)",
-           "GL's sizes, counts and indices are GLsizei/GLint");
+  const long n = p.gl_integer(a.line().number, a.last(), f, what);
   p.require(f >= 0, a.line().number, a.last(), std::string(what) + " must not be negative", "GL gives INVALID_VALUE");
-  return static_cast<long>(f);
+  return n;
 }
 
 // NAME or NAME+OFFSET: an @array block defined on an earlier line, and a byte offset into it; with a

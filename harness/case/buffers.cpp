@@ -25,6 +25,7 @@ void parse_bind_buffer(Parser& p, Args& a, Call& c) {
   a.usage("BindBuffer ARRAY_BUFFER|ELEMENT_ARRAY_BUFFER n");
   c.e = {a.enum_arg(kTarget)};
   const float n = a.integer();
+  p.gl_integer(a.line().number, a.last(), n, "a buffer name");
   p.require(n >= 0, a.line().number, a.last(), "a buffer name must not be negative", "buffer names are GLuint");
   c.v = {n < 0 ? 0.0f : n};
   p.boundBuffer[target_slot(c.e[0])] = static_cast<long>(c.v[0]);

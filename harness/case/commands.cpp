@@ -107,6 +107,27 @@ gl::Enum Args::enum_arg(const EnumClass& cls) {
   p_.fail(L_.number, t, "unknown enum `" + t.text + "`", suggest(name, names) + expected);
 }
 
+// MASK: one bit or several joined by '|', each of the class `cls`.
+gl::Enum bit_mask(Parser& p, Args& a, const EnumClass& cls, const char* example) {
+  const Token whole = a.raw();
+  gl::Enum mask = 0;
+  for (std::size_t start = 0; start <= whole.text.size();) {
+    const std::size_t bar = std::min(whole.text.find('|', start), whole.text.size());
+    const int col = whole.col + static_cast<int>(start);
+    if (bar == start)
+      p.fail(a.line().number, col, "empty bit in the mask", whole.text,
+             std::string("join bits with `|` and no spaces: ") + example);
+    Line part;
+    part.number = a.line().number;
+    part.tokens = {a.command(), {whole.text.substr(start, bar - start), col}};
+    Args bit(p, part);
+    bit.usage(a.usage());
+    mask |= bit.enum_arg(cls);
+    start = bar + 1;
+  }
+  return mask;
+}
+
 namespace {
 
 // ----- commands -----
@@ -382,25 +403,10 @@ void parse_size(Parser& p, Args& a, Call& c) {
 void parse_clear_color(Parser&, Args& a, Call& c) { a.usage("ClearColor r g b a"), c.v = a.numbers(4); }
 
 // Clear MASK: one bit or several joined by '|' (COLOR_BUFFER_BIT|DEPTH_BUFFER_BIT); e = {mask}.
+
 void parse_clear(Parser& p, Args& a, Call& c) {
   a.usage("Clear COLOR_BUFFER_BIT[|DEPTH_BUFFER_BIT]");
-  const Token whole = a.raw();
-  gl::Enum mask = 0;
-  for (std::size_t start = 0; start <= whole.text.size();) {
-    std::size_t bar = std::min(whole.text.find('|', start), whole.text.size());
-    const int col = whole.col + static_cast<int>(start);
-    if (bar == start)
-      p.fail(a.line().number, col, "empty bit in Clear mask", whole.text,
-             "join bits with `|` and no spaces: COLOR_BUFFER_BIT|DEPTH_BUFFER_BIT");
-    Line part;
-    part.number = a.line().number;
-    part.tokens = {a.command(), {whole.text.substr(start, bar - start), col}};
-    Args bit(p, part);
-    bit.usage(a.usage());
-    mask |= bit.enum_arg(kClearBit);
-    start = bar + 1;
-  }
-  c.e = {mask};
+  c.e = {bit_mask(p, a, kClearBit, "COLOR_BUFFER_BIT|DEPTH_BUFFER_BIT")};
 }
 
 // BlendFunc SFACTOR DFACTOR (§4.1.8): the factors the reference models; equation FUNC_ADD.

@@ -17,29 +17,9 @@ const EnumClass kClientAttribBit{"client attribute group bit", gl::arg::ClientAt
 // A list name: a whole number; 0 is INVALID_VALUE for NewList (§5.4).
 long list_name(Parser& p, Args& a) {
   const float f = a.integer();
+  const long n = p.gl_integer(a.line().number, a.last(), f, "a list name");
   p.require(f >= 0, a.line().number, a.last(), "a list name must not be negative", "list names are GLuint");
-  return static_cast<long>(f);
-}
-
-// MASK: one bit or several joined by '|', each of the class `cls`.
-gl::Enum bit_mask(Parser& p, Args& a, const EnumClass& cls) {
-  const Token whole = a.raw();
-  gl::Enum mask = 0;
-  for (std::size_t start = 0; start <= whole.text.size();) {
-    const std::size_t bar = std::min(whole.text.find('|', start), whole.text.size());
-    const int col = whole.col + static_cast<int>(start);
-    if (bar == start)
-      p.fail(a.line().number, col, "empty bit in the mask", whole.text,
-             "join bits with `|` and no spaces: LIGHTING_BIT|ENABLE_BIT");
-    Line part;
-    part.number = a.line().number;
-    part.tokens = {a.command(), {whole.text.substr(start, bar - start), col}};
-    Args bit(p, part);
-    bit.usage(a.usage());
-    mask |= bit.enum_arg(cls);
-    start = bar + 1;
-  }
-  return mask;
+  return n;
 }
 
 }  // namespace
@@ -96,7 +76,9 @@ void Parser::run_list(long n, int depth) {
   const std::vector<Line> body = it->second;  // a nested NewList may replace it meanwhile
   for (const Line& L : body) {
     if (L.tokens[0].text == "CallList") {
-      run_list(static_cast<long>(parse_number(L.number, L.tokens[1].col, L.tokens[1].text)), depth + 1);
+      run_list(
+          gl_integer(L.number, L.tokens[1], parse_number(L.number, L.tokens[1].col, L.tokens[1].text), "a list name"),
+          depth + 1);
       continue;
     }
     reparse(L);
@@ -108,7 +90,8 @@ void Parser::run_list(long n, int depth) {
 void parse_push_attrib(Parser& p, Args& a, Call& c) {
   const bool client = a.command().text == "PushClientAttrib";
   a.usage(client ? "PushClientAttrib CLIENT_VERTEX_ARRAY_BIT[|...]" : "PushAttrib LIGHTING_BIT[|ENABLE_BIT|...]");
-  c.e = {bit_mask(p, a, client ? kClientAttribBit : kAttribBit)};
+  c.e = {bit_mask(p, a, client ? kClientAttribBit : kAttribBit,
+                  client ? "CLIENT_VERTEX_ARRAY_BIT" : "LIGHTING_BIT|ENABLE_BIT")};
   if (p.deferred() && !client) return;
   const int max = client ? gl::kClientAttribStackDepth : gl::kAttribStackDepth;
   const int depth = client ? p.stacks.clientAttribDepth : static_cast<int>(p.stacks.attrib.size());

@@ -1,6 +1,7 @@
 // The parser's inside, shared by its files (parser.cpp: the driver; commands.cpp: the command
 // table and arguments; directives.cpp: the @ lines). Not for use outside harness/case.
 #pragma once
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -74,6 +75,14 @@ class Parser {
     if (!ok && !robust_) fail(line, t, std::move(msg), hint + " (allowed in an @robustness case)");
   }
   bool robust() const { return robust_; }
+  // A GL integer argument (a count, index, size, list or buffer name) as long. One that a 32-bit
+  // GLint/GLsizei/GLuint cannot hold, or NaN (@robustness admits both as numbers), cannot be passed to
+  // GL at all: an error even under @robustness (converting it would be undefined behaviour).
+  long gl_integer(int line, const Token& t, float f, const std::string& what) const {
+    if (!(std::fabs(f) < 2147483648.0f))
+      fail(line, t, what + " must be a 32-bit integer (|n| < 2^31)", "GL's counts, sizes and names are 32-bit");
+    return static_cast<long>(f);
+  }
   float parse_number(int line, int col, std::string_view text) const {
     return parse_binary32(s_.file, line, col, text, robust_);
   }
@@ -174,6 +183,8 @@ class Parser {
 };
 
 // The vertex-array commands' argument parsers (arrays.cpp), named in FF_COMMANDS.
+// MASK: one bit or several joined by '|' (no spaces), each of the class `cls`; `example` shows a mask.
+gl::Enum bit_mask(Parser& p, Args& a, const EnumClass& cls, const char* example);
 void parse_client_state(Parser& p, Args& a, Call& c);
 void parse_pointer(Parser& p, Args& a, Call& c);
 void parse_array_element(Parser& p, Args& a, Call& c);
