@@ -81,6 +81,10 @@ void compare_image_budget(const Image& ref, const Image& actual, const FuzzyBudg
 // harness/judge/compare_raster.cpp: the raster state after each RasterPos (§2.13).
 void compare_raster_pos(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b,
                         CompareResult& out);
+// The buffer a conforming feedback pass of the scene's @expect feedback type returns for these outputs
+// (§5.3, Table 5.2; PASS_THROUGH k before the k-th draw): what a reference tier reports when it is the
+// implementation under test.
+std::vector<float> feedback_stream(const Scene& scene, const Outputs& out);
 // harness/judge/compare_feedback.cpp: the token stream of a feedback pass of the scene's type (§5.3).
 void compare_feedback(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b,
                       CompareResult& out);

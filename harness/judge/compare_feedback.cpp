@@ -150,6 +150,43 @@ void check_line_resets(const std::vector<gl::Enum>& modes, const Parsed& p, std:
 
 }  // namespace
 
+std::vector<float> feedback_stream(const Scene& scene, const Outputs& out) {
+  const Layout t = layout_of(scene.expect.feedbackType);
+  const std::vector<gl::Enum> modes = draw_modes(scene);
+  std::vector<float> b;
+  auto vertex = [&](const OutVertex& v) {
+    const double xyzw[4] = {v.x, v.y, v.z, v.w};
+    for (int k = 0; k < t.coords; ++k) b.push_back(static_cast<float>(xyzw[k]));
+    if (t.color)
+      for (double c : v.color) b.push_back(static_cast<float>(c));
+    if (t.tex)
+      for (double c : v.tex) b.push_back(static_cast<float>(c));
+  };
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    b.push_back(static_cast<float>(gl::PASS_THROUGH_TOKEN));
+    b.push_back(static_cast<float>(k));
+    bool first = true;
+    for (; i < out.primitives.size() && out.primitives[i].drawIndex == static_cast<int>(k); ++i) {
+      const OutPrimitive& q = out.primitives[i];
+      if (q.kind == PrimKind::Point) {
+        b.push_back(static_cast<float>(gl::POINT_TOKEN));
+      } else if (q.kind == PrimKind::Line || q.kind == PrimKind::LineReset) {
+        // §3.4.2: the counter resets before every LINES segment and at the first segment of a strip or loop.
+        const bool strip = modes[k] == gl::LINE_STRIP || modes[k] == gl::LINE_LOOP;
+        const bool reset = modes[k] == gl::LINES || (strip && first);
+        b.push_back(static_cast<float>(reset ? gl::LINE_RESET_TOKEN : gl::LINE_TOKEN));
+        first = false;
+      } else {
+        b.push_back(static_cast<float>(gl::POLYGON_TOKEN));
+        b.push_back(static_cast<float>(q.v.size()));
+      }
+      for (const OutVertex& v : q.v) vertex(v);
+    }
+  }
+  return b;
+}
+
 void compare_feedback(const Scene& scene, const Outputs& ref, const Outputs& actual, const CompareBounds& b,
                       CompareResult& out) {
   LayerResult& L = out.feedback;

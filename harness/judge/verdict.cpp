@@ -80,6 +80,7 @@ bool requirement_met(const std::string& req, const Outputs& gl) {
       if (key == k) return v;
     return std::string();
   };
+  if (!get("ffconform.models-every-requirement").empty()) return true;  // a reference tier or mutant
   if (req.rfind("GL ", 0) == 0) {
     const double want = std::atof(req.c_str() + 3), have = std::atof(get("GL_VERSION").c_str());
     return have + 1e-9 >= want;
@@ -98,8 +99,8 @@ static bool quads_follow_unmodelled(const Scene& s, const Outputs& gl) {
     if (c.e.empty()) continue;
     first = first || (c.op == Op::ProvokingVertex && c.e[0] == gl::FIRST_VERTEX_CONVENTION);
     flat = flat || (c.op == Op::ShadeModel && c.e[0] == gl::FLAT);
-    const bool draw = c.op == Op::Begin || c.op == Op::DrawArrays || c.op == Op::DrawElements ||
-                      c.op == Op::DrawRangeElements;
+    const bool draw =
+        c.op == Op::Begin || c.op == Op::DrawArrays || c.op == Op::DrawElements || c.op == Op::DrawRangeElements;
     quads = quads || (draw && (c.e[0] == gl::QUADS || c.e[0] == gl::QUAD_STRIP));
   }
   if (!(first && flat && quads)) return false;
@@ -144,8 +145,9 @@ Judgement judge(const Scene& scene, const WorkerOutcome& worker, const CompareRe
       }
   if (worker.gl && quads_follow_unmodelled(scene, *worker.gl)) {
     j.verdict = Verdict::Unsupported;
-    j.message = "QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is TRUE: flat quads under FIRST_VERTEX_CONVENTION take "
-                "vertex 1 there, the reference models FALSE (GL 3.2 Table 2.12)";
+    j.message =
+        "QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION is TRUE: flat quads under FIRST_VERTEX_CONVENTION take "
+        "vertex 1 there, the reference models FALSE (GL 3.2 Table 2.12)";
     return j;
   }
   if (!cmp) {

@@ -109,6 +109,12 @@ WorkerResult run_backend(const Scene& s, const Backend& backend, const CaseConte
   w.out = std::move(run.out);
   if (w.status != WorkerStatus::Ok) return w;
   w.out.info.push_back({"GL_RENDERER", "ffconform reference (" + std::string(tier_name(ro.tier)) + ")"});
+  // The reference models every state a case may name, so it meets every @requires by construction.
+  w.out.info.push_back({"ffconform.models-every-requirement", "1"});
+  if (s.expect.feedbackType) {  // its typed feedback pass, as a conforming GL would return it
+    w.out.feedbackType = s.expect.feedbackType;
+    w.out.feedback = feedback_stream(s, w.out);
+  }
   // A sensitivity mutant is the correct reference with its outputs moved afterwards (sensitivity.h).
   if (is_sensitivity_mutant(ro.variants.mutant))
     w.out.info.push_back({"sensitivity", apply_sensitivity(ro.variants.mutant, s, w.out)});
