@@ -2,6 +2,7 @@
 // image budget, judging GL's Outputs against the reference's. Bounds come from the reference's
 // error model (filled per scene elsewhere): the comparators never invent a tolerance.
 #pragma once
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -65,8 +66,14 @@ struct CompareResult {
   std::vector<std::string> notes;          // e.g. "feedback has no secondary colour: ..."
   long lineResetMismatches = 0;            // feedback layer: segments with the other of LINE / LINE_RESET_TOKEN
 
+  // Every comparison layer, in report order: the one list passed(), the verdict text and the margins read.
+  std::array<const LayerResult*, 7> layers() const {
+    return {&vertices, &coverage, &color, &image, &probe, &rasterPos, &feedback};
+  }
   bool passed() const {
-    return vertices.pass && coverage.pass && color.pass && image.pass && probe.pass && rasterPos.pass && feedback.pass;
+    for (const LayerResult* l : layers())
+      if (!l->pass) return false;
+    return true;
   }
 };
 

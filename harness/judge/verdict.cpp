@@ -42,8 +42,7 @@ std::string failure_text(const Scene& scene, const CompareResult& cmp) {
     m = std::to_string(cmp.nanPixels) +
         " NaN pixel(s) in the image: a robustness case must leave defined colours (GL 2.1 §2.14.9 converts "
         "final colours to fixed point, which has no NaN)";
-  for (const LayerResult* l :
-       {&cmp.vertices, &cmp.coverage, &cmp.color, &cmp.image, &cmp.probe, &cmp.rasterPos, &cmp.feedback})
+  for (const LayerResult* l : cmp.layers())
     if (l->ran && !l->pass) m += (m.empty() ? "" : "; ") + l->summary;
   return m;
 }

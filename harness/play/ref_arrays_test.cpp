@@ -8,6 +8,7 @@
 
 #include "harness/case/parser.h"
 #include "harness/play/ref_context.h"
+#include "harness/play/ref_testing.h"
 
 namespace ff {
 namespace {
@@ -30,18 +31,7 @@ TEST(ArraysMetamorphic, EveryFanTwinEqualsImmediateMode) {
     if (!name.starts_with("fan_") || name == "fan_begin_end.case") continue;
     ++twins;
     const RefRun r = run(e.path().string());
-    EXPECT_EQ(r.out.image.rgba, base.out.image.rgba) << name;
-    ASSERT_EQ(r.out.primitives.size(), base.out.primitives.size()) << name;
-    for (std::size_t i = 0; i < r.out.primitives.size(); ++i) {
-      ASSERT_EQ(r.out.primitives[i].v.size(), base.out.primitives[i].v.size()) << name;
-      for (std::size_t k = 0; k < r.out.primitives[i].v.size(); ++k) {
-        const OutVertex &a = r.out.primitives[i].v[k], &b = base.out.primitives[i].v[k];
-        EXPECT_EQ(a.x, b.x) << name;
-        EXPECT_EQ(a.y, b.y) << name;
-        EXPECT_EQ(a.z, b.z) << name;
-        for (int c = 0; c < 4; ++c) EXPECT_EQ(a.color[c], b.color[c]) << name;
-      }
-    }
+    expect_same_outputs(r, base, name);
   }
   EXPECT_GE(twins, 7);
 }

@@ -9,6 +9,7 @@
 
 #include "harness/case/parser.h"
 #include "harness/play/ref_context.h"
+#include "harness/play/ref_testing.h"
 
 namespace ff {
 namespace {
@@ -23,22 +24,6 @@ RefRun run(const Scene& s) {
 RefRun run_file(const std::string& file) { return run(parse_case_file(file)); }
 RefRun run_text(const std::string& text) { return run(parse_case_text(text, "t.case")); }
 
-void expect_same(const RefRun& r, const RefRun& base, const std::string& name) {
-  EXPECT_EQ(r.out.image.rgba, base.out.image.rgba) << name;
-  ASSERT_EQ(r.out.primitives.size(), base.out.primitives.size()) << name;
-  for (std::size_t i = 0; i < r.out.primitives.size(); ++i) {
-    EXPECT_EQ(r.out.primitives[i].drawIndex, base.out.primitives[i].drawIndex) << name;
-    ASSERT_EQ(r.out.primitives[i].v.size(), base.out.primitives[i].v.size()) << name;
-    for (std::size_t k = 0; k < r.out.primitives[i].v.size(); ++k) {
-      const OutVertex &a = r.out.primitives[i].v[k], &b = base.out.primitives[i].v[k];
-      EXPECT_EQ(a.x, b.x) << name;
-      EXPECT_EQ(a.y, b.y) << name;
-      EXPECT_EQ(a.z, b.z) << name;
-      for (int c = 0; c < 4; ++c) EXPECT_EQ(a.color[c], b.color[c]) << name;
-    }
-  }
-}
-
 TEST(PathsMetamorphic, EveryPathTwinEqualsImmediateMode) {
   const fs::path dir = fs::path(FF_SOURCE_DIR) / "cases/metamorphic";
   const RefRun base = run_file((dir / "paths_begin_end.case").string());
@@ -48,7 +33,7 @@ TEST(PathsMetamorphic, EveryPathTwinEqualsImmediateMode) {
     const std::string name = e.path().filename().string();
     if (!name.starts_with("paths_") || name == "paths_begin_end.case") continue;
     ++twins;
-    expect_same(run_file(e.path().string()), base, name);
+    expect_same_outputs(run_file(e.path().string()), base, name);
   }
   EXPECT_GE(twins, 6);
 }
@@ -61,7 +46,7 @@ TEST(ArraysMetamorphic, BufferTwinsEqualImmediateMode) {
     const std::string name = e.path().filename().string();
     if (!name.starts_with("buffer_fan_")) continue;
     ++twins;
-    expect_same(run_file(e.path().string()), base, name);
+    expect_same_outputs(run_file(e.path().string()), base, name);
   }
   EXPECT_GE(twins, 2);
 }

@@ -67,7 +67,7 @@ bool verdict_is_problem(Verdict v) {
 
 double worst_margin(const CaseResult& c) {
   double m = INFINITY;
-  for (const LayerResult* l : {&c.cmp.vertices, &c.cmp.coverage, &c.cmp.color, &c.cmp.image})
+  for (const LayerResult* l : c.cmp.layers())
     if (l->ran) m = std::isnan(l->worstMargin) ? -INFINITY : std::min(m, l->worstMargin);
   return m;
 }
